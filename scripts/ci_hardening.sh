@@ -29,6 +29,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Mesa's OSMesa (msseg render) keeps allocations past OSMesaDestroyContext: see the file.
+export LSAN_OPTIONS=suppressions=$PWD/test/sanitizer/lsan.supp:print_suppressions=0
 # shellcheck disable=SC2086  # ctest_args is a list of arguments
 ctest --test-dir build-asan --output-on-failure -j"$jobs" $ctest_args
 echo "== ASan + UBSan suite done after $(( $(date +%s) - start )) s"
