@@ -82,6 +82,37 @@ BOOST_AUTO_TEST_CASE(blocks_give_one_chart_per_planar_face) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
+  // Each iteration regrows only the charts whose seed moved. Ties go to the lower chart index,
+  // so that must equal a growth from scratch, also on a clean cube, whose grid is full of ties.
+  using Growth = msseg::Chart_growing<Surface_mesh>;
+  const auto charts_of = [](const Growth& growth, const Surface_mesh& mesh) {
+    std::vector<std::size_t> chart(num_faces(mesh));
+    growth.write_charts(boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)));
+    return chart;
+  };
+  for (const Soup& soup : {noisy_octahedron(0.3), cube(6)}) {
+    Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
+    msseg::mean_shift_face_normals(mesh, normals);
+    for (bool literal : {false, true}) {
+      Growth growth(mesh, normals, mp::literal(literal));
+      growth.initialize(12);
+      std::size_t compared = 0, differ = 0;
+      do {
+        Growth partial = growth, full = growth;
+        partial.regrow();
+        full.grow();
+        differ += charts_of(partial, mesh) != charts_of(full, mesh);
+        ++compared;
+      } while (growth.step());
+      BOOST_TEST(differ == 0u, differ << " of " << compared << " iterations differ, literal "
+                                     << literal);
+      BOOST_TEST(compared >= 11u);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(identical_for_equal_seeds_and_thread_counts) {
   const Soup soup = noisy_octahedron(0.3);
   const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);

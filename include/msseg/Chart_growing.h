@@ -12,8 +12,9 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/detail/d_ary_heap.hpp>
 #include <boost/property_map/function_property_map.hpp>
+
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <queue>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -50,6 +52,10 @@ struct Chart_growing_defaults {
 /// seeds are placed loses its seed, its faces can no longer receive one, and the farthest
 /// face elsewhere gets a seed instead: such charts come from isolated noisy faces and cannot
 /// grow (see `doc/manual.md`).
+///
+/// Each iteration redoes only the work that can change: Phase 1 regrows the charts whose seed
+/// moved, and Phase 2 measures again the charts whose faces changed. Equal distances go to the
+/// lower chart index, so the charts are those of a full recomputation.
 template <class FaceGraph>
 class Chart_growing {
 public:
@@ -94,6 +100,10 @@ public:
                                              [](std::uint32_t, std::uint32_t) { return true; });
     if (distance_ != Chart_distance::mcgim)
       precompute_static_weights();
+    centroid_step_.resize(num_edges(graph_));
+    for (auto e : make_iterator_range(edges(graph_)))
+      centroid_step_[boost::get(boost::edge_index, graph_, e)] =
+          (data_.centroid[source(e, graph_)] - data_.centroid[target(e, graph_)]).norm();
   }
 
   /// clears the state and places the first seed on a face drawn with `random_seed`.
@@ -113,68 +123,79 @@ public:
     reached_target_ = false;
     removed_seeds_ = 0;
     stop_ = Stop_reason::not_run;
-    charts_valid_ = false;
+    grown_seeds_.clear();
+    recentred_chart_.clear();
+    depth_.assign(data_.size(), std::numeric_limits<double>::infinity());
   }
 
-  /// Phase 1: grows one chart per seed; afterwards `chart_of()` and `distance_to_seed()` hold.
+  /// Phase 1 from scratch: grows one chart per seed by a multi-source Dijkstra.
   void grow() {
-    const std::size_t n = data_.size();
-    chart_.assign(n, none);
-    dist_.assign(n, std::numeric_limits<double>::infinity());
-    for (std::size_t k = 0; k < seeds_.size(); ++k) {
-      chart_[seeds_[k]] = std::uint32_t(k);
-      dist_[seeds_[k]] = 0;
-    }
-    auto dist_map = boost::make_iterator_property_map(dist_.begin(), boost::identity_property_map());
-    Growth_visitor vis{this};
+    label_.assign(data_.size(), unreached);
+    for (std::size_t k = 0; k < seeds_.size(); ++k)
+      label_[seeds_[k]] = Label{0., std::uint32_t(k)};
+    auto label_map = boost::make_iterator_property_map(label_.begin(), boost::identity_property_map());
     if (distance_ == Chart_distance::mcgim) {
       normal_sum_.assign(seeds_.size(), internal::Vector3::Zero());
       auto weight = boost::make_function_property_map<internal::Face_graph::edge_descriptor, double>(
           [this](const internal::Face_graph::edge_descriptor& e) { return mcgim_cost(e); });
-      run_dijkstra(seeds_, dist_map, weight, vis);
+      run_dijkstra(label_map, weight, Mcgim_visitor{this});
     } else {
       auto weight = boost::make_function_property_map<internal::Face_graph::edge_descriptor, double>(
           [this](const internal::Face_graph::edge_descriptor& e) {
             return static_weight_[boost::get(boost::edge_index, graph_, e)];
           });
-      run_dijkstra(seeds_, dist_map, weight, vis);
+      run_dijkstra(label_map, weight, boost::dijkstra_visitor<boost::null_visitor>());
     }
-    charts_valid_ = true;
+    grown_seeds_ = seeds_;
   }
 
-  /// updates the Phase 1 charts after `add_farthest_seed()`: only the faces the new seed wins
-  /// change, so a Dijkstra from that seed alone, pruned where it does not improve a distance,
-  /// replaces a full regrowth (faces at equal distance stay with their chart). MCGIM's cost
-  /// depends on the growth order, so it regrows fully.
-  void grow_last_seed() {
-    if (distance_ == Chart_distance::mcgim || seeds_.empty()) {
+  /// Phase 1 after seeds were moved or added since the last growth. The faces of the charts
+  /// whose seed moved are cleared; a Dijkstra from the moved and new seeds, and from the faces
+  /// bordering the cleared ones, then goes only where it lowers a label. Labels are ordered by
+  /// distance, then chart index, so this gives exactly the charts of a full `grow()`.
+  /// MCGIM's cost depends on the growth order, so it always regrows fully.
+  void regrow() {
+    if (distance_ == Chart_distance::mcgim || grown_seeds_.empty()) {
       grow();
       return;
     }
-    const std::uint32_t s = seeds_.back(), k = std::uint32_t(seeds_.size() - 1);
-    dist_[s] = 0;
-    chart_[s] = k;
-    heap_index_.assign(data_.size(), std::size_t(-1));
-    auto dist_map = boost::make_iterator_property_map(dist_.begin(), boost::identity_property_map());
-    auto index_map = boost::make_iterator_property_map(heap_index_.begin(), boost::identity_property_map());
-    boost::d_ary_heap_indirect<std::uint32_t, 4, decltype(index_map), decltype(dist_map),
-                               std::less<double>>
-        heap(dist_map, index_map);
-    heap.push(s);
-    while (!heap.empty()) {
-      const std::uint32_t u = heap.top();
-      heap.pop();
-      for (auto e : make_iterator_range(out_edges(u, graph_))) {
-        const std::uint32_t v = target(e, graph_);
-        const double d = dist_[u] + static_weight_[boost::get(boost::edge_index, graph_, e)];
-        if (d < dist_[v]) {
-          dist_[v] = d;
-          chart_[v] = k;
-          heap.push_or_update(v);
-        }
+    const std::size_t n = data_.size();
+    std::vector<char> moved(seeds_.size(), 0);
+    bool any_moved = false;
+    for (std::size_t k = 0; k < grown_seeds_.size(); ++k) {
+      moved[k] = seeds_[k] != grown_seeds_[k];
+      any_moved = any_moved || moved[k];
+    }
+    if (any_moved)
+      for (Label& l : label_)
+        if (l.chart != none && moved[l.chart])
+          l = unreached;
+    std::vector<std::uint32_t> sources;
+    for (std::size_t k = 0; k < seeds_.size(); ++k) {
+      if (k < grown_seeds_.size() && !moved[k])
+        continue;
+      label_[seeds_[k]] = Label{0., std::uint32_t(k)};
+      sources.push_back(seeds_[k]);
+    }
+    if (any_moved) {
+      for (std::uint32_t f = 0; f < n; ++f) {
+        if (label_[f].chart == none)
+          continue;
+        for (auto e : make_iterator_range(out_edges(f, graph_)))
+          if (label_[target(e, graph_)].chart == none) {
+            sources.push_back(f);
+            break;
+          }
       }
     }
-    charts_valid_ = true;
+    relax_from(
+        sources, label_, Label_less(),
+        [this](const Label& l, const internal::Face_graph::edge_descriptor& e) {
+          return Label{l.distance + static_weight_[boost::get(boost::edge_index, graph_, e)],
+                       l.chart};
+        },
+        [](std::uint32_t, std::uint32_t) { return true; });
+    grown_seeds_ = seeds_;
   }
 
   /// adds the farthest face (largest Phase 1 distance; unreached faces first) as a new seed;
@@ -182,15 +203,14 @@ public:
   bool add_farthest_seed() {
     std::uint32_t best = none;
     for (std::uint32_t f = 0; f < data_.size(); ++f) {
-      if (banned_[f] || dist_[f] == 0)
+      if (banned_[f] || label_[f].distance == 0)
         continue;
-      if (best == none || dist_[f] > dist_[best])
+      if (best == none || label_[f].distance > label_[best].distance)
         best = f;
     }
     if (best == none)
       return false;
     seeds_.push_back(best);
-    charts_valid_ = false;
     return true;
   }
 
@@ -199,8 +219,8 @@ public:
   std::size_t remove_seeds_that_cannot_grow() {
     std::vector<double> area(seeds_.size(), 0.);
     for (std::size_t f = 0; f < data_.size(); ++f)
-      if (chart_[f] != none)
-        area[chart_[f]] += data_.area[f];
+      if (label_[f].chart != none)
+        area[label_[f].chart] += data_.area[f];
     std::vector<std::uint32_t> kept;
     std::vector<bool> drop(seeds_.size(), false);
     for (std::size_t k = 0; k < seeds_.size(); ++k)
@@ -211,7 +231,7 @@ public:
       if (drop[k] && !component_would_lose_all(k, drop)) {
         ++removed;
         for (std::size_t f = 0; f < data_.size(); ++f)
-          if (chart_[f] == k)
+          if (label_[f].chart == k)
             banned_[f] = true;
       } else {
         drop[k] = false;
@@ -221,52 +241,68 @@ public:
     if (removed) {
       seeds_ = kept;
       removed_seeds_ += removed;
-      charts_valid_ = false;
+      grown_seeds_.clear(); // chart indices changed: the next growth starts afresh
+      recentred_chart_.clear();
     }
     return removed;
   }
 
   /// Phase 2: moves every seed to the most interior face of its chart; returns whether any
   /// seed moved. The chart boundary is its faces beside another chart or the mesh border.
+  /// A chart's depths depend on its own faces alone, so only the charts whose faces changed
+  /// since the last Phase 2 are measured again; the others keep their seeds.
   bool recenter_seeds() {
     const std::size_t n = data_.size();
-    std::vector<double> depth(n, std::numeric_limits<double>::infinity());
-    std::vector<std::uint32_t> sources;
+    const bool all = recentred_chart_.size() != n;
+    std::vector<char> changed(seeds_.size(), all);
+    for (std::size_t f = 0; !all && f < n; ++f) {
+      const std::uint32_t before = recentred_chart_[f], now = label_[f].chart;
+      if (before == now)
+        continue;
+      if (before != none && before < seeds_.size())
+        changed[before] = 1;
+      if (now != none)
+        changed[now] = 1;
+    }
+    std::vector<std::vector<std::uint32_t>> boundary_of(seeds_.size());
     for (std::uint32_t f = 0; f < n; ++f) {
+      const std::uint32_t k = label_[f].chart;
+      if (k == none || !changed[k])
+        continue;
       bool boundary = out_degree(f, graph_) < 3;
       for (auto e : make_iterator_range(out_edges(f, graph_)))
-        boundary = boundary || chart_[target(e, graph_)] != chart_[f];
-      if (boundary) {
-        depth[f] = 0;
-        sources.push_back(f);
-      }
+        boundary = boundary || label_[target(e, graph_)].chart != k;
+      depth_[f] = boundary ? 0. : std::numeric_limits<double>::infinity();
+      if (boundary)
+        boundary_of[k].push_back(f);
     }
-    auto depth_map = boost::make_iterator_property_map(depth.begin(), boost::identity_property_map());
-    auto weight = boost::make_function_property_map<internal::Face_graph::edge_descriptor, double>(
-        [this](const internal::Face_graph::edge_descriptor& e) {
-          const std::uint32_t a = source(e, graph_), b = target(e, graph_);
-          return chart_[a] == chart_[b] ? (data_.centroid[a] - data_.centroid[b]).norm()
-                                        : std::numeric_limits<double>::infinity();
-        });
-    boost::dijkstra_visitor<boost::null_visitor> no_visit;
-    run_dijkstra(sources, depth_map, weight, no_visit);
+    // Charts are disjoint, so they are measured in parallel, each by itself: the depths do
+    // not depend on the thread count.
+    tbb::parallel_for(std::size_t(0), seeds_.size(), [&](std::size_t k) {
+      if (changed[k])
+        relax_from(
+            boundary_of[k], depth_, std::less<double>(),
+            [this](double d, const internal::Face_graph::edge_descriptor& e) {
+              return d + centroid_step_[boost::get(boost::edge_index, graph_, e)];
+            },
+            [this](std::uint32_t u, std::uint32_t v) { return label_[u].chart == label_[v].chart; });
+    });
 
-    bool moved = false;
     std::vector<std::uint32_t> best(seeds_);
     for (std::uint32_t f = 0; f < n; ++f) {
-      const std::uint32_t k = chart_[f];
-      if (k == none)
+      const std::uint32_t k = label_[f].chart;
+      if (k == none || !changed[k])
         continue;
-      const double d = depth[f], b = depth[best[k]];
+      const double d = depth_[f], b = depth_[best[k]];
       // Strictly deeper wins; the current seed wins ties, so a converged set stays put.
       if ((std::isinf(d) ? 0. : d) > (std::isinf(b) ? 0. : b))
         best[k] = f;
     }
-    for (std::size_t k = 0; k < seeds_.size(); ++k)
-      moved = moved || best[k] != seeds_[k];
+    const bool moved = best != seeds_;
     seeds_ = best;
-    if (moved)
-      charts_valid_ = false;
+    recentred_chart_.resize(n);
+    for (std::size_t f = 0; f < n; ++f)
+      recentred_chart_[f] = label_[f].chart;
     return moved;
   }
 
@@ -276,7 +312,7 @@ public:
     if (stop_ != Stop_reason::not_run)
       return false;
     ++iterations_;
-    grow();
+    regrow();
     // At most N_c repairs in all, so that a mesh full of tiny noisy features cannot keep
     // trading seeds until the iteration limit.
     if (!literal_ && seeds_.size() == target_ && removed_seeds_ < target_ &&
@@ -288,8 +324,8 @@ public:
     // The paper recentres on the charts grown before the new seed existed; a chart that spans
     // the new seed's feature then sends its seed across the crease, next to the new one. So,
     // unless literal, the charts are regrown with the new seed before Phase 2.
-    if (seeding && !literal_ && !charts_valid_)
-      grow_last_seed();
+    if (seeding && !literal_)
+      regrow();
     const bool moved = recenter_seeds();
     if (seeds_.size() == target_) {
       reached_target_ = true;
@@ -311,10 +347,9 @@ public:
   /// makes the charts match the seeds once the iterations stop; should the limit cut seed
   /// repairs short, the missing seeds go to the farthest faces, without further Phase 2.
   void finish() {
-    if (!charts_valid_)
-      grow();
+    regrow();
     while (seeds_.size() < target_ && add_farthest_seed())
-      grow_last_seed();
+      regrow();
   }
 
   /// runs `initialize(number_of_charts)` then `step()` until it stops; returns the reason.
@@ -338,7 +373,7 @@ public:
     std::vector<std::uint32_t> renumber(seeds_.size(), none);
     std::uint32_t next = 0;
     for (std::size_t f = 0; f < data_.size(); ++f) {
-      std::uint32_t& r = renumber[chart_[f]];
+      std::uint32_t& r = renumber[label_[f].chart];
       if (r == none)
         r = next++;
       put(charts, faces_[f], typename boost::property_traits<FaceChartMap>::value_type(r));
@@ -363,29 +398,73 @@ public:
 private:
   static constexpr std::uint32_t none = ~std::uint32_t(0);
 
-  struct Growth_visitor : boost::default_dijkstra_visitor {
-    Chart_growing* self;
-    explicit Growth_visitor(Chart_growing* s) : self(s) {}
-    template <class Edge, class Graph>
-    void edge_relaxed(const Edge& e, const Graph& g) {
-      self->chart_[target(e, g)] = self->chart_[source(e, g)];
+  /// a face's Phase 1 distance (eq. 3) to its chart's seed, and the chart.
+  struct Label {
+    double distance;
+    std::uint32_t chart;
+  };
+  static constexpr Label unreached{std::numeric_limits<double>::infinity(), none};
+  /// Equal distances go to the lower chart index: the charts then do not depend on the order
+  /// in which faces are settled, so partial and full growth agree.
+  struct Label_less {
+    bool operator()(const Label& a, const Label& b) const {
+      return a.distance < b.distance || (a.distance == b.distance && a.chart < b.chart);
     }
-    // A face joins its chart's running normal once it is settled (MCGIM's eq. 4).
+  };
+  struct Label_plus {
+    Label operator()(const Label& a, double w) const { return Label{a.distance + w, a.chart}; }
+  };
+
+  // A face joins its chart's running normal once it is settled (MCGIM's eq. 4).
+  struct Mcgim_visitor : boost::default_dijkstra_visitor {
+    Chart_growing* self;
+    explicit Mcgim_visitor(Chart_growing* s) : self(s) {}
     template <class Vertex, class Graph>
     void examine_vertex(const Vertex& u, const Graph&) {
-      if (self->distance_ == Chart_distance::mcgim)
-        self->normal_sum_[self->chart_[u]] += self->normal_[u];
+      self->normal_sum_[self->label_[u].chart] += self->normal_[u];
     }
   };
 
-  template <class DistanceMap, class WeightMap, class Visitor>
-  void run_dijkstra(const std::vector<std::uint32_t>& sources, DistanceMap dist, WeightMap weight,
-                    Visitor vis) {
-    // Boost 1.74's multi-source overload; distances were initialised by the caller.
-    boost::dijkstra_shortest_paths_no_init(graph_, sources.begin(), sources.end(),
-                                           boost::dummy_property_map(), dist, weight,
-                                           boost::get(boost::vertex_index, graph_),
-                                           std::less<double>(), std::plus<double>(), 0., vis);
+  template <class LabelMap, class WeightMap, class Visitor>
+  void run_dijkstra(LabelMap labels, WeightMap weight, Visitor vis) {
+    // Boost 1.74's multi-source overload; the seeds' labels were set by the caller.
+    boost::dijkstra_shortest_paths_no_init(graph_, seeds_.begin(), seeds_.end(),
+                                           boost::dummy_property_map(), labels, weight,
+                                           boost::get(boost::vertex_index, graph_), Label_less(),
+                                           Label_plus(), Label{0., 0}, vis);
+  }
+
+  /// Dijkstra from `sources`, whose values are set, along the edges `follow` accepts, that
+  /// goes only where it lowers a value. Boost's `dijkstra_shortest_paths_no_init` visits every
+  /// face it can reach, so updating a few charts through it would cost a full run. The queue
+  /// holds (value, face) entries and skips outdated ones: keeping the keys in the queue saves
+  /// the cache misses of an indexed heap, and it needs no shared state, so charts can run
+  /// concurrently.
+  template <class Value, class Less, class Extend, class Follow>
+  void relax_from(const std::vector<std::uint32_t>& sources, std::vector<Value>& values, Less less,
+                  Extend extend, Follow follow) const {
+    using Entry = std::pair<Value, std::uint32_t>;
+    const auto later = [less](const Entry& a, const Entry& b) { return less(b.first, a.first); };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+    for (std::uint32_t s : sources)
+      queue.emplace(values[s], s);
+    while (!queue.empty()) {
+      const Entry top = queue.top();
+      queue.pop();
+      const std::uint32_t u = top.second;
+      if (less(values[u], top.first))
+        continue; // outdated: u was reached more cheaply since
+      for (auto e : make_iterator_range(out_edges(u, graph_))) {
+        const std::uint32_t v = target(e, graph_);
+        if (!follow(u, v))
+          continue;
+        const Value candidate = extend(top.first, e);
+        if (less(candidate, values[v])) {
+          values[v] = candidate;
+          queue.emplace(candidate, v);
+        }
+      }
+    }
   }
 
   double edge_cost(std::uint32_t a, std::uint32_t b) const {
@@ -403,7 +482,7 @@ private:
   // eq. 4: (1 - N_r . N_j) |c_i - c_j|, N_r the mean normal of chart(i)'s settled faces.
   double mcgim_cost(const internal::Face_graph::edge_descriptor& e) const {
     const std::uint32_t i = source(e, graph_), j = target(e, graph_);
-    const internal::Vector3& sum = normal_sum_[chart_[i]];
+    const internal::Vector3& sum = normal_sum_[label_[i].chart];
     const double len = sum.norm();
     const internal::Vector3 n_r = len > 0 ? internal::Vector3(sum / len) : normal_[i];
     const double c = std::max(0., 1. - n_r.dot(normal_[j]));
@@ -441,6 +520,7 @@ private:
   std::vector<face_descriptor> faces_;
   std::vector<internal::Vector3> normal_;
   std::vector<double> static_weight_;
+  std::vector<double> centroid_step_; // Phase 2's edge length (eq. 5)
   std::vector<internal::Vector3> normal_sum_;
   Chart_distance distance_ = Chart_distance::feature_sensitive;
   double epsilon_ = 1e-5;
@@ -453,14 +533,14 @@ private:
 
   std::size_t target_ = 0;
   std::vector<std::uint32_t> seeds_;
-  std::vector<std::uint32_t> chart_;
-  std::vector<double> dist_;
-  std::vector<std::size_t> heap_index_;
+  std::vector<Label> label_;
+  std::vector<std::uint32_t> grown_seeds_;     // the seeds `label_` was grown from
+  std::vector<std::uint32_t> recentred_chart_; // each face's chart at the last Phase 2
+  std::vector<double> depth_;                  // Phase 2 distance to the chart boundary
   std::vector<bool> banned_;
   std::set<std::vector<std::uint32_t>> history_;
   std::size_t iterations_ = 0, settled_iterations_ = 0, removed_seeds_ = 0;
   Stop_reason stop_ = Stop_reason::not_run;
-  bool charts_valid_ = false;
   bool reached_target_ = false;
 };
 
