@@ -8,6 +8,7 @@
 
 #include <CGAL/boost/graph/properties.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -125,23 +126,59 @@ BOOST_AUTO_TEST_CASE(density_never_decreases_along_an_iteration) {
       msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
   const msseg::internal::Mean_shift_engine engine(data, 0.2 * data.longest_bbox_edge, 0.5, false);
   std::vector<std::uint32_t> near, scratch;
-  std::vector<msseg::internal::Feature> samples;
+  msseg::internal::Mean_shift_engine::Samples samples;
   std::size_t checked = 0;
   for (std::size_t i = 0; i < data.size(); ++i) {
     msseg::internal::Feature y{data.centroid[i], data.normal[i]};
     double f = engine.density(y, scratch);
     for (int it = 0; it < 20; ++it) {
       engine.neighbours(y.p, near);
-      engine.gather(near, samples);
+      engine.gather(y.p, near, samples);
       if (!engine.step(y, samples))
         break;
       const double g = engine.density(y, scratch);
-      BOOST_TEST(g >= f * (1 - 1e-12));
+      // The step sums in float, so it lands within about 1e-7 of a window from the exact step.
+      // f can then drop only near a mode, where the step is that small, by about step times
+      // error: measured below 1e-12 relative (29 seeds, h_n 0.3 and 0.5); 1e-9 leaves a margin.
+      BOOST_TEST(g >= f * (1 - 1e-9));
       f = g;
       ++checked;
     }
   }
   BOOST_TEST(checked > data.size());
+}
+
+BOOST_AUTO_TEST_CASE(result_does_not_depend_on_position_or_units) {
+  // The step works in float, on centroids relative to the query point in units of h_g: far
+  // from the origin, or in tiny or huge units, the result must stay that of the unit mesh.
+  Soup soup = subdivided_octahedron(20);
+  add_noise(soup, 0.3, 7);
+  std::size_t reference_modes = 0;
+  const std::vector<Vector> reference =
+      filtered(to_mesh<Surface_mesh>(soup), &reference_modes, 0.3, 0.5);
+  const struct {
+    double scale;
+    Vector shift;
+  } placements[] = {{1., Vector(1e6, -2e6, 1e6)},
+                    {1e-20, Vector(0, 0, 0)},
+                    {1e20, Vector(0, 0, 0)},
+                    {1e-3, Vector(1e4, 1e4, -1e4)}};
+  for (const auto& placement : placements) {
+    Soup moved = soup;
+    for (Point& p : moved.points)
+      p = Point(p.x() * placement.scale, p.y() * placement.scale, p.z() * placement.scale) +
+          placement.shift;
+    std::size_t modes = 0;
+    const std::vector<Vector> n_f = filtered(to_mesh<Surface_mesh>(moved), &modes, 0.3, 0.5);
+    double worst = 0;
+    for (std::size_t t = 0; t < n_f.size(); ++t)
+      worst = std::max(worst, angle_degrees(n_f[t], reference[t]));
+    BOOST_TEST_MESSAGE("scale " << placement.scale << ", shift " << placement.shift << ": modes "
+                                << modes << " (unit mesh " << reference_modes
+                                << "), worst angle " << worst << " deg");
+    BOOST_TEST(modes == reference_modes);
+    BOOST_TEST(worst < 0.01);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_agree) {

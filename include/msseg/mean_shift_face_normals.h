@@ -157,18 +157,20 @@ std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_n
                        static_cast<Segmentation_statistics*>(nullptr));
 
   const std::size_t n = data.size();
-  constexpr double cache_slack = 0.25; // measured best on fandisk: 0.1, 0.25, 0.5 cost 2.63, 2.39, 2.55 G instructions
+  // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
+  // 0.4 and 0.5 on fandisk, camel, mannequin-devil and igea.
+  constexpr double cache_slack = 0.25;
   std::vector<internal::Feature> modes(n);
   std::vector<unsigned int> iterations(n, 0);
   std::vector<std::size_t> visited(n, 0);
   {
     const internal::Mean_shift_engine engine(data, h_g, h_n, literal);
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
-    tbb::enumerable_thread_specific<std::vector<internal::Feature>> sample_buffers;
+    tbb::enumerable_thread_specific<internal::Mean_shift_engine::Samples> sample_buffers;
     // Each face is independent, so the result does not depend on the thread count.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
       std::vector<std::uint32_t>& near = buffers.local();
-      std::vector<internal::Feature>& samples = sample_buffers.local();
+      internal::Mean_shift_engine::Samples& samples = sample_buffers.local();
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         internal::Feature y{data.centroid[i], data.normal[i]};
         if (data.degenerate[i]) {
@@ -180,15 +182,15 @@ std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_n
         const double reach = (1. + cache_slack) * h_g;
         internal::Vector3 anchor = y.p;
         engine.neighbours(anchor, near, reach);
-        engine.gather(near, samples);
+        engine.gather(anchor, near, samples);
         unsigned int it = 0;
         while (it < max_iterations) {
           if ((y.p - anchor).norm() > cache_slack * h_g) {
             anchor = y.p;
             engine.neighbours(anchor, near, reach);
-            engine.gather(near, samples);
+            engine.gather(anchor, near, samples);
           }
-          visited[i] += samples.size();
+          visited[i] += std::size_t(samples.size);
           const internal::Feature before = y;
           ++it;
           if (!engine.step(y, samples))

@@ -11,7 +11,11 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <vector>
 
 namespace msseg {
@@ -32,14 +36,17 @@ public:
   using Point = Kernel::Point_3;
   using Point_map = CGAL::Pointer_property_map<Point>::type;
   using Traits = CGAL::Search_traits_adapter<std::uint32_t, Point_map, CGAL::Search_traits_3<Kernel>>;
-  using Tree = CGAL::Kd_tree<Traits>;
+  using Splitter = CGAL::Sliding_midpoint<Traits>;
+  // The points cache stores the coordinates in the tree, saving the indirection through the
+  // property map at every leaf test.
+  using Tree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true>;
   using Sphere = CGAL::Fuzzy_sphere<Traits>;
 
   /// `literal`: the plain mean of the samples in the joint window, as the paper reads;
   /// otherwise the alternating gradient step of the product kernel (see `step`).
   Mean_shift_engine(const Face_data& data, double h_g, double h_n, bool literal)
-      : data_(data), h_g_(h_g), h_n_(h_n), inv_g2_(1. / (h_g * h_g)), inv_n2_(1. / (h_n * h_n)),
-        literal_(literal) {
+      : data_(data), h_g_(h_g), h_n_(h_n), inv_g_(1. / h_g), inv_g2_(1. / (h_g * h_g)),
+        inv_n2_(1. / (h_n * h_n)), literal_(literal) {
     points_.reserve(data.size());
     for (const Vector3& c : data.centroid)
       points_.emplace_back(c.x(), c.y(), c.z());
@@ -47,7 +54,7 @@ public:
     for (std::uint32_t i = 0; i < data.size(); ++i)
       if (!data.degenerate[i])
         samples.push_back(i);
-    tree_ = std::make_unique<Tree>(samples.begin(), samples.end(), Tree::Splitter(),
+    tree_ = std::make_unique<Tree>(samples.begin(), samples.end(), Splitter(bucket_size),
                                    Traits(CGAL::make_property_map(points_)));
     tree_->build(); // before any concurrent query: the tree builds lazily otherwise
   }
@@ -60,14 +67,36 @@ public:
                                                   radius > 0 ? radius : h_g_, 0., tree_->traits()));
   }
 
-  /// copies the samples `near` into `samples`, so the iterations read contiguous memory.
-  void gather(const std::vector<std::uint32_t>& near, std::vector<Feature>& samples) const {
-    samples.clear();
-    for (std::uint32_t j : near)
-      samples.push_back(Feature{data_.centroid[j], data_.normal[j]});
+  /// The samples of one k-d tree query, gathered for the iterations as float columns
+  /// px py pz nx ny nz, then two scratch columns. Centroids are stored as (c - anchor) / h_g,
+  /// so float precision and range follow the window, not where the mesh sits or its units.
+  struct Samples {
+    Vector3 anchor = Vector3::Zero();
+    Eigen::Index size = 0;
+    // Rows a multiple of 16, so every column starts aligned for any packet size: Eigen's
+    // reductions then sum in an order that depends on `size` only, not on the buffer.
+    Eigen::Array<float, Eigen::Dynamic, 8> columns;
+  };
+
+  /// copies the samples `near` into `samples`, relative to `anchor`.
+  void gather(const Vector3& anchor, const std::vector<std::uint32_t>& near,
+              Samples& samples) const {
+    const Eigen::Index m = Eigen::Index(near.size()), rows = (m + 15) / 16 * 16;
+    if (samples.columns.rows() < rows)
+      samples.columns.resize(rows, Eigen::NoChange);
+    samples.anchor = anchor;
+    samples.size = m;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const Vector3 c = (data_.centroid[near[k]] - anchor) * inv_g_;
+      const Vector3& n = data_.normal[near[k]];
+      for (int d = 0; d < 3; ++d) {
+        samples.columns(k, d) = float(c[d]);
+        samples.columns(k, 3 + d) = float(n[d]);
+      }
+    }
   }
 
-  /// the kernel density estimate (unnormalised) at `y`.
+  /// the kernel density estimate (unnormalised) at `y`, in double: the reference for tests.
   double density(const Feature& y, std::vector<std::uint32_t>& buffer) const {
     neighbours(y.p, buffer);
     double f = 0;
@@ -81,7 +110,7 @@ public:
 
   /// one mean-shift iteration from `y`, over `samples`, which must hold every sample within
   /// h_g of `y.p` (others are ignored); returns false when the window holds no sample (then
-  /// `y` is left alone).
+  /// `y` is left alone). Uses the scratch columns of `samples`.
   ///
   /// Default: the gradient of the product kernel splits into one weighted mean per part:
   /// q moves to the mean of the normals weighted by k_g (the geometric kernel's value), then
@@ -89,49 +118,52 @@ public:
   /// Epanechnikov mean-shift step on f with the other part held fixed, so f never decreases
   /// (Comaniciu and Meer 2002, Thm. 1, with sample weights); moving both parts at once would
   /// not carry that guarantee.
-  bool step(Feature& y, const std::vector<Feature>& samples) const {
+  ///
+  /// The per-sample work is branch-free float array arithmetic, which Eigen vectorises; `y`
+  /// and the final divisions stay in double.
+  bool step(Feature& y, Samples& samples) const {
+    auto c = samples.columns.topRows(samples.size);
+    auto kg = c.col(6), w = c.col(7);
+    const Eigen::Vector3f p = ((y.p - samples.anchor) * inv_g_).cast<float>();
+    // Capped: 1 / h_n^2 beyond the float range would make 0 * inf for an exact normal.
+    const float in2 = float(std::min(inv_n2_, double(std::numeric_limits<float>::max())));
+    kg = (1.f - ((c.col(0) - p.x()).square() + (c.col(1) - p.y()).square() +
+                 (c.col(2) - p.z()).square()))
+             .max(0.f);
+    const auto kn = [&](const Vector3& q_double) {
+      const Eigen::Vector3f q = q_double.cast<float>();
+      return (1.f - ((c.col(3) - q.x()).square() + (c.col(4) - q.y()).square() +
+                     (c.col(5) - q.z()).square()) * in2)
+          .max(0.f);
+    };
+    // 1 where a kernel value k = max(0, 1 - x) is positive, else 0, without a comparison:
+    // Eigen 3.4 does not vectorise select(), but does min and mul. Exact, as a float x < 1
+    // has 1 - x >= 2^-24 and 2^-24 * 2^100 > 1.
+    const auto inside = [](const auto& k) { return (k * 0x1p100f).min(1.f); };
+    // sum_i w_i column_i over the columns first, first + 1, first + 2 (one dot product each:
+    // Eigen's matrix-vector product over the columns measured slower).
+    const auto weighted_sum = [&](int first) {
+      const auto dot = [&](int j) { return double(w.matrix().dot(c.col(j).matrix())); };
+      return Vector3(dot(first), dot(first + 1), dot(first + 2));
+    };
     if (literal_) {
-      Vector3 ps = Vector3::Zero(), qs = Vector3::Zero();
-      double count = 0;
-      for (const Feature& s : samples) {
-        if ((y.p - s.p).squaredNorm() * inv_g2_ < 1. && (y.q - s.q).squaredNorm() * inv_n2_ < 1.) {
-          ps += s.p;
-          qs += s.q;
-          count += 1;
-        }
-      }
+      w = inside(kg) * inside(kn(y.q));
+      const double count = w.sum();
       if (count == 0)
         return false;
-      y.p = ps / count;
-      y.q = qs / count;
+      y.p = samples.anchor + weighted_sum(0) * (h_g_ / count);
+      y.q = weighted_sum(3) / count;
       return true;
     }
-    Vector3 qs = Vector3::Zero();
-    double wq = 0;
-    for (const Feature& s : samples) {
-      const double a = (y.p - s.p).squaredNorm() * inv_g2_;
-      if (a >= 1. || (y.q - s.q).squaredNorm() * inv_n2_ >= 1.)
-        continue;
-      qs += (1. - a) * s.q;
-      wq += 1. - a;
-    }
+    w = kg * inside(kn(y.q));
+    const double wq = w.sum();
     if (!(wq > 0))
       return false;
-    const Vector3 q = qs / wq;
-    Vector3 ps = Vector3::Zero();
-    double wp = 0;
-    for (const Feature& s : samples) {
-      if ((y.p - s.p).squaredNorm() * inv_g2_ >= 1.)
-        continue;
-      const double b = (q - s.q).squaredNorm() * inv_n2_;
-      if (b >= 1.)
-        continue;
-      ps += (1. - b) * s.p;
-      wp += 1. - b;
-    }
-    y.q = q;
+    y.q = weighted_sum(3) / wq;
+    w = inside(kg) * kn(y.q);
+    const double wp = w.sum();
     if (wp > 0)
-      y.p = ps / wp;
+      y.p = samples.anchor + weighted_sum(0) * (h_g_ / wp);
     return true;
   }
 
@@ -140,8 +172,10 @@ public:
 
 private:
   const Face_data& data_;
-  double h_g_, h_n_, inv_g2_, inv_n2_;
+  double h_g_, h_n_, inv_g_, inv_g2_, inv_n2_;
   bool literal_;
+  // Points per leaf. Stage 1 on igea, 1 thread: 10 (CGAL's default) 3.65 s, 24 3.34 s, 48 3.23 s.
+  static constexpr unsigned int bucket_size = 32;
   std::vector<Point> points_;
   std::unique_ptr<Tree> tree_;
 };
