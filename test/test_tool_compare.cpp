@@ -7,8 +7,9 @@
 #define BOOST_TEST_MODULE test_tool_compare
 #include <boost/test/unit_test.hpp>
 
+#include "tool_sandbox.h"
+
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -83,15 +84,10 @@ std::string sides_seg(std::size_t faces_per_side, const std::vector<int>& ids) {
   return seg;
 }
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using tool_test::Run;
 
-struct Files {
-  fs::path dir = fs::temp_directory_path() / ("msseg_test_tool_compare_" + std::to_string(getpid()));
-  Files() {
-    fs::create_directories(dir);
+struct Files : tool_test::Sandbox {
+  Files() : Sandbox("test_tool_compare") {
     write("cube.off", cube_off(true));
     write("quads.off", cube_off(false));
     // The human segmentation of the triangle cube: one segment per side.
@@ -99,30 +95,7 @@ struct Files {
     // The quad cube's sides, in its input order, with other ids than the methods use.
     write("quad_sides.seg", sides_seg(quads_per_side, {7, 3, 9, 1, 4, 0}));
   }
-  ~Files() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return path(name);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  Run compare(const std::string& arguments) const {
-    const std::string out = path("stdout.txt"), err = path("stderr.txt");
-    const std::string command = std::string("'") + MSSEG_TOOL_PATH + "' compare " + arguments +
-                                " >'" + out + "' 2>'" + err + "'";
-    const int raw = std::system(command.c_str());
-    Run run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read(out);
-    run.err = read(err);
-    return run;
-  }
-  static std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  Run compare(const std::string& arguments) const { return run("compare", arguments); }
 };
 
 /// the labels of a .seg file, one per line; fails the test on a line that is not a number.

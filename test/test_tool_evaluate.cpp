@@ -6,18 +6,13 @@
 #define BOOST_TEST_MODULE test_tool_evaluate
 #include <boost/test/unit_test.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "tool_sandbox.h"
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -28,44 +23,16 @@ const char* const strip_off = "OFF\n8 6 0\n"
                               "3 0 2 1\n3 2 3 1\n3 2 4 3\n3 4 5 3\n3 4 6 5\n3 6 7 5\n";
 const double strip_radius = (std::sqrt(50.) + std::sqrt(26.) + std::sqrt(2.)) / 18;
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using tool_test::Run;
 
-struct Files {
-  fs::path dir = fs::temp_directory_path() / ("msseg_test_tool_evaluate_" + std::to_string(getpid()));
-  Files() {
-    fs::create_directories(dir);
+struct Files : tool_test::Sandbox {
+  Files() : Sandbox("test_tool_evaluate") {
     write("strip.off", strip_off);
     write("s.seg", "0\n0\n1\n1\n2\n2\n");
     write("r.seg", "0\n1\n3\n2\n2\n2\n");
     write("one.seg", "4\n4\n4\n4\n4\n4\n");
   }
-  ~Files() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return path(name);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  Run evaluate(const std::string& arguments) const {
-    const std::string out = path("stdout.txt"), err = path("stderr.txt");
-    const std::string command = std::string("'") + MSSEG_TOOL_PATH + "' evaluate " + arguments +
-                                " >'" + out + "' 2>'" + err + "'";
-    const int raw = std::system(command.c_str());
-    Run run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read(out);
-    run.err = read(err);
-    return run;
-  }
-  static std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  Run evaluate(const std::string& arguments) const { return run("evaluate", arguments); }
 };
 
 /// the number after `"key": ` in a JSON text (the first one); NaN for null or when absent.
