@@ -1,14 +1,17 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.21)
 project(MSSeg VERSION 0.1.0 LANGUAGES CXX)
 
-option(MSSEG_BUILD_TOOL "Build the msseg command-line tool" ON)
-option(MSSEG_BUILD_TESTS "Build the Boost.Test suite" ON)
-option(MSSEG_BUILD_EXAMPLES "Build the examples" ON)
-option(MSSEG_BUILD_BENCH "Build the benchmarks" ON)
+# The tool, tests, examples and benchmarks are built when msseg is the top-level project;
+# a consumer's add_subdirectory() gets just the library.
+option(MSSEG_BUILD_TOOL "Build the msseg command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(MSSEG_BUILD_TESTS "Build the Boost.Test suite" ${PROJECT_IS_TOP_LEVEL})
+option(MSSEG_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(MSSEG_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default, for our own build only: a consumer's build type is theirs.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 

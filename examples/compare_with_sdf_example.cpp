@@ -11,7 +11,7 @@
 #include <CGAL/mesh_segmentation.h>
 
 #include <msseg/segment_mesh.h>
-#include <msseg/segmentation_metrics.h>
+#include <msseg/metrics/segmentation_metrics.h>
 
 #include <iostream>
 

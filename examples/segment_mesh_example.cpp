@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <msseg/Crease_chart_cost.h>
 #include <msseg/segment_mesh.h>
 
 #include <iostream>
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
   msseg::Segmentation_statistics stats;
   const std::size_t count = msseg::segment_mesh(
       mesh, wanted, chart,
-      msseg::parameters::chart_distance(msseg::Chart_distance::crease,
-                                        msseg::parameters::statistics(&stats)));
+      msseg::parameters::chart_cost(msseg::Crease_chart_cost(),
+                                    msseg::parameters::statistics(&stats)));
   std::vector<std::size_t> size(count, 0);
   for (auto f : faces(mesh))
     ++size[chart[f]];

@@ -181,7 +181,7 @@ int run_benchmark(const Arguments& args) {
     if (psb_dir.empty())
       throw Usage_error(std::string("missing PSB_DIR (") + benchmark_usage + ")");
     const std::vector<std::string> methods = parse_methods(methods_text);
-    settings.distance = parse_ours_distance(distance);
+    settings.distance = parse_chart_distance(distance, false);
     if (settings.sdf_clusters < 2)
       throw Usage_error("--sdf-clusters must be at least 2");
     const fs::path root(psb_dir);
@@ -256,7 +256,7 @@ int run_benchmark(const Arguments& args) {
         std::find(methods.begin(), methods.end(), "ours") != methods.end() ||
         std::find(methods.begin(), methods.end(), "ours-no-ms") != methods.end();
     if (uses_distance)
-      out << "ours and ours-no-ms with --distance " << distance_option_name(settings.distance)
+      out << "ours and ours-no-ms with --distance " << chart_distance_name(settings.distance)
           << "\n\n";
     for (const std::string& method : methods) {
       out << "method " << method << " (means per model; CD over models where defined)\n"
@@ -274,7 +274,7 @@ int run_benchmark(const Arguments& args) {
     if (!json_path.empty()) {
       std::ostringstream json;
       json << "{\n  \"psb\": " << json_string(psb_dir)
-           << ",\n  \"distance\": " << json_string(distance_option_name(settings.distance))
+           << ",\n  \"distance\": " << json_string(chart_distance_name(settings.distance))
            << ",\n  \"per_model\": ["
            << per_model_json.str() << "\n  ],\n  \"per_category\": {";
       for (std::size_t m = 0; m < methods.size(); ++m) {

@@ -101,7 +101,7 @@ int run_compare(const Arguments& args) {
       throw Usage_error("--sdf-clusters must be at least 2");
     if (!(settings.sharp_angle > 0 && settings.sharp_angle < 180))
       throw Usage_error("--sharp-angle must be in (0, 180)");
-    settings.distance = parse_ours_distance(distance);
+    settings.distance = parse_chart_distance(distance, false);
     const std::vector<std::string> methods =
         methods_text.empty() ? method_names() : parse_methods(methods_text);
     if (!json_path.empty() && json_path != "-") {
@@ -146,8 +146,8 @@ int run_compare(const Arguments& args) {
     std::ostringstream table, json;
     table << "mesh " << mesh_path << ": " << loaded.input_face_to_face.size() << " faces; "
           << settings.charts << " charts asked of ours and vsa";
-    if (settings.distance != msseg::Chart_distance::feature_sensitive)
-      table << "; ours with --distance " << distance_option_name(settings.distance);
+    if (settings.distance != Chart_distance::feature)
+      table << "; ours with --distance " << chart_distance_name(settings.distance);
     if (!references.empty())
       table << "; metrics averaged over " << references.size()
             << (references.size() == 1 ? " reference" : " references");
@@ -162,7 +162,7 @@ int run_compare(const Arguments& args) {
     json << "{\n  \"mesh\": " << json_string(mesh_path)
          << ",\n  \"faces\": " << loaded.input_face_to_face.size()
          << ",\n  \"charts\": " << settings.charts
-         << ",\n  \"distance\": " << json_string(distance_option_name(settings.distance))
+         << ",\n  \"distance\": " << json_string(chart_distance_name(settings.distance))
          << ",\n  \"references\": [";
     for (std::size_t r = 0; r < reference_paths.size(); ++r)
       json << (r ? ", " : "") << json_string(reference_paths[r]);

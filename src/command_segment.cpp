@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "chart_colors.h"
+#include "chart_cost_option.h"
 #include "commands.h"
 #include "mesh_io.h"
 #include "render_png.h"
@@ -27,27 +28,6 @@ namespace msseg_tool {
 namespace {
 
 namespace po = boost::program_options;
-
-msseg::Chart_distance parse_distance(const std::string& name) {
-  if (name == "feature")
-    return msseg::Chart_distance::feature_sensitive;
-  if (name == "crease")
-    return msseg::Chart_distance::crease;
-  if (name == "mcgim")
-    return msseg::Chart_distance::mcgim;
-  if (name == "auto")
-    return msseg::Chart_distance::automatic;
-  throw Usage_error("--distance must be feature, crease, mcgim or auto, not '" + name + "'");
-}
-
-const char* distance_name(msseg::Chart_distance d) {
-  switch (d) {
-  case msseg::Chart_distance::crease: return "crease";
-  case msseg::Chart_distance::mcgim: return "mcgim";
-  case msseg::Chart_distance::automatic: return "auto";
-  default: return "feature";
-  }
-}
 
 void write_output(const std::string& path, Mesh& mesh, const std::vector<std::size_t>& chart,
                   std::size_t count) {
@@ -161,7 +141,7 @@ int run_segment(const Arguments& args) {
     if (!path->empty())
       check_output_path(input, *path);
   const bool quiet = vm.count("quiet") > 0;
-  const msseg::Chart_distance chart_distance = parse_distance(distance);
+  const Chart_distance chart_distance = parse_chart_distance(distance);
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
@@ -185,14 +165,17 @@ int run_segment(const Arguments& args) {
     progress.fraction(p);
     return true;
   };
-  auto np = msseg::parameters::chart_distance(chart_distance,
-            msseg::parameters::literal(vm.count("literal") > 0,
+  auto np = msseg::parameters::literal(vm.count("literal") > 0,
             msseg::parameters::use_mean_shift(vm.count("no-mean-shift") == 0,
             msseg::parameters::maximum_growth_iterations(max_iterations,
             msseg::parameters::statistics(&stats,
-            CGAL::parameters::random_seed(seed).callback(callback))))));
+            CGAL::parameters::random_seed(seed).callback(callback)))));
   // Only bandwidths the user gave are passed, so the library's defaults apply otherwise.
-  auto run = [&](const auto& params) { return msseg::segment_mesh(loaded.mesh, charts, chart_map, params); };
+  auto run = [&](const auto& params) {
+    return run_with_chart_cost(chart_distance, params, [&](const auto& with_cost) {
+      return msseg::segment_mesh(loaded.mesh, charts, chart_map, with_cost);
+    });
+  };
   std::size_t count = 0;
   try {
     namespace mp = msseg::parameters;
@@ -241,7 +224,7 @@ int run_segment(const Arguments& args) {
        << ", \"write\": " << write_seconds << "},\n"
        << "  \"parameters\": {\"charts\": " << charts << ", \"hg\": " << stats.geometric_bandwidth
        << ", \"hg_absolute\": " << stats.geometric_bandwidth_absolute << ", \"hn\": " << stats.normal_bandwidth
-       << ", \"distance\": \"" << distance_name(chart_distance) << "\", \"mean_shift\": "
+       << ", \"distance\": \"" << chart_distance_name(chart_distance) << "\", \"mean_shift\": "
        << (vm.count("no-mean-shift") ? "false" : "true") << ", \"literal\": "
        << (vm.count("literal") ? "true" : "false") << ", \"seed\": " << seed
        << ", \"threads\": " << threads << ", \"max_iterations\": " << max_iterations << "}\n}\n";

@@ -7,7 +7,7 @@
 
 #include "mesh_io.h"
 
-#include <msseg/segmentation_metrics.h>
+#include <msseg/metrics/segmentation_metrics.h>
 
 #include <cstddef>
 #include <optional>

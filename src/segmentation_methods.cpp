@@ -25,16 +25,9 @@ std::vector<std::size_t> run_ours(const Mesh& mesh, const std::string& name,
                                   const Method_settings& settings) {
   std::vector<std::size_t> labels(num_faces(mesh), 0);
   auto map = boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh));
-  if (name == "ours")
-    msseg::segment_mesh(mesh, settings.charts, map,
-                        msseg::parameters::chart_distance(settings.distance));
-  else if (name == "ours-no-ms")
-    msseg::segment_mesh(mesh, settings.charts, map,
-                        msseg::parameters::chart_distance(
-                            settings.distance, msseg::parameters::use_mean_shift(false)));
-  else
-    msseg::segment_mesh(mesh, settings.charts, map,
-                        msseg::parameters::chart_distance(msseg::Chart_distance::mcgim));
+  const Chart_distance distance = name == "ours-mcgim" ? Chart_distance::mcgim : settings.distance;
+  run_with_chart_cost(distance, msseg::parameters::use_mean_shift(name != "ours-no-ms"),
+                      [&](const auto& np) { return msseg::segment_mesh(mesh, settings.charts, map, np); });
   return labels;
 }
 
@@ -83,26 +76,6 @@ std::vector<std::size_t> run_sharp(const Mesh& mesh, double angle) {
 }
 
 } // namespace
-
-msseg::Chart_distance parse_ours_distance(const std::string& name) {
-  if (name == "feature")
-    return msseg::Chart_distance::feature_sensitive;
-  if (name == "crease")
-    return msseg::Chart_distance::crease;
-  if (name == "auto")
-    return msseg::Chart_distance::automatic;
-  throw Usage_error("--distance must be feature, crease or auto, not '" + name +
-                    "' (ours-mcgim runs the mcgim distance)");
-}
-
-const char* distance_option_name(msseg::Chart_distance d) {
-  switch (d) {
-  case msseg::Chart_distance::crease: return "crease";
-  case msseg::Chart_distance::mcgim: return "mcgim";
-  case msseg::Chart_distance::automatic: return "auto";
-  default: return "feature";
-  }
-}
 
 const std::vector<std::string>& method_names() {
   static const std::vector<std::string> names = {"ours", "ours-no-ms", "ours-mcgim",

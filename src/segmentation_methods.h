@@ -5,6 +5,7 @@
 #ifndef MSSEG_TOOL_SEGMENTATION_METHODS_H
 #define MSSEG_TOOL_SEGMENTATION_METHODS_H
 
+#include "chart_cost_option.h"
 #include "mesh_io.h"
 
 #include <msseg/parameters.h>
@@ -20,13 +21,9 @@ struct Method_settings {
   std::size_t sdf_clusters = 5;  ///< clusters of CGAL's SDF segmentation
   double sharp_angle = 60;       ///< dihedral angle threshold in degrees of sharp_edges_segmentation
   /// chart distance of ours and ours-no-ms (ours-mcgim always uses MCGIM's).
-  msseg::Chart_distance distance = msseg::Chart_distance::feature_sensitive;
+  Chart_distance distance = Chart_distance::feature;
 };
 
-/// `--distance` of compare and benchmark: feature, crease or auto; throws `Usage_error`.
-msseg::Chart_distance parse_ours_distance(const std::string& name);
-/// the `--distance` name of `d`: feature, crease, mcgim or auto.
-const char* distance_option_name(msseg::Chart_distance d);
 
 struct Method_result {
   std::vector<std::size_t> labels; ///< per mesh face

@@ -6,6 +6,9 @@
 
 #include "segmentation_checks.h"
 
+#include <msseg/Automatic_chart_cost.h>
+#include <msseg/Crease_chart_cost.h>
+
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
@@ -64,13 +67,13 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
     Surface_mesh copy = mesh;
     auto normals = copy.add_property_map<Surface_mesh::Face_index, shapes::Vector>("f:n").first;
     msseg::mean_shift_face_normals(copy, normals);
-    msseg::Chart_growing<Surface_mesh> growing(copy, normals,
-                                               mp::chart_distance(msseg::Chart_distance::automatic));
-    BOOST_TEST((growing.distance() == msseg::Chart_distance::crease));
+    msseg::Chart_growing<Surface_mesh, msseg::Automatic_chart_cost> growing(
+        copy, normals, mp::chart_cost(msseg::Automatic_chart_cost()));
+    BOOST_TEST(growing.cost().uses_crease_cost());
   }
-  for (auto distance : {msseg::Chart_distance::feature_sensitive, msseg::Chart_distance::crease}) {
+  const auto check_cost = [&](const auto& cost, bool crease) {
     std::size_t count = 0;
-    const auto chart = checks::segment(mesh, big, mp::chart_distance(distance), &count);
+    const auto chart = checks::segment(mesh, big, mp::chart_cost(cost), &count);
     // Share of the chart boundary (by length) lying on crease edges.
     double boundary = 0, on_crease = 0;
     for (auto e : edges(mesh)) {
@@ -84,14 +87,15 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
     }
     const double matched = checks::matched_area(mesh, chart, patch);
     BOOST_TEST_MESSAGE("fandisk, " << big << " crease patches, distance "
-                                   << (distance == msseg::Chart_distance::crease ? "crease" : "feature")
+                                   << (crease ? "crease" : "feature")
                                    << ": boundary on creases " << on_crease / boundary
                                    << ", matched area " << matched);
     BOOST_TEST(count == big);
     BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
     // Measured: feature 0.75 / 0.65, crease 0.96 / 0.91 (boundary on creases / matched area).
-    const bool crease = distance == msseg::Chart_distance::crease;
     BOOST_TEST(on_crease / boundary > (crease ? 0.93 : 0.7));
     BOOST_TEST(matched > (crease ? 0.88 : 0.6));
-  }
+  };
+  check_cost(msseg::Feature_sensitive_chart_cost(), false);
+  check_cost(msseg::Crease_chart_cost(), true);
 }

@@ -7,12 +7,12 @@
 
 #include "shapes.h"
 
-#include <msseg/consistency_error.h>
-#include <msseg/cut_discrepancy.h>
-#include <msseg/hamming_distance.h>
-#include <msseg/rand_index.h>
+#include <msseg/metrics/consistency_error.h>
+#include <msseg/metrics/cut_discrepancy.h>
+#include <msseg/metrics/hamming_distance.h>
+#include <msseg/metrics/rand_index.h>
 #include <msseg/read_face_labels.h>
-#include <msseg/segmentation_metrics.h>
+#include <msseg/metrics/segmentation_metrics.h>
 
 #include <boost/property_map/property_map.hpp>
 

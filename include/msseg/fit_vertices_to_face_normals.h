@@ -5,6 +5,8 @@
 #ifndef MSSEG_FIT_VERTICES_TO_FACE_NORMALS_H
 #define MSSEG_FIT_VERTICES_TO_FACE_NORMALS_H
 
+#include <msseg/internal/check_triangle_mesh.h>
+
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -21,16 +23,6 @@
 
 namespace msseg {
 namespace internal {
-
-/// throws `std::invalid_argument` unless `g` is a non-empty triangle mesh.
-template <class FaceGraph>
-void require_triangle_mesh(const FaceGraph &g, const char *function_name) {
-  if (faces(g).empty())
-    throw std::invalid_argument(std::string(function_name) + ": the mesh has no faces");
-  if (!CGAL::is_triangle_mesh(g))
-    throw std::invalid_argument(std::string(function_name) +
-                                ": the mesh has non-triangle faces (triangulate it first)");
-}
 
 template <class Vector_3> bool is_finite_vector(const Vector_3 &v) {
   return std::isfinite(CGAL::to_double(v.x())) && std::isfinite(CGAL::to_double(v.y())) &&
@@ -130,7 +122,7 @@ void fit_vertices_to_face_normals(FaceGraph &g, const FaceNormalMap &target_norm
       CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
       CGAL::Static_boolean_property_map<vertex_descriptor, false>>::type Vertex_constraint_map;
 
-  internal::require_triangle_mesh(g, "msseg::fit_vertices_to_face_normals");
+  internal::check_triangle_mesh(g, "msseg::fit_vertices_to_face_normals");
 
   const Geom_traits gt =
       choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));

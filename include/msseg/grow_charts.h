@@ -16,29 +16,78 @@ namespace msseg {
 /// `normals` (Yamauchi et al. 2005, section 3), and returns the number of charts.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
-/// \tparam FaceNormalMap a `ReadablePropertyMap` from faces to unit `Vector_3`
-/// \tparam FaceChartMap a `WritablePropertyMap` from faces to an integer type
+/// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
+/// \tparam FaceChartMap a model of `WritablePropertyMap` from faces to an integer type
+/// \tparam NamedParameters a sequence of named parameters
+///
 /// \param g the mesh
 /// \param normals face normals, typically from `mean_shift_face_normals()`
 /// \param number_of_charts N_c, at least 1. It is raised to the number of connected components
 ///        (each gets at least one chart) and lowered to the number of faces.
 /// \param[out] charts receives chart ids in [0, returned value - 1]; ids are numbered by
 ///        their lowest face index, and every chart is edge-connected
-/// \param np optional named parameters:
-///   - `msseg::parameters::chart_distance`: a `Chart_distance`. Default: `feature_sensitive`
-///     (eq. 3).
-///   - `msseg::parameters::chart_distance_epsilon`: added to every edge cost. Default: 1e-5.
-///   - `msseg::parameters::literal`: no seed repair. Default: false.
-///   - `msseg::parameters::minimum_region_area`: once all seeds are placed, charts smaller than
-///     this (model units) lose their seed. Default: a tenth of the mean chart area.
-///   - `CGAL::parameters::random_seed`: picks the first seed. Default: 0.
-///   - `msseg::parameters::maximum_growth_iterations`: limit on iterations once all seeds are
-///     placed. Default: 100.
-///   - `msseg::parameters::statistics`: a `Segmentation_statistics*` to fill.
-///   - `CGAL::parameters::callback`: a `std::function<bool(double)>` called after every
-///     iteration with an estimate of the progress in [0, 1]; returning false stops early.
-///   - `CGAL::parameters::vertex_point_map`, `geom_traits`, `face_index_map`: as in CGAL.
-/// \pre `g` is a non-empty triangle mesh (else `std::invalid_argument`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{chart_cost}
+///     \cgalParamDescription{the Phase 1 edge cost (`msseg::parameters::chart_cost`)}
+///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
+///     \cgalParamDefault{`msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{chart_distance_epsilon}
+///     \cgalParamDescription{added to every edge cost (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive}
+///     \cgalParamDefault{`1e-5`, the paper's value}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{literal}
+///     \cgalParamDescription{the paper to the letter: no regrowth before Phase 2, no seed
+///       repair (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_region_area}
+///     \cgalParamDescription{once all seeds are placed, charts smaller than this (model
+///       units) lose their seed (`msseg::parameters`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{a tenth of the mean chart area}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_growth_iterations}
+///     \cgalParamDescription{limit on the iterations once all seeds are placed
+///       (`msseg::parameters`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{`100`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{statistics}
+///     \cgalParamDescription{filled with what the run did (`msseg::parameters`)}
+///     \cgalParamType{`msseg::Segmentation_statistics*`}
+///     \cgalParamDefault{`nullptr`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{random_seed}
+///     \cgalParamDescription{picks the first seed (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{callback}
+///     \cgalParamDescription{called after every iteration with an estimate of the progress
+///       in [0, 1]; returning `false` stops early (`CGAL::parameters`)}
+///     \cgalParamType{`std::function<bool(double)>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index in [0, `num_faces(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the number of charts
+/// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
+///         is 0, a normal is not finite, or `chart_distance_epsilon` is not positive
 template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t grow_charts(const FaceGraph& g, FaceNormalMap normals, std::size_t number_of_charts,
@@ -50,11 +99,14 @@ std::size_t grow_charts(const FaceGraph& g, FaceNormalMap normals, std::size_t n
   timer.start();
   if (number_of_charts == 0)
     throw std::invalid_argument("the number of charts must be at least 1");
-  Chart_growing<FaceGraph> growing(g, normals, np);
+  using Cost = typename CGAL::internal_np::Lookup_named_param_def<
+      internal_np::chart_cost_t, NamedParameters, Feature_sensitive_chart_cost>::type;
+  using Growing = Chart_growing<FaceGraph, Cost>;
+  Growing growing(g, normals, np);
   // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
   std::function<bool(double)> callback =
       choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  const Stop_reason reason = growing.run(number_of_charts, [&](const Chart_growing<FaceGraph>& c) {
+  const Stop_reason reason = growing.run(number_of_charts, [&](const Growing& c) {
     if (!callback)
       return true;
     const double seeding = double(c.number_of_charts()) / double(std::max<std::size_t>(1, number_of_charts));

@@ -16,20 +16,6 @@
 
 namespace msseg {
 
-/// Edge cost of Phase 1 chart growth between adjacent faces i and j.
-enum class Chart_distance {
-  /// the paper's eq. 3: `||N_i - N_j|| + epsilon`, on the (filtered) normals.
-  feature_sensitive,
-  /// `||N_i - N_j||^2 + epsilon`: smooth turning sums to almost nothing, creases stay costly.
-  crease,
-  /// MCGIM's eq. 4 (Sander et al. 2003): `(1 - N_r . N_j) ||c_i - c_j|| + epsilon`, with
-  /// `N_r` the running average normal of the growing chart.
-  mcgim,
-  /// picks `crease` or `feature_sensitive` per mesh from the share of sharp edges (see
-  /// `doc/manual.md`).
-  automatic
-};
-
 namespace internal_np {
 enum geometric_bandwidth_t { geometric_bandwidth };
 enum normal_bandwidth_t { normal_bandwidth };
@@ -37,7 +23,7 @@ enum convergence_tolerance_t { convergence_tolerance };
 enum mode_merge_tolerance_t { mode_merge_tolerance };
 enum minimum_region_area_t { minimum_region_area };
 enum literal_t { literal };
-enum chart_distance_t { chart_distance };
+enum chart_cost_t { chart_cost };
 enum chart_distance_epsilon_t { chart_distance_epsilon };
 enum use_mean_shift_t { use_mean_shift };
 enum maximum_growth_iterations_t { maximum_growth_iterations };
@@ -73,8 +59,8 @@ MSSEG_ADD_NAMED_PARAMETER(mode_merge_tolerance)
 MSSEG_ADD_NAMED_PARAMETER(minimum_region_area)
 /// `true` runs the paper to the letter: plain mean, no pruning, no seed repair.
 MSSEG_ADD_NAMED_PARAMETER(literal)
-/// a `msseg::Chart_distance`.
-MSSEG_ADD_NAMED_PARAMETER(chart_distance)
+/// a model of `ChartCost` (`msseg/chart_cost.h`), e.g. `msseg::Crease_chart_cost()`.
+MSSEG_ADD_NAMED_PARAMETER(chart_cost)
 /// the epsilon added to every edge cost (the paper uses 1e-5).
 MSSEG_ADD_NAMED_PARAMETER(chart_distance_epsilon)
 /// `false` runs chart growth on the raw face normals (the paper's ablation).

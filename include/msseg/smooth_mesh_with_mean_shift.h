@@ -84,7 +84,7 @@ smooth_mesh_with_mean_shift(FaceGraph &g,
   typedef typename CGAL::GetGeomTraits<FaceGraph, NamedParameters>::type Geom_traits;
   typedef typename Geom_traits::Vector_3 Vector_3;
 
-  internal::require_triangle_mesh(g, "msseg::smooth_mesh_with_mean_shift");
+  internal::check_triangle_mesh(g, "msseg::smooth_mesh_with_mean_shift");
   const unsigned int fitting_iterations =
       choose_parameter(get_parameter(np, internal_np::number_of_fitting_iterations),
                        Smoothing_defaults::number_of_fitting_iterations);

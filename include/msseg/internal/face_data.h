@@ -2,6 +2,8 @@
 #ifndef MSSEG_INTERNAL_FACE_DATA_H
 #define MSSEG_INTERNAL_FACE_DATA_H
 
+#include <msseg/internal/check_triangle_mesh.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -32,18 +34,6 @@ struct Face_data {
   double mean_edge_length = 0;
   std::size_t size() const { return centroid.size(); }
 };
-
-/// throws `std::invalid_argument` naming the problem unless `g` is a non-empty triangle mesh.
-template <class FaceGraph>
-void check_triangle_mesh(const FaceGraph& g) {
-  if (faces(g).empty())
-    throw std::invalid_argument("the mesh has no faces");
-  for (auto f : faces(g))
-    if (degree(f, g) != 3)
-      throw std::invalid_argument("the mesh has a face with " +
-                                  std::to_string(degree(f, g)) +
-                                  " vertices; only triangle meshes are supported");
-}
 
 /// gathers centroids, unit normals and areas; throws on non-finite coordinates.
 /// When `np` holds a `face_normal_map`, its normals are used (normalised) instead.

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_CONSISTENCY_ERROR_H
-#define MSSEG_CONSISTENCY_ERROR_H
+#ifndef MSSEG_METRICS_CONSISTENCY_ERROR_H
+#define MSSEG_METRICS_CONSISTENCY_ERROR_H
 
-#include <msseg/internal/contingency_table.h>
+#include <msseg/metrics/internal/contingency_table.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -70,4 +70,4 @@ Consistency_error consistency_error(const FaceGraph& g, SegmentationMap segmenta
 
 } // namespace msseg
 
-#endif // MSSEG_CONSISTENCY_ERROR_H
+#endif // MSSEG_METRICS_CONSISTENCY_ERROR_H

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_HAMMING_DISTANCE_H
-#define MSSEG_HAMMING_DISTANCE_H
+#ifndef MSSEG_METRICS_HAMMING_DISTANCE_H
+#define MSSEG_METRICS_HAMMING_DISTANCE_H
 
-#include <msseg/internal/contingency_table.h>
+#include <msseg/metrics/internal/contingency_table.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -76,4 +76,4 @@ Hamming_distance hamming_distance(const FaceGraph& g, SegmentationMap segmentati
 
 } // namespace msseg
 
-#endif // MSSEG_HAMMING_DISTANCE_H
+#endif // MSSEG_METRICS_HAMMING_DISTANCE_H

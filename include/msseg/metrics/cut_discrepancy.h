@@ -1,6 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_CUT_DISCREPANCY_H
-#define MSSEG_CUT_DISCREPANCY_H
+#ifndef MSSEG_METRICS_CUT_DISCREPANCY_H
+#define MSSEG_METRICS_CUT_DISCREPANCY_H
+
+#include <msseg/metrics/mean_radius.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -86,57 +88,6 @@ std::vector<double> distances_to_marked(const FaceGraph& g, VertexPointMap vpm,
 
 } // namespace internal
 
-/// computes the mean radius of a surface as the Princeton Segmentation Benchmark does: the
-/// area-weighted mean, over the faces, of the Euclidean distance from the face centroid to the
-/// area-weighted centroid of the surface (GAPS' `R3Mesh::AverageRadius`).
-///
-/// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
-/// \param np optional named parameters: `vertex_point_map` and `geom_traits` as in
-///        `msseg::cut_discrepancy()`.
-/// \returns the mean radius; 0 for a surface of zero area.
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-double mean_radius(const TriangleMesh& g,
-                   const NamedParameters& np = CGAL::parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, g));
-  struct Sample {
-    double area, x, y, z;
-  };
-  std::vector<Sample> samples;
-  samples.reserve(num_faces(g));
-  double area = 0, cx = 0, cy = 0, cz = 0;
-  for (auto f : faces(g)) {
-    Sample s{CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, g, np)), 0, 0, 0};
-    double n = 0;
-    for (auto v : CGAL::vertices_around_face(halfedge(f, g), g)) {
-      const auto& p = get(vpm, v);
-      s.x += CGAL::to_double(p.x());
-      s.y += CGAL::to_double(p.y());
-      s.z += CGAL::to_double(p.z());
-      ++n;
-    }
-    s.x /= n;
-    s.y /= n;
-    s.z /= n;
-    area += s.area;
-    cx += s.area * s.x;
-    cy += s.area * s.y;
-    cz += s.area * s.z;
-    samples.push_back(s);
-  }
-  if (!(area > 0))
-    return 0;
-  cx /= area;
-  cy /= area;
-  cz /= area;
-  double sum = 0;
-  for (const Sample& s : samples)
-    sum += s.area * std::sqrt((s.x - cx) * (s.x - cx) + (s.y - cy) * (s.y - cy) +
-                              (s.z - cz) * (s.z - cz));
-  return sum / area;
-}
 
 /// computes the Cut Discrepancy between the segmentation `segmentation` and the reference
 /// `reference` as the Princeton Segmentation Benchmark's code does (Chen et al. 2009).
@@ -207,4 +158,4 @@ std::optional<double> cut_discrepancy(const TriangleMesh& g, SegmentationMap seg
 
 } // namespace msseg
 
-#endif // MSSEG_CUT_DISCREPANCY_H
+#endif // MSSEG_METRICS_CUT_DISCREPANCY_H

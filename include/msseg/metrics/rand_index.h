@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_RAND_INDEX_H
-#define MSSEG_RAND_INDEX_H
+#ifndef MSSEG_METRICS_RAND_INDEX_H
+#define MSSEG_METRICS_RAND_INDEX_H
 
-#include <msseg/internal/contingency_table.h>
+#include <msseg/metrics/internal/contingency_table.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -54,4 +54,4 @@ double rand_index(const FaceGraph& g, SegmentationMap segmentation, ReferenceMap
 
 } // namespace msseg
 
-#endif // MSSEG_RAND_INDEX_H
+#endif // MSSEG_METRICS_RAND_INDEX_H

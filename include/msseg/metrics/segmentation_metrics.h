@@ -1,12 +1,12 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_SEGMENTATION_METRICS_H
-#define MSSEG_SEGMENTATION_METRICS_H
+#ifndef MSSEG_METRICS_SEGMENTATION_METRICS_H
+#define MSSEG_METRICS_SEGMENTATION_METRICS_H
 
-#include <msseg/consistency_error.h>
-#include <msseg/cut_discrepancy.h>
-#include <msseg/hamming_distance.h>
-#include <msseg/internal/contingency_table.h>
-#include <msseg/rand_index.h>
+#include <msseg/metrics/consistency_error.h>
+#include <msseg/metrics/cut_discrepancy.h>
+#include <msseg/metrics/hamming_distance.h>
+#include <msseg/metrics/internal/contingency_table.h>
+#include <msseg/metrics/rand_index.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -82,4 +82,4 @@ inline Segmentation_metrics mean_over_references(const std::vector<Segmentation_
 
 } // namespace msseg
 
-#endif // MSSEG_SEGMENTATION_METRICS_H
+#endif // MSSEG_METRICS_SEGMENTATION_METRICS_H

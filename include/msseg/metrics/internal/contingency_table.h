@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The overlap of two face labellings, shared by the region-based benchmark metrics.
-#ifndef MSSEG_INTERNAL_CONTINGENCY_TABLE_H
-#define MSSEG_INTERNAL_CONTINGENCY_TABLE_H
+#ifndef MSSEG_METRICS_INTERNAL_CONTINGENCY_TABLE_H
+#define MSSEG_METRICS_INTERNAL_CONTINGENCY_TABLE_H
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -86,4 +86,4 @@ Contingency_table contingency_table(const FaceGraph& g, SegmentationMap segmenta
 } // namespace internal
 } // namespace msseg
 
-#endif // MSSEG_INTERNAL_CONTINGENCY_TABLE_H
+#endif // MSSEG_METRICS_INTERNAL_CONTINGENCY_TABLE_H

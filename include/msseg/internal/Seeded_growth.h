@@ -1,0 +1,146 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef MSSEG_INTERNAL_SEEDED_GROWTH_H
+#define MSSEG_INTERNAL_SEEDED_GROWTH_H
+
+#include <msseg/chart_cost.h>
+#include <msseg/internal/chart_label.h>
+#include <msseg/internal/dijkstra_growth.h>
+#include <msseg/internal/face_adjacency.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+/// Phase 1: one chart per seed, grown by a multi-source Dijkstra whose edge costs are
+/// `cost` plus `epsilon`.
+///
+/// Between calls, `labels()` holds the charts grown from `grown_seeds_` (empty: none yet, or
+/// chart indices changed since). `update()` then regrows only what can change.
+template <class Cost>
+class Seeded_growth {
+public:
+  Seeded_growth(const Face_graph& graph, std::vector<Eigen::Vector3d> normals,
+                std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon)
+      : normal_(std::move(normals)), centroid_(std::move(centroids)), cost_(std::move(cost)),
+        epsilon_(epsilon) {
+    prepare_chart_cost(cost_, [&](auto&& visit) {
+      for (auto e : make_iterator_range(edges(graph)))
+        visit(edge(source(e, graph), target(e, graph)));
+    });
+    if constexpr (!is_chart_dependent_cost<Cost>::value) {
+      static_weight_.resize(num_edges(graph));
+      for (auto e : make_iterator_range(edges(graph)))
+        static_weight_[boost::get(boost::edge_index, graph, e)] =
+            cost_(edge(source(e, graph), target(e, graph))) + epsilon_;
+    }
+  }
+
+  /// grows every chart anew from `seeds` (chart k from `seeds[k]`).
+  void grow(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+    label_.assign(normal_.size(), unreached_label);
+    for (std::size_t k = 0; k < seeds.size(); ++k)
+      label_[seeds[k]] = Chart_label{0., std::uint32_t(k)};
+    if constexpr (is_chart_dependent_cost<Cost>::value)
+      grow_chart_dependent(graph, seeds);
+    else
+      relax(graph, seeds);
+    grown_seeds_ = seeds;
+  }
+
+  /// makes `labels()` those of `grow(graph, seeds)`. When only some seeds moved or were
+  /// appended since the last growth, the faces of the moved charts are cleared, and a
+  /// Dijkstra from the moved and new seeds and from the faces bordering the cleared ones goes
+  /// only where it lowers a label. Chart-dependent costs always regrow fully.
+  void update(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+    if (is_chart_dependent_cost<Cost>::value || grown_seeds_.empty() ||
+        seeds.size() < grown_seeds_.size()) {
+      grow(graph, seeds);
+      return;
+    }
+    std::vector<char> moved(seeds.size(), 1); // appended seeds count as moved
+    bool any_moved = false;
+    for (std::size_t k = 0; k < grown_seeds_.size(); ++k) {
+      moved[k] = seeds[k] != grown_seeds_[k];
+      any_moved = any_moved || moved[k];
+    }
+    if (any_moved)
+      for (Chart_label& l : label_)
+        if (l.chart != no_index && moved[l.chart])
+          l = unreached_label;
+    std::vector<std::uint32_t> sources;
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      if (!moved[k])
+        continue;
+      label_[seeds[k]] = Chart_label{0., std::uint32_t(k)};
+      sources.push_back(seeds[k]);
+    }
+    if (any_moved)
+      append_faces_beside_unreached(graph, sources);
+    relax(graph, sources);
+    grown_seeds_ = seeds;
+  }
+
+  /// forgets the last growth: the next `update()` grows anew (chart indices changed).
+  void invalidate() { grown_seeds_.clear(); }
+
+  const std::vector<Chart_label>& labels() const { return label_; }
+  const Cost& cost() const { return cost_; }
+
+private:
+  Chart_cost_edge edge(std::uint32_t from, std::uint32_t to) const {
+    return Chart_cost_edge{normal_[from], normal_[to], centroid_[from], centroid_[to]};
+  }
+
+  void relax(const Face_graph& graph, const std::vector<std::uint32_t>& sources) {
+    dijkstra_growth(
+        graph, sources, label_, Chart_label_less(),
+        [this](const Chart_label& l, std::uint32_t, std::uint32_t, std::size_t e) {
+          return Chart_label{l.distance + static_weight_[e], l.chart};
+        },
+        [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {});
+  }
+
+  // A face joins its chart's state once it is settled; costs are read at relaxation.
+  void grow_chart_dependent(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+    if constexpr (is_chart_dependent_cost<Cost>::value) {
+      std::vector<typename Cost::Chart_state> chart(seeds.size(), cost_.empty_chart());
+      dijkstra_growth(
+          graph, seeds, label_, Chart_label_less(),
+          [&](const Chart_label& l, std::uint32_t u, std::uint32_t v, std::size_t) {
+            return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_), l.chart};
+          },
+          [](std::uint32_t, std::uint32_t) { return true; },
+          [&](std::uint32_t u) { cost_.add_face(chart[label_[u].chart], normal_[u]); });
+    }
+  }
+
+  void append_faces_beside_unreached(const Face_graph& graph,
+                                     std::vector<std::uint32_t>& sources) const {
+    for (std::uint32_t f = 0; f < label_.size(); ++f) {
+      if (label_[f].chart == no_index)
+        continue;
+      for (auto e : make_iterator_range(out_edges(f, graph)))
+        if (label_[target(e, graph)].chart == no_index) {
+          sources.push_back(f);
+          break;
+        }
+    }
+  }
+
+  std::vector<Eigen::Vector3d> normal_, centroid_;
+  Cost cost_;
+  double epsilon_;
+  std::vector<double> static_weight_; // cost + epsilon per edge index, for static costs
+  std::vector<Chart_label> label_;
+  std::vector<std::uint32_t> grown_seeds_; // the seeds `label_` was grown from
+};
+
+} // namespace internal
+} // namespace msseg
+
+#endif
