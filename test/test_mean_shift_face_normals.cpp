@@ -233,3 +233,24 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_rejected) {
   BOOST_CHECK_EXCEPTION(msseg::mean_shift_face_normals(quad, quad_normals), std::invalid_argument,
                         message_has("triangle"));
 }
+
+BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
+  // A plane of 20 x 20 cells whose middle vertex is raised by one cell: its 6 faces tilt by
+  // 45 degrees, 0.77 from the plane's normal, farther than h_n = 0.3, so mean shift alone
+  // leaves them modes of their own. Together they cover less than 0.011 of the plane's area
+  // 1, so with regions below 0.05 pruned, all six take the plane's normal, and nothing else
+  // changes.
+  Soup soup = plane(20);
+  soup.points[10 * 21 + 10] = Point(0.5, 0.5, 0.05);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  Surface_mesh copy = mesh;
+  Normal_map normals = copy.add_property_map<Surface_mesh::Face_index, Vector>("f:filtered").first;
+  msseg::Segmentation_statistics stats;
+  namespace mp = msseg::parameters;
+  msseg::mean_shift_face_normals(
+      copy, normals,
+      mp::normal_bandwidth(0.3, mp::minimum_region_area(0.05, mp::statistics(&stats))));
+  BOOST_TEST(stats.pruned_faces == 6u);
+  for (auto f : faces(copy))
+    BOOST_TEST(angle_degrees(normals[f], Vector(0, 0, 1)) < 1e-6);
+}

@@ -7,6 +7,8 @@
 
 #include <tbb/global_control.h>
 
+#include <optional>
+
 using namespace shapes;
 namespace mp = msseg::parameters;
 
@@ -23,11 +25,14 @@ Soup noisy_octahedron(double noise) {
 
 BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
   // (h_g, h_n, N_c) = (0.3, 0.5, 8) as in the paper's Figure 4.
+  // Upper bounds show what mean shift and the robust default add; a matched area is at most
+  // 1, so no bound is given where both succeed. At 0.5 mean edges the literal procedure
+  // fails as the paper's critics describe: tiny charts.
   struct Expect {
-    double noise, ours, raw_below, literal_below;
+    double noise, ours;
+    std::optional<double> raw_below, literal_below;
   };
-  // At 0.5 mean edges the literal procedure fails as the issue describes: tiny charts.
-  for (Expect e : {Expect{0.1, 0.995, 2., 2.}, Expect{0.3, 0.995, 0.9, 2.},
+  for (Expect e : {Expect{0.1, 0.995, {}, {}}, Expect{0.3, 0.995, 0.9, {}},
                    Expect{0.5, 0.985, 0.7, 0.6}}) {
     const Soup soup = noisy_octahedron(e.noise);
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
@@ -44,8 +49,10 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
                                            << literal);
     BOOST_TEST(count == 8u);
     BOOST_TEST(ours >= e.ours);
-    BOOST_TEST(raw < e.raw_below);
-    BOOST_TEST(literal < e.literal_below);
+    if (e.raw_below)
+      BOOST_TEST(raw < *e.raw_below);
+    if (e.literal_below)
+      BOOST_TEST(literal < *e.literal_below);
     BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
   }
 }
@@ -79,37 +86,6 @@ BOOST_AUTO_TEST_CASE(blocks_give_one_chart_per_planar_face) {
                               << " charts, matched area " << matched);
     BOOST_TEST(count == std::size_t(planar));
     BOOST_TEST(matched > c.bound - 1e-12, c.name << " matched " << matched);
-  }
-}
-
-BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
-  // Each iteration regrows only the charts whose seed moved. Ties go to the lower chart index,
-  // so that must equal a growth from scratch, also on a clean cube, whose grid is full of ties.
-  using Growth = msseg::Chart_growing<Surface_mesh>;
-  const auto charts_of = [](const Growth& growth, const Surface_mesh& mesh) {
-    std::vector<std::size_t> chart(num_faces(mesh));
-    growth.write_charts(boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)));
-    return chart;
-  };
-  for (const Soup& soup : {noisy_octahedron(0.3), cube(6)}) {
-    Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-    auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
-    msseg::mean_shift_face_normals(mesh, normals);
-    for (bool literal : {false, true}) {
-      Growth growth(mesh, normals, mp::literal(literal));
-      growth.initialize(12);
-      std::size_t compared = 0, differ = 0;
-      do {
-        Growth partial = growth, full = growth;
-        partial.regrow();
-        full.grow();
-        differ += charts_of(partial, mesh) != charts_of(full, mesh);
-        ++compared;
-      } while (growth.step());
-      BOOST_TEST(differ == 0u, differ << " of " << compared << " iterations differ, literal "
-                                     << literal);
-      BOOST_TEST(compared >= 11u);
-    }
   }
 }
 

@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include "smoothing_shapes.h"
+
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
 #include <algorithm>
@@ -18,47 +20,7 @@
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef K::Point_3 Point;
-typedef K::Vector_3 Vector;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef CGAL::Polyhedron_3<K> Polyhedron;
-typedef Mesh::Vertex_index Vertex;
-typedef Mesh::Face_index Face;
-
-const double pi = 3.14159265358979323846;
-
-/// the cube [0,1]^3 with each side an n x n grid of squares cut into triangles, outward.
-Mesh make_cube(int n) {
-  Mesh mesh;
-  std::map<std::array<int, 3>, Vertex> lattice;
-  auto vertex = [&](std::array<int, 3> p) {
-    auto it = lattice.find(p);
-    if (it != lattice.end())
-      return it->second;
-    Vertex v = mesh.add_vertex(Point(double(p[0]) / n, double(p[1]) / n, double(p[2]) / n));
-    lattice.emplace(p, v);
-    return v;
-  };
-  // For each side: the fixed axis, its value, and in-plane axes u, v with u x v outward.
-  const int sides[6][4] = {{0, n, 1, 2}, {0, 0, 2, 1}, {1, n, 2, 0},
-                           {1, 0, 0, 2}, {2, n, 0, 1}, {2, 0, 1, 0}};
-  for (const auto &s : sides)
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) {
-        auto corner = [&](int da, int db) {
-          std::array<int, 3> p;
-          p[s[0]] = s[1];
-          p[s[2]] = a + da;
-          p[s[3]] = b + db;
-          return vertex(p);
-        };
-        const Vertex c00 = corner(0, 0), c10 = corner(1, 0), c11 = corner(1, 1), c01 = corner(0, 1);
-        mesh.add_face(c00, c10, c11);
-        mesh.add_face(c00, c11, c01);
-      }
-  return mesh;
-}
+using namespace smoothing_shapes;
 
 /// the cube of `make_cube(n)` pushed onto the unit sphere: smooth, no features.
 Mesh make_sphere(int n) {
@@ -68,51 +30,6 @@ Mesh make_sphere(int n) {
     mesh.point(v) = CGAL::ORIGIN + d / std::sqrt(d.squared_length());
   }
   return mesh;
-}
-
-double mean_edge_length(const Mesh &mesh) {
-  double total = 0;
-  for (auto e : mesh.edges())
-    total += std::sqrt(
-        CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
-  return total / double(mesh.number_of_edges());
-}
-
-/// moves each vertex by a vector uniform in [-amplitude, amplitude]^3, reproducibly.
-void add_noise(Mesh &mesh, double amplitude, unsigned int seed) {
-  CGAL::Random rng(seed);
-  for (Vertex v : mesh.vertices()) {
-    const double dx = rng.get_double(-amplitude, amplitude),
-                 dy = rng.get_double(-amplitude, amplitude),
-                 dz = rng.get_double(-amplitude, amplitude);
-    mesh.point(v) = mesh.point(v) + Vector(dx, dy, dz);
-  }
-}
-
-Vector face_normal(const Mesh &mesh, Face f) {
-  auto h = mesh.halfedge(f);
-  const Point p = mesh.point(mesh.source(h)), q = mesh.point(mesh.target(h)),
-              r = mesh.point(mesh.target(mesh.next(h)));
-  const Vector n = CGAL::cross_product(q - p, r - p);
-  const double l = std::sqrt(n.squared_length());
-  return l > 0 ? n / l : CGAL::NULL_VECTOR;
-}
-
-double face_area(const Mesh &mesh, Face f) {
-  auto h = mesh.halfedge(f);
-  return std::sqrt(CGAL::squared_area(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                                      mesh.point(mesh.target(mesh.next(h)))));
-}
-
-/// the coordinate axis (with sign) nearest to `n`.
-Vector nearest_axis(const Vector &n) {
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(n[i]) > std::abs(n[k]))
-      k = i;
-  double c[3] = {0, 0, 0};
-  c[k] = n[k] > 0 ? 1 : -1;
-  return Vector(c[0], c[1], c[2]);
 }
 
 double angle_in_degrees(const Vector &a, const Vector &b) {

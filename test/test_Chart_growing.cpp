@@ -1,0 +1,158 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#define BOOST_TEST_MODULE Chart_growing
+#include <boost/test/unit_test.hpp>
+
+#include "segmentation_checks.h"
+#include "shapes.h"
+
+#include <msseg/Chart_growing.h>
+#include <msseg/Mcgim_chart_cost.h>
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <vector>
+
+using namespace shapes;
+namespace mp = msseg::parameters;
+
+namespace {
+
+using Growth = msseg::Chart_growing<Surface_mesh>;
+
+Soup noisy_octahedron(double noise) {
+  Soup soup = subdivided_octahedron(21);
+  add_noise(soup, noise, 2005);
+  return soup;
+}
+
+template <class G>
+std::vector<std::size_t> charts_of(const G& growth, const Surface_mesh& mesh) {
+  std::vector<std::size_t> chart(num_faces(mesh));
+  growth.write_charts(boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)));
+  return chart;
+}
+
+Point centroid(const Surface_mesh& mesh, Surface_mesh::Face_index f) {
+  auto h = mesh.halfedge(f);
+  return CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                        mesh.point(mesh.target(mesh.next(h))));
+}
+
+/// each face's eq. 5 depth: the shortest centroid path, inside its chart, to a face of the
+/// chart's boundary (beside another chart or the mesh border). Written apart from the library.
+std::vector<double> chart_depths(const Surface_mesh& mesh, const std::vector<std::size_t>& chart) {
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<double> depth(num_faces(mesh), std::numeric_limits<double>::infinity());
+  for (auto f : faces(mesh)) {
+    bool boundary = false;
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+      boundary = boundary || is_border(opposite(h, mesh), mesh) ||
+                 chart[face(opposite(h, mesh), mesh)] != chart[f];
+    if (boundary) {
+      depth[f] = 0;
+      queue.emplace(0., f);
+    }
+  }
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    const Surface_mesh::Face_index f(static_cast<Surface_mesh::size_type>(i));
+    if (d > depth[f])
+      continue;
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
+      if (is_border(opposite(h, mesh), mesh))
+        continue;
+      const auto g = face(opposite(h, mesh), mesh);
+      const double through = d + std::sqrt(CGAL::squared_distance(centroid(mesh, f), centroid(mesh, g)));
+      if (chart[g] == chart[f] && through < depth[g]) {
+        depth[g] = through;
+        queue.emplace(through, g);
+      }
+    }
+  }
+  return depth;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(converged_seeds_are_the_most_interior_faces_of_their_charts) {
+  // Once the seeds stop moving, Phase 2 has put each on a deepest face of its own chart, and
+  // the charts are those grown from them; the farthest faces of Phase 1 lie on chart borders.
+  for (const Soup& soup : {noisy_octahedron(0.2), cube(6), l_block(5)}) {
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+    msseg::mean_shift_face_normals(mesh, normals);
+    Growth growth(mesh, normals);
+    const std::size_t wanted = *std::max_element(soup.true_face.begin(), soup.true_face.end()) + 1;
+    BOOST_TEST((growth.run(wanted) == msseg::Stop_reason::converged));
+    const std::vector<std::size_t> chart = charts_of(growth, mesh);
+    const std::vector<double> depth = chart_depths(mesh, chart);
+    std::vector<double> deepest(growth.number_of_charts(), 0.);
+    for (auto f : faces(mesh))
+      deepest[chart[f]] = std::max(deepest[chart[f]], depth[f]);
+    const double tolerance = 1e-9; // rounding of equal-length paths; the shapes span about 1
+    for (auto s : growth.seeds()) {
+      BOOST_TEST(depth[s] > 0.); // not on a chart border
+      BOOST_TEST(depth[s] >= deepest[chart[s]] - tolerance);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
+  // Each iteration regrows only the charts whose seed moved. Ties go to the lower chart index,
+  // so that must equal a growth from scratch, also on a clean cube, whose grid is full of ties.
+  for (const Soup& soup : {noisy_octahedron(0.3), cube(6)}) {
+    Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
+    msseg::mean_shift_face_normals(mesh, normals);
+    for (bool literal : {false, true}) {
+      Growth growth(mesh, normals, mp::literal(literal));
+      growth.initialize(12);
+      std::size_t compared = 0, differ = 0;
+      do {
+        Growth partial = growth, full = growth;
+        partial.regrow();
+        full.grow();
+        differ += charts_of(partial, mesh) != charts_of(full, mesh);
+        ++compared;
+      } while (growth.step());
+      BOOST_TEST(differ == 0u, differ << " of " << compared << " iterations differ, literal "
+                                     << literal);
+      BOOST_TEST(compared >= 11u);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(chart_dependent_cost_regrows_fully_and_alike) {
+  // MCGIM's cost follows the settling order; growth must still be reproducible, and a
+  // regrowth must give the charts of a growth from scratch.
+  using Mcgim_growth = msseg::Chart_growing<Surface_mesh, msseg::Mcgim_chart_cost>;
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(noisy_octahedron(0.2));
+  auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+  msseg::mean_shift_face_normals(mesh, normals);
+  Mcgim_growth a(mesh, normals, mp::chart_cost(msseg::Mcgim_chart_cost())), b = a;
+  a.run(8);
+  b.run(8);
+  BOOST_TEST(charts_of(a, mesh) == charts_of(b, mesh));
+  Mcgim_growth partial = a, full = a;
+  partial.regrow();
+  full.grow();
+  BOOST_TEST(charts_of(partial, mesh) == charts_of(full, mesh));
+  BOOST_TEST(a.number_of_charts() == 8u);
+}
+
+BOOST_AUTO_TEST_CASE(a_non_positive_epsilon_is_refused) {
+  // With a zero edge cost, faces tie with their seed and no face is farther: asking for 5
+  // charts on a plane would silently give 1.
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(plane(6));
+  auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+  for (auto f : faces(mesh))
+    put(normals, f, Vector(0, 0, 1));
+  for (double epsilon : {0., -1., std::numeric_limits<double>::quiet_NaN()})
+    BOOST_CHECK_THROW(Growth(mesh, normals, mp::chart_distance_epsilon(epsilon)), std::invalid_argument);
+  Growth growth(mesh, normals);
+  growth.run(5);
+  BOOST_TEST(growth.number_of_charts() == 5u);
+}
