@@ -41,24 +41,10 @@ template <class Vector_3> bool is_finite_vector(const Vector_3 &v) {
 ///       \sum_{T \in F(i)} A_T \, n_T \left( n_T \cdot (c_T - x_i) \right) \f]
 ///
 /// with \f$F(i)\f$ the faces incident to vertex \f$i\f$, and \f$A_T\f$, \f$c_T\f$ the current
-/// area and centroid of face \f$T\f$ and \f$n_T\f$ its target normal (normalised here). Each
-/// term pulls \f$x_i\f$ towards the plane through \f$c_T\f$ orthogonal to \f$n_T\f$, so a
-/// vertex only ever moves along the target normals: noise across a flat region is removed
-/// without tangential drift, and a mesh fitted to its own face normals does not move at all.
-/// This is the area-weighted form of H. Yagou, Y. Ohtake, A. Belyaev, "Mesh smoothing via mean
-/// and median filtering applied to face normals", GMP 2002, also used by Y. Ohtake,
-/// A. Belyaev, H.-P. Seidel, "Mesh smoothing by adaptive and anisotropic Gaussian filter applied
-/// to mesh normals", VMV 2002 (reference [21] of Yamauchi et al.). The unweighted variant
-/// (\f$A_T = 1\f$; Belyaev & Ohtake 2003, Sun et al. 2007) is not offered: with area weights a
-/// sliver contributes in proportion to its size, which is what keeps degenerate faces harmless.
-///
-/// Border vertices follow the same update over their incident faces. Because every move is
-/// along target normals, a flat open patch stays the same size; use `vertex_is_constrained_map`
-/// to pin a border (or anything else) exactly.
-///
-/// Degenerate input never produces NaN: a face of zero area, or whose target normal is null or
-/// not finite, carries no weight; a vertex with no weighted face, or whose update is not finite,
-/// stays where it is.
+/// area and centroid of face \f$T\f$ and \f$n_T\f$ its target normal (normalised here). A vertex
+/// only moves along target normals, and degenerate input never produces NaN. Where the formula
+/// comes from, why area weights, borders and degenerate faces: `doc/smoothing.md`, "The vertex
+/// update".
 ///
 /// \tparam FaceGraph a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
 ///         `CGAL::Polyhedron_3`)
@@ -75,32 +61,33 @@ template <class Vector_3> bool is_finite_vector(const Vector_3 &v) {
 ///   \cgalParamNBegin{number_of_iterations}
 ///     \cgalParamDescription{the number of vertex updates. Each one removes part of the
 ///       deviation from the target normals; high-frequency noise goes in a few iterations,
-///       while low-frequency bumps need more}
-///     \cgalParamType{unsigned int}
+///       while low-frequency bumps need more (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
 ///     \cgalParamDefault{`20`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_is_constrained_map}
-///     \cgalParamDescription{a property map telling which vertices must not move}
+///     \cgalParamDescription{a property map telling which vertices must not move
+///       (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadablePropertyMap` with
 ///       `boost::graph_traits<FaceGraph>::%vertex_descriptor` as key type and `bool` as value}
 ///     \cgalParamDefault{no vertex is constrained}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{a property map associating points to the vertices of `g`}
+///     \cgalParamDescription{a property map associating points to the vertices of `g`
+///       (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadWritePropertyMap` with
 ///       `boost::graph_traits<FaceGraph>::%vertex_descriptor` as key type and
 ///       `%Point_3` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
-///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamDescription{an instance of a geometric traits class (`CGAL::parameters`)}
 ///     \cgalParamType{a class model of `Kernel`}
 ///     \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \pre `g` is a triangle mesh with at least one face; otherwise `std::invalid_argument` is
-///      thrown.
+/// \throws std::invalid_argument if `g` is not a non-empty triangle mesh
 template <class FaceGraph, class FaceNormalMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 void fit_vertices_to_face_normals(FaceGraph &g, const FaceNormalMap &target_normals,

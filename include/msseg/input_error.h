@@ -6,8 +6,9 @@
 
 namespace msseg {
 
-/// thrown for unusable input data (a malformed file, a count that does not match the mesh);
-/// the message is one line naming the file and, where there is one, the line.
+/// thrown for unusable input data (a malformed file, a count that does not match the mesh),
+/// by `read_face_labels()` and `read_triangle_mesh_with_repair()`; the message is one line
+/// naming the file and, where there is one, the line.
 struct Input_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -10,8 +10,8 @@
 #include <msseg/segmentation_statistics.h>
 
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -26,9 +26,10 @@ namespace msseg {
 /// Defaults of stage 1, in one place so the documentation and the tool can quote them.
 struct Mean_shift_defaults {
   static constexpr double geometric_bandwidth_in_mean_edges = 3.0; ///< h_g = 3 x mean edge
-  /// h_n = max(normal_bandwidth, normal_noise_factor x the median normal difference across
-  /// edges): 0.3 (about 17 degrees) on clean meshes, wider where noise scatters the normals.
+  /// the default h_n's floor, the paper's 0.3 (about 17 degrees); see
+  /// `internal::default_normal_bandwidth()`.
   static constexpr double normal_bandwidth = 0.3;
+  /// the default h_n's multiple of the median normal difference across edges.
   static constexpr double normal_noise_factor = 1.5;
   /// below the 1.0 of a 60-degree crease, so creases of 60 degrees and more stay apart.
   static constexpr double maximum_default_normal_bandwidth = 0.8;
@@ -43,11 +44,11 @@ namespace internal {
 
 /// h_g in model units from the named parameters (relative to the longest bbox edge).
 template <class NamedParameters>
-double absolute_geometric_bandwidth(const Face_data& data, const NamedParameters& np) {
+double absolute_geometric_bandwidth(const Face_data &data, const NamedParameters &np) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  const double relative = choose_parameter(get_parameter(np, internal_np::geometric_bandwidth),
-                                           -1.0);
+  const double relative =
+      choose_parameter(get_parameter(np, internal_np::geometric_bandwidth), -1.0);
   if (CGAL::parameters::is_default_parameter<NamedParameters,
                                              internal_np::geometric_bandwidth_t>::value)
     return Mean_shift_defaults::geometric_bandwidth_in_mean_edges * data.mean_edge_length;
@@ -59,7 +60,7 @@ double absolute_geometric_bandwidth(const Face_data& data, const NamedParameters
 
 /// the default h_n: the paper's 0.3, widened on noisy meshes. The median normal difference
 /// across edges ignores creases (a minority of edges) and measures the noise.
-inline double default_normal_bandwidth(const Face_graph& graph, const Face_data& data) {
+inline double default_normal_bandwidth(const Face_graph &graph, const Face_data &data) {
   std::vector<double> differences;
   differences.reserve(num_edges(graph));
   for (auto e : make_iterator_range(edges(graph))) {
@@ -83,47 +84,105 @@ inline double default_normal_bandwidth(const Face_graph& graph, const Face_data&
 /// centroids and face normals (Yamauchi et al. 2005, section 2), and returns the number of
 /// distinct modes.
 ///
-/// Every face i is the sample (c_i, n_i). From each sample, mean shift climbs the density
-/// f(p, q) = sum_i k(|p - c_i|^2 / h_g^2) k(|q - n_i|^2 / h_n^2) of Epanechnikov kernels
-/// k(x) = max(0, 1 - x) until its step is below `convergence_tolerance` times the bandwidths.
-/// A `CGAL::Kd_tree` over the centroids answers the h_g range query, then the h_n test on
-/// normals follows. The normal part of the mode, normalised, is the face's filtered normal.
-///
-/// Unless `literal` is set, three things go beyond the paper's text, each for a reason given
-/// in `doc/manual.md`: the step is the gradient step of the product kernel (the density
-/// provably never decreases), and edge-connected regions of one mode smaller than
-/// `minimum_region_area` take the mode of their surroundings. Degenerate faces (zero area)
-/// are no samples; they take the mode of an edge-adjacent face.
+/// Each face i is the sample (c_i, n_i); mean shift with Epanechnikov kernels of bandwidths h_g
+/// (centroids) and h_n (normals) climbs from it to a mode, whose normal part, normalised, is the
+/// face's filtered normal. The step, the pruning of small regions and the handling of degenerate
+/// faces are explained in `doc/manual.md`, "The algorithm in a page", stage 1.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `WritablePropertyMap` from faces to the traits' `Vector_3`
+/// \tparam NamedParameters a sequence of named parameters
+///
 /// \param g the mesh
 /// \param[out] filtered_normals receives the unit filtered normal of every face
-/// \param np optional named parameters:
-///   - `msseg::parameters::geometric_bandwidth`: h_g relative to the longest edge of the
-///     bounding box (the paper's convention). Default: 3 times the mean edge length.
-///   - `msseg::parameters::normal_bandwidth`: h_n on unit normals. Default: 0.3, or 1.5 times
-///     the median normal difference across edges where that is larger (noisy meshes), at most
-///     0.8.
-///   - `CGAL::parameters::number_of_iterations`: per-sample iteration cap. Default: 50.
-///   - `msseg::parameters::convergence_tolerance`: stop when the step is below this fraction of
-///     both bandwidths. Default: 1e-3.
-///   - `msseg::parameters::mode_merge_tolerance`: converged points closer than this fraction of
-///     both bandwidths are chained into one mode. Default: 0.5.
-///   - `msseg::parameters::minimum_region_area`: regions of one mode below this area (model
-///     units) are pruned. Default: the area of a disc of radius h_g / 3. Ignored if `literal`.
-///   - `msseg::parameters::literal`: the paper to the letter (plain mean in the joint window, no
-///     pruning). Default: false.
-///   - `msseg::parameters::statistics`: a `Segmentation_statistics*` to fill. Default: none.
-///   - `CGAL::parameters::vertex_point_map`, `geom_traits`, `face_index_map`: as in CGAL.
-///   - `CGAL::parameters::face_normal_map`: input normals, when the caller has them.
-///     Default: computed from the vertex positions.
-/// \pre `g` is a non-empty triangle mesh with finite coordinates (else `std::invalid_argument`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{geometric_bandwidth}
+///     \cgalParamDescription{h_g, relative to the longest edge of the bounding box (the
+///       paper's convention) (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{3 times the mean edge length}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_bandwidth}
+///     \cgalParamDescription{h_n, on unit normals (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{`0.3`, or 1.5 times the median normal difference across edges where
+///       that is larger (noisy meshes), at most `0.8`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the iteration cap of each face's climb (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{`50`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{convergence_tolerance}
+///     \cgalParamDescription{a climb stops when its step is below this fraction of both
+///       bandwidths (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`1e-3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{mode_merge_tolerance}
+///     \cgalParamDescription{converged points closer than this fraction of both bandwidths are
+///       chained into one mode (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_region_area}
+///     \cgalParamDescription{edge-connected regions of one mode below this area (model units)
+///       take the mode of their surroundings; ignored if `literal` (`msseg::parameters`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{the area of a disc of radius h_g / 3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{literal}
+///     \cgalParamDescription{the paper to the letter: plain mean in the joint window, no
+///       pruning (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{statistics}
+///     \cgalParamDescription{filled with the stage 1 part of what the run did
+///       (`msseg::parameters`)}
+///     \cgalParamType{`msseg::Segmentation_statistics*`}
+///     \cgalParamDefault{`nullptr`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_normal_map}
+///     \cgalParamDescription{input normals, when the caller has them; a null or non-finite one
+///       makes its face degenerate (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `Vector_3`}
+///     \cgalParamDefault{computed from the vertex positions}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the traits whose `Vector_3` is written to `filtered_normals`
+///       (`CGAL::parameters`)}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index in [0, `num_faces(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the number of distinct modes (after pruning, unless `literal`)
+/// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a coordinate or the
+///         bounding box is not finite, the bounding box has no extent, every face is
+///         degenerate, a bandwidth is not positive and finite, or a tolerance is negative
 template <class FaceGraph, class FaceNormalMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_normals,
-                                    const NamedParameters& np = CGAL::parameters::default_values()) {
+std::size_t
+mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
+                        const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Geom_traits = typename CGAL::GetGeomTraits<FaceGraph, NamedParameters>::type;
@@ -152,9 +211,8 @@ std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_n
   const double min_area = choose_parameter(
       get_parameter(np, internal_np::minimum_region_area),
       CGAL_PI * std::pow(Mean_shift_defaults::minimum_region_radius_in_windows * h_g, 2));
-  Segmentation_statistics* stats =
-      choose_parameter(get_parameter(np, internal_np::statistics),
-                       static_cast<Segmentation_statistics*>(nullptr));
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
   const std::size_t n = data.size();
   // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
@@ -168,9 +226,9 @@ std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_n
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
     tbb::enumerable_thread_specific<internal::Mean_shift_engine::Samples> sample_buffers;
     // Each face is independent, so the result does not depend on the thread count.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
-      std::vector<std::uint32_t>& near = buffers.local();
-      internal::Mean_shift_engine::Samples& samples = sample_buffers.local();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto &range) {
+      std::vector<std::uint32_t> &near = buffers.local();
+      internal::Mean_shift_engine::Samples &samples = sample_buffers.local();
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         internal::Feature y{data.centroid[i], data.normal[i]};
         if (data.degenerate[i]) {
@@ -218,7 +276,7 @@ std::size_t mean_shift_face_normals(const FaceGraph& g, FaceNormalMap filtered_n
 
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   for (auto f : faces(g)) {
-    const internal::Vector3& m = normal[get(fim, f)];
+    const internal::Vector3 &m = normal[get(fim, f)];
     put(filtered_normals, f, Vector_3(m.x(), m.y(), m.z()));
   }
 

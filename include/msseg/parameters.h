@@ -35,42 +35,47 @@ namespace parameters {
 
 #define MSSEG_ADD_NAMED_PARAMETER(NAME)                                                            \
   template <typename T>                                                                            \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value) {                 \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T &value) {                 \
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                       \
   }                                                                                                \
   template <typename T, typename U, typename Tag, typename Base>                                   \
   CGAL::Named_function_parameters<T, internal_np::NAME##_t,                                        \
                                   CGAL::Named_function_parameters<U, Tag, Base>>                   \
-  NAME(const T& value, const CGAL::Named_function_parameters<U, Tag, Base>& np) {                  \
+  NAME(const T &value, const CGAL::Named_function_parameters<U, Tag, Base> &np) {                  \
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t,                               \
                                            CGAL::Named_function_parameters<U, Tag, Base>>(value,   \
                                                                                           np);     \
   }
 
-/// h_g, relative to the longest edge of the bounding box (the paper's convention).
+// Each tag is documented in full (description, type, default) in the named-parameter blocks
+// of the functions that read it, which the comment on the tag names.
+
+/// h_g, relative to the longest edge of the bounding box: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(geometric_bandwidth)
-/// h_n, absolute, on unit normals.
+/// h_n, on unit normals: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(normal_bandwidth)
-/// mean shift stops for a point when its step is below this fraction of the bandwidths.
+/// the mean-shift stopping step, a fraction of the bandwidths: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(convergence_tolerance)
-/// modes closer than this fraction of both bandwidths count as one.
+/// the chaining distance between modes, a fraction of the bandwidths:
+/// `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(mode_merge_tolerance)
-/// connected same-mode regions below this area (absolute) merge into a neighbour.
+/// an area in model units: regions below it are pruned (`mean_shift_face_normals()`), charts
+/// below it lose their seed (`grow_charts()`).
 MSSEG_ADD_NAMED_PARAMETER(minimum_region_area)
-/// `true` runs the paper to the letter: plain mean, no pruning, no seed repair.
+/// the paper to the letter: `mean_shift_face_normals()`, `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(literal)
-/// a model of `ChartCost` (`msseg/chart_cost.h`), e.g. `msseg::Crease_chart_cost()`.
+/// a model of `ChartCost`, the Phase 1 edge cost: `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(chart_cost)
-/// the epsilon added to every edge cost (the paper uses 1e-5).
+/// added to every edge cost: `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(chart_distance_epsilon)
-/// `false` runs chart growth on the raw face normals (the paper's ablation).
+/// `false` grows charts on the raw face normals: `segment_mesh()`.
 MSSEG_ADD_NAMED_PARAMETER(use_mean_shift)
-/// upper bound on the Lloyd iterations once all seeds are placed.
+/// the limit on the Lloyd iterations once all seeds are placed: `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(maximum_growth_iterations)
-/// a pointer to a `msseg::Segmentation_statistics` to fill.
+/// a `msseg::Segmentation_statistics*` to fill: `mean_shift_face_normals()`, `grow_charts()`,
+/// `segment_mesh()`, `smooth_mesh_with_mean_shift()`.
 MSSEG_ADD_NAMED_PARAMETER(statistics)
-/// vertex-fitting iterations of `smooth_mesh_with_mean_shift` (its `number_of_iterations`
-/// goes to the mean shift).
+/// the vertex-fitting iterations: `smooth_mesh_with_mean_shift()`.
 MSSEG_ADD_NAMED_PARAMETER(number_of_fitting_iterations)
 
 #undef MSSEG_ADD_NAMED_PARAMETER

@@ -22,12 +22,12 @@
 namespace msseg {
 namespace internal {
 
-inline std::string seg_line_error(const std::string& name, std::size_t line,
-                                  const std::string& what) {
+inline std::string seg_line_error(const std::string &name, std::size_t line,
+                                  const std::string &what) {
   return "'" + name + "' line " + std::to_string(line) + ": " + what;
 }
 
-inline std::string quoted_excerpt(const std::string& text) {
+inline std::string quoted_excerpt(const std::string &text) {
   return "'" + (text.size() > 24 ? text.substr(0, 24) + "..." : text) + "'";
 }
 
@@ -43,9 +43,10 @@ inline std::string quoted_excerpt(const std::string& text) {
 /// \param name the file name quoted in error messages
 /// \returns the labels, the k-th for the k-th face of the mesh file
 /// \throws msseg::Input_error with a one-line message naming `name` and the line, for a
-///         malformed line, a negative label, or a label count other than `number_of_faces`
-inline std::vector<std::size_t> read_face_labels(std::istream& in, std::size_t number_of_faces,
-                                                 const std::string& name) {
+///         malformed line, a negative label, a label count other than `number_of_faces`, or
+///         a read error
+inline std::vector<std::size_t> read_face_labels(std::istream &in, std::size_t number_of_faces,
+                                                 const std::string &name) {
   std::vector<std::size_t> labels;
   labels.reserve(number_of_faces);
   std::string line;
@@ -59,28 +60,27 @@ inline std::vector<std::size_t> read_face_labels(std::istream& in, std::size_t n
       continue;
     }
     if (first_blank != 0) // blank lines are only allowed at the end of the file
-      throw Input_error(internal::seg_line_error(name, first_blank, "empty line, expected a label"));
+      throw Input_error(
+          internal::seg_line_error(name, first_blank, "empty line, expected a label"));
     const std::string text = line.substr(begin, line.find_last_not_of(" \t\r") + 1 - begin);
     if (labels.size() == number_of_faces)
-      throw Input_error(internal::seg_line_error(
-          name, line_number,
-          "more labels than the mesh's " + std::to_string(number_of_faces) + " faces"));
+      throw Input_error(internal::seg_line_error(name, line_number,
+                                                 "more labels than the mesh's " +
+                                                     std::to_string(number_of_faces) + " faces"));
     std::size_t value = 0;
-    const char* first = text.data();
-    const char* last = text.data() + text.size();
+    const char *first = text.data();
+    const char *last = text.data() + text.size();
     const bool negative = text[0] == '-';
     const auto [end, ec] = std::from_chars(first + (negative ? 1 : 0), last, value);
     if (ec == std::errc::result_out_of_range && end == last)
-      throw Input_error(internal::seg_line_error(name, line_number,
-                                                 "label " + internal::quoted_excerpt(text) +
-                                                     " is too large"));
+      throw Input_error(internal::seg_line_error(
+          name, line_number, "label " + internal::quoted_excerpt(text) + " is too large"));
     if (ec != std::errc() || end != last || end == first + (negative ? 1 : 0))
       throw Input_error(internal::seg_line_error(name, line_number,
                                                  "expected one integer label, found " +
                                                      internal::quoted_excerpt(text)));
     if (negative && value != 0)
-      throw Input_error(
-          internal::seg_line_error(name, line_number, "negative label " + text));
+      throw Input_error(internal::seg_line_error(name, line_number, "negative label " + text));
     labels.push_back(value);
   }
   if (in.bad())
@@ -95,8 +95,12 @@ inline std::vector<std::size_t> read_face_labels(std::istream& in, std::size_t n
 }
 
 /// reads face labels in the PSB `.seg` format from the file `filename`; see the stream overload.
-/// \throws msseg::Input_error also when the file cannot be opened
-inline std::vector<std::size_t> read_face_labels(const std::string& filename,
+///
+/// \param filename the file to read, also quoted in error messages
+/// \param number_of_faces the number of faces of the mesh, which must equal the number of labels
+/// \returns the labels, the k-th for the k-th face of the mesh file
+/// \throws msseg::Input_error as the stream overload, and when the file cannot be opened
+inline std::vector<std::size_t> read_face_labels(const std::string &filename,
                                                  std::size_t number_of_faces) {
   std::ifstream in(filename);
   if (!in)
@@ -109,9 +113,13 @@ inline std::vector<std::size_t> read_face_labels(const std::string& filename,
 ///
 /// \tparam FaceListGraph a model of `FaceListGraph`
 /// \tparam FaceLabelMap a model of `WritablePropertyMap` from faces to an integer type
-/// \throws msseg::Input_error as the stream overload
+///
+/// \param filename the file to read
+/// \param g the mesh, whose face count the file must match
+/// \param[out] labels receives the label of every face
+/// \throws msseg::Input_error as the file overload
 template <class FaceListGraph, class FaceLabelMap>
-void read_face_labels(const std::string& filename, const FaceListGraph& g, FaceLabelMap labels) {
+void read_face_labels(const std::string &filename, const FaceListGraph &g, FaceLabelMap labels) {
   using Label = typename boost::property_traits<FaceLabelMap>::value_type;
   const std::vector<std::size_t> values = read_face_labels(filename, num_faces(g));
   std::size_t k = 0;
@@ -119,15 +127,16 @@ void read_face_labels(const std::string& filename, const FaceListGraph& g, FaceL
     put(labels, f, static_cast<Label>(values[k++]));
 }
 
-/// writes face labels in the PSB `.seg` format, one per line.
-inline void write_face_labels(std::ostream& out, const std::vector<std::size_t>& labels) {
+/// writes face labels in the PSB `.seg` format, one per line; the caller checks `out`.
+inline void write_face_labels(std::ostream &out, const std::vector<std::size_t> &labels) {
   for (std::size_t label : labels)
     out << label << '\n';
 }
 
 /// writes face labels in the PSB `.seg` format to the file `filename`.
+///
 /// \throws std::runtime_error when the file cannot be written
-inline void write_face_labels(const std::string& filename, const std::vector<std::size_t>& labels) {
+inline void write_face_labels(const std::string &filename, const std::vector<std::size_t> &labels) {
   std::ofstream out(filename);
   write_face_labels(out, labels);
   out.close();
@@ -139,9 +148,13 @@ inline void write_face_labels(const std::string& filename, const std::vector<std
 ///
 /// \tparam FaceListGraph a model of `FaceListGraph`
 /// \tparam FaceLabelMap a model of `ReadablePropertyMap` from faces to a non-negative integer type
+///
+/// \param filename the file to write
+/// \param g the mesh
+/// \param labels the label of every face
 /// \throws std::runtime_error when the file cannot be written
 template <class FaceListGraph, class FaceLabelMap>
-void write_face_labels(const std::string& filename, const FaceListGraph& g, FaceLabelMap labels) {
+void write_face_labels(const std::string &filename, const FaceListGraph &g, FaceLabelMap labels) {
   std::vector<std::size_t> values;
   values.reserve(num_faces(g));
   for (auto f : faces(g))

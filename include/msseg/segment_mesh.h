@@ -13,18 +13,133 @@ namespace msseg {
 
 /// segments `g` into charts with the whole method of Yamauchi et al. 2005: mean-shift
 /// filtering of the face normals (`mean_shift_face_normals()`), then iterated region growing
-/// on the filtered normals (`grow_charts()`). Returns the number of charts.
+/// on the filtered normals (`grow_charts()`), and returns the number of charts.
 ///
-/// Takes the named parameters of both stages, plus `msseg::parameters::use_mean_shift`
-/// (default true; false grows charts on the raw normals, the paper's ablation).
-/// `literal` applies to both stages; `minimum_region_area`, when given, too.
+/// \tparam FaceGraph a model of `FaceListGraph`, triangles only
+/// \tparam FaceChartMap a model of `WritablePropertyMap` from faces to an integer type
+/// \tparam NamedParameters a sequence of named parameters
 ///
+/// \param g the mesh
+/// \param number_of_charts N_c, at least 1; adjusted as in `grow_charts()`
 /// \param[out] charts receives chart ids in [0, returned value - 1]
-/// \pre `g` is a non-empty triangle mesh with finite coordinates (else `std::invalid_argument`)
+/// \param np an optional sequence of named parameters among the ones listed below; each one is
+///        passed to the stage that reads it, and is described in full there
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{use_mean_shift}
+///     \cgalParamDescription{`false` skips stage 1 and grows charts on the raw face normals,
+///       the paper's ablation (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geometric_bandwidth}
+///     \cgalParamDescription{stage 1's h_g, relative to the longest edge of the bounding box
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{3 times the mean edge length}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_bandwidth}
+///     \cgalParamDescription{stage 1's h_n, on unit normals (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{adaptive, from `0.3` to `0.8` (see `mean_shift_face_normals()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{stage 1's iteration cap per face (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{`50`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{convergence_tolerance}
+///     \cgalParamDescription{stage 1's stopping step, a fraction of both bandwidths
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`1e-3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{mode_merge_tolerance}
+///     \cgalParamDescription{stage 1's chaining distance between modes, a fraction of both
+///       bandwidths (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_region_area}
+///     \cgalParamDescription{read by both stages (model units): smaller regions of one mode
+///       are pruned, and smaller charts lose their seed (`msseg::parameters`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{stage 1: the area of a disc of radius h_g / 3; stage 2: a tenth of
+///       the mean chart area}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{literal}
+///     \cgalParamDescription{the paper to the letter in both stages (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{chart_cost}
+///     \cgalParamDescription{stage 2's Phase 1 edge cost (`msseg::parameters`)}
+///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
+///     \cgalParamDefault{`msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{chart_distance_epsilon}
+///     \cgalParamDescription{added to every edge cost of stage 2 (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive}
+///     \cgalParamDefault{`1e-5`, the paper's value}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_growth_iterations}
+///     \cgalParamDescription{stage 2's limit on the iterations once all seeds are placed
+///       (`msseg::parameters`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{`100`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{statistics}
+///     \cgalParamDescription{filled with what both stages did; the stage 1 part is zero
+///       without mean shift (`msseg::parameters`)}
+///     \cgalParamType{`msseg::Segmentation_statistics*`}
+///     \cgalParamDefault{`nullptr`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{random_seed}
+///     \cgalParamDescription{picks stage 2's first seed (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{callback}
+///     \cgalParamDescription{stage 2's progress in [0, 1]; returning `false` stops early
+///       (`CGAL::parameters`)}
+///     \cgalParamType{`std::function<bool(double)>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_normal_map}
+///     \cgalParamDescription{input normals, when the caller has them (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `Vector_3`}
+///     \cgalParamDefault{computed from the vertex positions}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the traits whose `Vector_3` holds the filtered normals
+///       (`CGAL::parameters`)}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index in [0, `num_faces(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the number of charts
+/// \throws std::invalid_argument if `number_of_charts` is 0, or in any case where
+///         `mean_shift_face_normals()` (when `use_mean_shift`) or `grow_charts()` throws it
 template <class FaceGraph, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::size_t segment_mesh(const FaceGraph& g, std::size_t number_of_charts, FaceChartMap charts,
-                         const NamedParameters& np = CGAL::parameters::default_values()) {
+std::size_t segment_mesh(const FaceGraph &g, std::size_t number_of_charts, FaceChartMap charts,
+                         const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Geom_traits = typename CGAL::GetGeomTraits<FaceGraph, NamedParameters>::type;
@@ -34,16 +149,17 @@ std::size_t segment_mesh(const FaceGraph& g, std::size_t number_of_charts, FaceC
 
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   boost::vector_property_map<Vector_3, decltype(fim)> normals(num_faces(g), fim);
-  const bool use_mean_shift = choose_parameter(get_parameter(np, internal_np::use_mean_shift), true);
-  Segmentation_statistics* stats = choose_parameter(
-      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics*>(nullptr));
+  const bool use_mean_shift =
+      choose_parameter(get_parameter(np, internal_np::use_mean_shift), true);
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
   if (use_mean_shift) {
     mean_shift_face_normals(g, normals, np);
   } else {
     const internal::Face_data data = internal::collect_face_data(g, np);
     for (auto f : faces(g)) {
-      const internal::Vector3& n = data.normal[get(fim, f)];
+      const internal::Vector3 &n = data.normal[get(fim, f)];
       normals[f] = Vector_3(n.x(), n.y(), n.z());
     }
     if (stats)

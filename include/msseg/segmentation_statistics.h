@@ -9,16 +9,24 @@ namespace msseg {
 /// Why the Lloyd iterations of chart growth stopped.
 enum class Stop_reason { not_run, converged, cycle, iteration_limit };
 
-inline const char* to_string(Stop_reason r) {
+/// returns the name of `r` as `msseg segment` reports it: "converged", "cycle", "limit" or
+/// "not run".
+inline const char *to_string(Stop_reason r) {
   switch (r) {
-  case Stop_reason::converged: return "converged";
-  case Stop_reason::cycle: return "cycle";
-  case Stop_reason::iteration_limit: return "limit";
-  default: return "not run";
+  case Stop_reason::converged:
+    return "converged";
+  case Stop_reason::cycle:
+    return "cycle";
+  case Stop_reason::iteration_limit:
+    return "limit";
+  default:
+    return "not run";
   }
 }
 
-/// What a run did, filled through the named parameter `msseg::parameters::statistics(&s)`.
+/// What a run did, filled through the named parameter `msseg::parameters::statistics(&s)`:
+/// the stage 1 members by `mean_shift_face_normals()`, the stage 2 members by `grow_charts()`,
+/// all by `segment_mesh()`.
 struct Segmentation_statistics {
   // Stage 1, mean shift.
   double geometric_bandwidth = 0;          ///< h_g used, relative to the longest bbox edge
@@ -29,13 +37,13 @@ struct Segmentation_statistics {
   std::size_t pruned_faces = 0;            ///< faces of small regions given a neighbour's mode
   double mean_shift_iterations = 0;        ///< mean number of iterations per face
   double neighbours_per_face = 0;          ///< mean k-d tree hits per face and iteration
-  double mean_shift_seconds = 0;
+  double mean_shift_seconds = 0;           ///< wall-clock time of stage 1
   // Stage 2, chart growth.
-  std::size_t charts = 0;
+  std::size_t charts = 0;     ///< charts returned
   std::size_t iterations = 0; ///< Lloyd iterations (Phase 1 + Phase 2), seeding included
-  Stop_reason stop_reason = Stop_reason::not_run;
+  Stop_reason stop_reason = Stop_reason::not_run; ///< why the iterations stopped
   std::size_t removed_seeds = 0; ///< seeds whose chart could not grow, moved elsewhere
-  double growth_seconds = 0;
+  double growth_seconds = 0;     ///< wall-clock time of stage 2
 };
 
 } // namespace msseg

@@ -29,52 +29,112 @@ struct Smoothing_defaults {
 /// `msseg::fit_vertices_to_face_normals()` (Yamauchi et al. 2005, section 2 and Figure 3, after
 /// their reference [21], Ohtake, Belyaev and Seidel 2002).
 ///
-/// This is one round: filter once, fit once, as in the paper. Running it again re-filters the
-/// normals of the smoothed mesh and smooths further; mean shift already returns cluster modes,
-/// so a second round changes much less than the first (see doc/smoothing.md for numbers).
-///
-/// `h_n` (`normal_bandwidth`) sets which normals are averaged together, so a larger `h_n`
-/// smooths more and keeps only creases sharper than about `2 asin(h_n / 2)`; `h_g`
-/// (`geometric_bandwidth`) sets the size of the neighbourhood, so a larger `h_g` removes
-/// larger features.
+/// This is one round, as in the paper. Why, and how the bandwidths act on the result:
+/// `doc/smoothing.md`, "Parameters and defaults" and "One round, not several".
 ///
 /// \tparam FaceGraph a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
 ///         `CGAL::Polyhedron_3`)
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 ///
 /// \param g the triangle mesh to smooth, in place
-/// \param np an optional sequence of named parameters: all those of
-///        `msseg::mean_shift_face_normals()` (`geometric_bandwidth`, `normal_bandwidth`,
-///        `number_of_iterations`, ...) are passed to it unchanged, and
+/// \param np an optional sequence of named parameters among the ones listed below; those of
+///        the mean shift are passed to `msseg::mean_shift_face_normals()` unchanged, and are
+///        described in full there
 ///
 /// \cgalNamedParamsBegin
-///   \cgalParamNBegin{msseg::parameters::number_of_fitting_iterations}
+///   \cgalParamNBegin{number_of_fitting_iterations}
 ///     \cgalParamDescription{the number of vertex updates of
 ///       `msseg::fit_vertices_to_face_normals()`. `CGAL::parameters::number_of_iterations`
-///       is not used for this: it caps the mean-shift iterations}
-///     \cgalParamType{unsigned int}
+///       is not used for this: it caps the mean-shift iterations (`msseg::parameters`)}
+///     \cgalParamType{`unsigned int`}
 ///     \cgalParamDefault{`20`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_is_constrained_map}
-///     \cgalParamDescription{vertices that must not move (passed to the fitting)}
+///     \cgalParamDescription{vertices that must not move, passed to the fitting
+///       (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `bool`}
 ///     \cgalParamDefault{no vertex is constrained}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{geometric_bandwidth}
+///     \cgalParamDescription{the mean shift's h_g, relative to the longest edge of the bounding
+///       box; a larger h_g removes larger features (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{3 times the mean edge length}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_bandwidth}
+///     \cgalParamDescription{the mean shift's h_n; a larger h_n smooths more and keeps only
+///       sharper creases (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{adaptive, from `0.3` to `0.8` (see `msseg::mean_shift_face_normals()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the mean shift's iteration cap per face (`CGAL::parameters`)}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{`50`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{convergence_tolerance}
+///     \cgalParamDescription{the mean shift's stopping step, a fraction of both bandwidths
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`1e-3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{mode_merge_tolerance}
+///     \cgalParamDescription{the mean shift's chaining distance between modes, a fraction of
+///       both bandwidths (`msseg::parameters`)}
+///     \cgalParamType{`double`, non-negative}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_region_area}
+///     \cgalParamDescription{regions of one mode below this area (model units) take the mode
+///       of their surroundings; ignored if `literal` (`msseg::parameters`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{the area of a disc of radius h_g / 3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{literal}
+///     \cgalParamDescription{the mean shift of the paper to the letter (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{statistics}
+///     \cgalParamDescription{filled with what the mean shift did (`msseg::parameters`)}
+///     \cgalParamType{`msseg::Segmentation_statistics*`}
+///     \cgalParamDefault{`nullptr`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_normal_map}
+///     \cgalParamDescription{input normals for the mean shift, when the caller has them
+///       (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `Vector_3`}
+///     \cgalParamDefault{computed from the vertex positions}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{a property map associating points to the vertices of `g`}
+///     \cgalParamDescription{a property map associating points to the vertices of `g`
+///       (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadWritePropertyMap` from vertices to `%Point_3`}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
-///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamDescription{an instance of a geometric traits class (`CGAL::parameters`)}
 ///     \cgalParamType{a class model of `Kernel`}
 ///     \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index in [0, `num_faces(g)`), for the mean shift
+///       (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`), for the mean shift
+///       (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \pre `g` is a triangle mesh with at least one face and finite coordinates; otherwise
-///      `std::invalid_argument` is thrown.
 /// \returns the number of distinct normal modes found by the mean shift
+/// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, or in any other case
+///         where `msseg::mean_shift_face_normals()` throws it (non-finite coordinates, a
+///         bandwidth that is not positive and finite, ...)
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t
 smooth_mesh_with_mean_shift(FaceGraph &g,

@@ -26,8 +26,8 @@ namespace internal {
 
 /// marks the endpoints of the edges between two faces of different labels; returns how many.
 template <class FaceGraph, class LabelMap, class VertexIndexMap>
-std::size_t mark_cut_vertices(const FaceGraph& g, LabelMap labels, VertexIndexMap vim,
-                              std::vector<char>& on_cut) {
+std::size_t mark_cut_vertices(const FaceGraph &g, LabelMap labels, VertexIndexMap vim,
+                              std::vector<char> &on_cut) {
   on_cut.assign(num_vertices(g), 0);
   std::size_t count = 0;
   for (auto e : edges(g)) {
@@ -37,7 +37,7 @@ std::size_t mark_cut_vertices(const FaceGraph& g, LabelMap labels, VertexIndexMa
     if (get(labels, face(h, g)) == get(labels, face(opposite(h, g), g)))
       continue;
     for (auto v : {source(h, g), target(h, g)}) {
-      char& mark = on_cut[get(vim, v)];
+      char &mark = on_cut[get(vim, v)];
       count += mark == 0;
       mark = 1;
     }
@@ -48,9 +48,8 @@ std::size_t mark_cut_vertices(const FaceGraph& g, LabelMap labels, VertexIndexMa
 /// Dijkstra over the edge graph from every marked vertex at once: the edge-path distance of
 /// each vertex to the nearest marked one (infinity where none is reachable).
 template <class FaceGraph, class VertexPointMap, class VertexIndexMap, class GeomTraits>
-std::vector<double> distances_to_marked(const FaceGraph& g, VertexPointMap vpm,
-                                        VertexIndexMap vim, const GeomTraits& gt,
-                                        const std::vector<char>& marked) {
+std::vector<double> distances_to_marked(const FaceGraph &g, VertexPointMap vpm, VertexIndexMap vim,
+                                        const GeomTraits &gt, const std::vector<char> &marked) {
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distance(num_vertices(g), infinity);
@@ -75,8 +74,7 @@ std::vector<double> distances_to_marked(const FaceGraph& g, VertexPointMap vpm,
     for (auto h : CGAL::halfedges_around_target(v, g)) {
       const vertex_descriptor w = source(h, g);
       const std::size_t j = get(vim, w);
-      const double length =
-          std::sqrt(CGAL::to_double(squared_distance(get(vpm, v), get(vpm, w))));
+      const double length = std::sqrt(CGAL::to_double(squared_distance(get(vpm, v), get(vpm, w))));
       if (d + length < distance[j]) {
         distance[j] = d + length;
         queue.emplace(distance[j], j);
@@ -88,44 +86,57 @@ std::vector<double> distances_to_marked(const FaceGraph& g, VertexPointMap vpm,
 
 } // namespace internal
 
-
 /// computes the Cut Discrepancy between the segmentation `segmentation` and the reference
 /// `reference` as the Princeton Segmentation Benchmark's code does (Chen et al. 2009).
 ///
 /// A cut is the set of edges between two faces of different labels, C1 and C2 the vertices of
 /// the two cuts. Every vertex of C1 takes its distance to C2 along the mesh edges, and every
-/// vertex of C2 its distance to C1 (Dijkstra over the edge graph from all cut vertices at once,
-/// as the benchmark does, which approximates geodesic distance from above). The result is the
-/// mean of these |C1| + |C2| distances over the mean radius of the surface
-/// (`msseg::mean_radius()`). The paper writes the sum of the two directional means instead;
-/// the benchmark's code, which produced its published numbers, pools them, and so does this
-/// function. The value is symmetric, 0 when the cuts coincide, and takes O(V log V) time.
+/// vertex of C2 its distance to C1. The result is the mean of these |C1| + |C2| distances over
+/// the mean radius of the surface (`msseg::mean_radius()`). Edge-path distances and the pooled
+/// mean follow the benchmark's code: `doc/metrics.md`, "Cut Discrepancy (CD)". The value is
+/// symmetric, 0 when the cuts coincide, and takes O(V log V) time.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`, triangles only
 /// \tparam SegmentationMap, ReferenceMap models of `ReadablePropertyMap` from faces to a label
 ///         type with `==`
+/// \tparam NamedParameters a sequence of named parameters
+///
 /// \param g the mesh
 /// \param segmentation the segmentation to score (S1)
 /// \param reference the ground truth (S2)
-/// \param np optional named parameters:
-///   - `vertex_point_map`: the points of the vertices. Type: a model of `ReadablePropertyMap`
-///     from vertices to `Point_3`. Default: `get(CGAL::vertex_point, g)`.
-///   - `vertex_index_map`: an index in [0, num_vertices(g)) for every vertex. Type: a model of
-///     `ReadablePropertyMap`. Default: the mesh's internal index, initialised if needed.
-///   - `geom_traits`: an instance of a geometric traits class, model of `Kernel`.
-///     Default: the kernel of the point type.
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel for face areas and edge lengths (`CGAL::parameters`)}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the Cut Discrepancy, or nothing when either labelling has no cut (the benchmark
 ///          leaves the value undefined then). Cut vertices that cannot reach the other cut (in
 ///          a mesh component without it) are left out of the mean.
 template <class TriangleMesh, class SegmentationMap, class ReferenceMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::optional<double> cut_discrepancy(const TriangleMesh& g, SegmentationMap segmentation,
-                                      ReferenceMap reference,
-                                      const NamedParameters& np = CGAL::parameters::default_values()) {
+std::optional<double>
+cut_discrepancy(const TriangleMesh &g, SegmentationMap segmentation, ReferenceMap reference,
+                const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Geom_traits = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const Geom_traits gt =
+      choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, g));
   const auto vim = CGAL::get_initialized_vertex_index_map(g, np);

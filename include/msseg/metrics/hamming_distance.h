@@ -20,10 +20,10 @@ struct Hamming_distance {
 
 namespace internal {
 
-inline Hamming_distance hamming_distance_of(const Contingency_table& t) {
+inline Hamming_distance hamming_distance_of(const Contingency_table &t) {
   // Largest overlap of each segment with the other labelling's segments.
   std::vector<double> best_of_row(t.row_area.size(), 0), best_of_column(t.column_area.size(), 0);
-  for (const auto& c : t.cells) {
+  for (const auto &c : t.cells) {
     best_of_row[c.row] = (std::max)(best_of_row[c.row], c.area);
     best_of_column[c.column] = (std::max)(best_of_column[c.column], c.area);
   }
@@ -56,22 +56,34 @@ inline Hamming_distance hamming_distance_of(const Contingency_table& t) {
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam SegmentationMap, ReferenceMap models of `ReadablePropertyMap` from faces to a
 ///         hashable label type (any values; only equality matters)
+/// \tparam NamedParameters a sequence of named parameters
+///
 /// \param g the mesh
 /// \param segmentation the segmentation to score (S1)
 /// \param reference the ground truth (S2)
-/// \param np optional named parameters:
-///   - `vertex_point_map`: the points of the vertices. Type: a model of `ReadablePropertyMap`
-///     from vertices to `Point_3`. Default: `get(CGAL::vertex_point, g)`.
-///   - `geom_traits`: an instance of a geometric traits class, model of `Kernel`.
-///     Default: the kernel of the point type.
-/// \pre `g` has at least one face and positive total area.
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel for face areas (`CGAL::parameters`)}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns Rm, Rf and their mean; all 0 for a surface of zero area
+/// \throws std::invalid_argument if `g` has no faces
 template <class FaceGraph, class SegmentationMap, class ReferenceMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-Hamming_distance hamming_distance(const FaceGraph& g, SegmentationMap segmentation,
+Hamming_distance hamming_distance(const FaceGraph &g, SegmentationMap segmentation,
                                   ReferenceMap reference,
-                                  const NamedParameters& np = CGAL::parameters::default_values()) {
-  return internal::hamming_distance_of(
-      internal::contingency_table(g, segmentation, reference, np));
+                                  const NamedParameters &np = CGAL::parameters::default_values()) {
+  return internal::hamming_distance_of(internal::contingency_table(g, segmentation, reference, np));
 }
 
 } // namespace msseg

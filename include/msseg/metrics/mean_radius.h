@@ -18,6 +18,9 @@ namespace msseg {
 /// area-weighted centroid of the surface (GAPS' `R3Mesh::AverageRadius`).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, triangles only
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param g the mesh
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -33,10 +36,10 @@ namespace msseg {
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \returns the mean radius; 0 for a surface of zero area.
+/// \returns the mean radius; 0 for a surface of zero area
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-double mean_radius(const TriangleMesh& g,
-                   const NamedParameters& np = CGAL::parameters::default_values()) {
+double mean_radius(const TriangleMesh &g,
+                   const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
@@ -51,7 +54,7 @@ double mean_radius(const TriangleMesh& g,
     Sample s{CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, g, np)), 0, 0, 0};
     double n = 0;
     for (auto v : CGAL::vertices_around_face(halfedge(f, g), g)) {
-      const auto& p = get(vpm, v);
+      const auto &p = get(vpm, v);
       s.x += CGAL::to_double(p.x());
       s.y += CGAL::to_double(p.y());
       s.z += CGAL::to_double(p.z());
@@ -72,9 +75,9 @@ double mean_radius(const TriangleMesh& g,
   cy /= area;
   cz /= area;
   double sum = 0;
-  for (const Sample& s : samples)
-    sum += s.area * std::sqrt((s.x - cx) * (s.x - cx) + (s.y - cy) * (s.y - cy) +
-                              (s.z - cz) * (s.z - cz));
+  for (const Sample &s : samples)
+    sum += s.area *
+           std::sqrt((s.x - cx) * (s.x - cx) + (s.y - cy) * (s.y - cy) + (s.z - cz) * (s.z - cz));
   return sum / area;
 }
 

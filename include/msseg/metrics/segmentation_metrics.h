@@ -31,15 +31,39 @@ struct Segmentation_metrics {
 /// \tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`, triangles only
 /// \tparam SegmentationMap, ReferenceMap models of `ReadablePropertyMap` from faces to a
 ///         hashable label type
-/// \param np optional named parameters: `vertex_point_map`, `vertex_index_map` and
-///        `geom_traits` as in `msseg::cut_discrepancy()`.
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param g the mesh
+/// \param segmentation the segmentation to score (S1)
+/// \param reference the ground truth (S2)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel for face areas and edge lengths (`CGAL::parameters`)}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the four metrics
+/// \throws std::invalid_argument if `g` has no faces
 template <class TriangleMesh, class SegmentationMap, class ReferenceMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-Segmentation_metrics segmentation_metrics(const TriangleMesh& g, SegmentationMap segmentation,
-                                          ReferenceMap reference,
-                                          const NamedParameters& np = CGAL::parameters::default_values()) {
-  const internal::Contingency_table t =
-      internal::contingency_table(g, segmentation, reference, np);
+Segmentation_metrics
+segmentation_metrics(const TriangleMesh &g, SegmentationMap segmentation, ReferenceMap reference,
+                     const NamedParameters &np = CGAL::parameters::default_values()) {
+  const internal::Contingency_table t = internal::contingency_table(g, segmentation, reference, np);
   Segmentation_metrics m;
   m.cut_discrepancy = cut_discrepancy(g, segmentation, reference, np);
   m.hamming = internal::hamming_distance_of(t);
@@ -50,13 +74,16 @@ Segmentation_metrics segmentation_metrics(const TriangleMesh& g, SegmentationMap
 
 /// averages metrics over references as the benchmark does: a plain mean of each value, the
 /// Cut Discrepancy over the references where it is defined.
-/// \pre `per_reference` is not empty.
-inline Segmentation_metrics mean_over_references(const std::vector<Segmentation_metrics>& per_reference) {
+///
+/// \param per_reference the metrics against each reference
+/// \pre `per_reference` is not empty
+inline Segmentation_metrics
+mean_over_references(const std::vector<Segmentation_metrics> &per_reference) {
   Segmentation_metrics mean;
   mean.rand_index = 0;
   double cd_sum = 0;
   std::size_t cd_count = 0;
-  for (const Segmentation_metrics& m : per_reference) {
+  for (const Segmentation_metrics &m : per_reference) {
     if (m.cut_discrepancy) {
       cd_sum += *m.cut_discrepancy;
       ++cd_count;
