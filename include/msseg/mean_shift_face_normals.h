@@ -177,7 +177,7 @@ inline double default_normal_bandwidth(const Face_graph &graph, const Face_data 
 /// \returns the number of distinct modes (after pruning, unless `literal`)
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a coordinate or the
 ///         bounding box is not finite, the bounding box has no extent, every face is
-///         degenerate, a bandwidth is not positive and finite, or a tolerance is negative
+///         degenerate, a bandwidth is not positive and finite, or a tolerance is negative or NaN
 template <class FaceGraph, class FaceNormalMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t
