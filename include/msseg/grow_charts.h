@@ -78,6 +78,12 @@ namespace msseg {
 ///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`), which fixes the first
+///       vertex of each face so that every `FaceGraph` model rounds alike (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{face_index_map}
 ///     \cgalParamDescription{a face index in [0, `num_faces(g)`) (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
