@@ -96,6 +96,17 @@ BOOST_AUTO_TEST_CASE(two_planes_at_ninety_degrees_give_two_modes) {
     const Vector truth = face_normal(soup, t);
     BOOST_TEST(angle_degrees(n_f[t], truth) < 1e-6);
   }
+  // The mode ids follow the two planes; face 0 is on the first, so its mode is 0.
+  Surface_mesh copy = mesh;
+  auto normals = get(CGAL::dynamic_face_property_t<Vector>(), copy);
+  std::vector<int> mode(num_faces(copy), -1);
+  msseg::mean_shift_face_normals(
+      copy, normals,
+      msseg::parameters::geometric_bandwidth(
+          0.1, msseg::parameters::face_mode_map(
+                   boost::make_iterator_property_map(mode.begin(), get(CGAL::face_index, copy)))));
+  for (std::size_t t = 0; t < mode.size(); ++t)
+    BOOST_TEST(mode[t] == soup.true_face[t]);
 }
 
 BOOST_AUTO_TEST_CASE(noisy_octahedron_has_eight_dominant_modes) {
@@ -238,8 +249,9 @@ BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
   // A plane of 20 x 20 cells whose middle vertex is raised by one cell: its 6 faces tilt by
   // 45 degrees, 0.77 from the plane's normal, farther than h_n = 0.3, so mean shift alone
   // leaves them modes of their own. Together they cover less than 0.011 of the plane's area
-  // 1, so with regions below 0.05 pruned, all six take the plane's normal, and nothing else
-  // changes.
+  // 1, so with regions below 0.05 pruned, all six take the plane's normal: one mode is left.
+  // (Tiny spatial modes at the plane's corners, whose normal is the plane's already, may be
+  // pruned too.)
   Soup soup = plane(20);
   soup.points[10 * 21 + 10] = Point(0.5, 0.5, 0.05);
   const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
@@ -247,10 +259,11 @@ BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
   Normal_map normals = copy.add_property_map<Surface_mesh::Face_index, Vector>("f:filtered").first;
   msseg::Segmentation_statistics stats;
   namespace mp = msseg::parameters;
-  msseg::mean_shift_face_normals(
+  const std::size_t modes = msseg::mean_shift_face_normals(
       copy, normals,
       mp::normal_bandwidth(0.3, mp::minimum_region_area(0.05, mp::statistics(&stats))));
-  BOOST_TEST(stats.pruned_faces == 6u);
+  BOOST_TEST(modes == 1u);
+  BOOST_TEST(stats.pruned_faces >= 6u);
   for (auto f : faces(copy))
     BOOST_TEST(angle_degrees(normals[f], Vector(0, 0, 1)) < 1e-6);
 }

@@ -145,6 +145,13 @@ inline double default_normal_bandwidth(const Face_graph &graph, const Face_data 
 ///     \cgalParamType{`msseg::Segmentation_statistics*`}
 ///     \cgalParamDefault{`nullptr`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{face_mode_map}
+///     \cgalParamDescription{receives each face's mode id in [0, returned value - 1], numbered
+///       by lowest face index, after pruning; a face left without a mode (in a connected
+///       component whose faces are all degenerate) is not written (`msseg::parameters`)}
+///     \cgalParamType{a model of `WritablePropertyMap` from faces to an integer type}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{face_normal_map}
 ///     \cgalParamDescription{input normals, when the caller has them; a null or non-finite one
 ///       makes its face degenerate (`CGAL::parameters`)}
@@ -278,6 +285,14 @@ mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
   for (auto f : faces(g)) {
     const internal::Vector3 &m = normal[get(fim, f)];
     put(filtered_normals, f, Vector_3(m.x(), m.y(), m.z()));
+  }
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::face_mode_map_t>::value) {
+    auto mode_map = CGAL::parameters::get_parameter(np, internal_np::face_mode_map);
+    using Mode = typename boost::property_traits<decltype(mode_map)>::value_type;
+    for (auto f : faces(g))
+      if (mode_id[get(fim, f)] != ~std::uint32_t(0))
+        put(mode_map, f, Mode(mode_id[get(fim, f)]));
   }
 
   if (stats) {

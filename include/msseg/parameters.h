@@ -29,6 +29,7 @@ enum use_mean_shift_t { use_mean_shift };
 enum maximum_growth_iterations_t { maximum_growth_iterations };
 enum statistics_t { statistics };
 enum number_of_fitting_iterations_t { number_of_fitting_iterations };
+enum face_mode_map_t { face_mode_map };
 } // namespace internal_np
 
 namespace parameters {
@@ -77,6 +78,8 @@ MSSEG_ADD_NAMED_PARAMETER(maximum_growth_iterations)
 MSSEG_ADD_NAMED_PARAMETER(statistics)
 /// the vertex-fitting iterations: `smooth_mesh_with_mean_shift()`.
 MSSEG_ADD_NAMED_PARAMETER(number_of_fitting_iterations)
+/// receives each face's mode id: `mean_shift_face_normals()`.
+MSSEG_ADD_NAMED_PARAMETER(face_mode_map)
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 
