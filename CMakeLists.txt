@@ -5,6 +5,18 @@ option(MSSEG_BUILD_TOOL "Build the msseg command-line tool" ON)
 option(MSSEG_BUILD_TESTS "Build the Boost.Test suite" ON)
 option(MSSEG_BUILD_EXAMPLES "Build the examples" ON)
 option(MSSEG_BUILD_BENCH "Build the benchmarks" ON)
+# The Python module needs Debian's interpreter (python3-dev, python3-numpy) and pybind11-dev;
+# another python3 first on PATH (pyenv, a venv) would lack them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(MSSEG_PYTHON_DEFAULT OFF)
+if(Python3_FOUND AND pybind11_FOUND AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MSSEG_PYTHON_DEFAULT ON)
+endif()
+option(MSSEG_BUILD_PYTHON "Build the Python module msseg (pybind11)" ${MSSEG_PYTHON_DEFAULT})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +65,9 @@ if(MSSEG_BUILD_EXAMPLES)
 endif()
 if(MSSEG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MSSEG_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installation and the exported package MSSeg.

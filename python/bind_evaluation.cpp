@@ -1,0 +1,105 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// read_mesh and evaluate: the tool's loading and scoring (src/mesh_io.cpp,
+// src/evaluation_report.cpp), so that results and messages are the tool's.
+#include "bindings.h"
+#include "evaluation_report.h"
+#include "mesh_from_arrays.h"
+
+#include <pybind11/stl.h>
+
+namespace msseg_python {
+
+namespace {
+
+using namespace pybind11::literals;
+
+py::tuple read_mesh(const std::string& path) {
+  Loaded_mesh loaded;
+  {
+    py::gil_scoped_release release;
+    loaded = mesh_from_file(path);
+  }
+  return py::make_tuple(vertex_array(loaded.mesh), face_array(loaded.mesh), report_dict(loaded));
+}
+
+/// the metrics under the keys of `msseg evaluate --json`; an undefined Cut Discrepancy is None.
+py::dict metrics_dict(const msseg::Segmentation_metrics& m) {
+  py::dict d;
+  const std::vector<std::optional<double>> values = msseg_tool::metric_values(m);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    d[py::str(msseg_tool::metric_json_keys[i])] =
+        values[i] ? py::object(py::float_(*values[i])) : py::object(py::none());
+  return d;
+}
+
+/// a 1-D array is one reference; a 2-D array or a sequence holds one per row or item.
+std::vector<py::object> reference_items(const py::object& references) {
+  std::vector<py::object> items;
+  if (py::isinstance<py::array>(references) && py::array(references).ndim() == 1)
+    items.push_back(references);
+  else if (py::isinstance<py::array>(references) || py::isinstance<py::sequence>(references))
+    for (const py::handle& item : references)
+      items.push_back(py::reinterpret_borrow<py::object>(item));
+  else
+    throw std::invalid_argument("references must be an array of labels or a sequence of them");
+  if (items.empty())
+    throw std::invalid_argument("references is empty: give at least one reference segmentation");
+  return items;
+}
+
+py::dict evaluate(const py::object& V, const py::object& F, const py::object& labels,
+                  const py::object& references) {
+  Soup soup = soup_from_arrays(V, F);
+  const std::size_t faces = soup.polygons.size();
+  const std::vector<std::size_t> file_labels = labels_from_array(labels, faces, "labels");
+  std::vector<std::vector<std::size_t>> file_references;
+  const std::vector<py::object> items = reference_items(references);
+  for (std::size_t r = 0; r < items.size(); ++r)
+    file_references.push_back(
+        labels_from_array(items[r], faces, "references[" + std::to_string(r) + "]"));
+
+  std::vector<msseg::Segmentation_metrics> per_reference;
+  msseg::Segmentation_metrics mean;
+  std::size_t segments = 0;
+  std::vector<std::size_t> reference_segments;
+  {
+    py::gil_scoped_release release;
+    const Loaded_mesh loaded = mesh_from_soup(std::move(soup));
+    const std::vector<std::size_t> mesh_labels = msseg_tool::mesh_face_labels(loaded, file_labels);
+    std::vector<std::vector<std::size_t>> mesh_references;
+    for (const std::vector<std::size_t>& r : file_references) {
+      mesh_references.push_back(msseg_tool::mesh_face_labels(loaded, r));
+      reference_segments.push_back(msseg_tool::count_segments(r));
+    }
+    mean = msseg_tool::mean_against(loaded.mesh, mesh_labels, mesh_references, &per_reference);
+    segments = msseg_tool::count_segments(file_labels);
+  }
+  py::list per;
+  for (std::size_t r = 0; r < per_reference.size(); ++r)
+    per.append(py::dict("segments"_a = reference_segments[r],
+                        "metrics"_a = metrics_dict(per_reference[r])));
+  return py::dict("faces"_a = faces, "segments"_a = segments, "mean"_a = metrics_dict(mean),
+                  "references"_a = per);
+}
+
+} // namespace
+
+void bind_evaluation(py::module_& m) {
+  m.def("read_mesh", &read_mesh, py::arg("path"),
+        "read_mesh(path) -> (V, F, report)\n\n"
+        "Loads an OFF, OBJ, PLY or STL file with the repair `msseg segment` applies: V is\n"
+        "n x 3 float64, F is m x 3 int64, report the repairs as a dict (report['actions'],\n"
+        "one line each; report['input_face_to_face'][k], the row of F that carries the k-th\n"
+        "face of the file).");
+  m.def("evaluate", &evaluate, py::arg("V"), py::arg("F"), py::arg("labels"),
+        py::arg("references"),
+        "evaluate(V, F, labels, references) -> dict\n\n"
+        "The Princeton Segmentation Benchmark's metrics of labels (one per row of F) against\n"
+        "one reference (an array) or several (a sequence or a 2-D array), as\n"
+        "`msseg evaluate --json`: d['mean'] and d['references'][r]['metrics'], each with\n"
+        "cut_discrepancy (None where undefined), hamming_distance, hamming_rm, hamming_rf,\n"
+        "one_minus_rand_index, global_consistency_error and local_consistency_error.");
+}
+
+} // namespace msseg_python

@@ -1,0 +1,316 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// segment_mesh, mean_shift_face_normals and smooth_mesh over NumPy arrays. Each converts
+// its arguments with the GIL held, then runs the library with the GIL released.
+#include "bindings.h"
+#include "mesh_from_arrays.h"
+
+#include <msseg/segment_mesh.h>
+#include <msseg/smooth_mesh_with_mean_shift.h>
+
+#include <pybind11/stl.h>
+
+#include <tbb/global_control.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace msseg_python {
+
+namespace {
+
+namespace mp = msseg::parameters;
+using namespace pybind11::literals;
+
+/// more threads than this is a typing error (the tool's bound, see command_segment.cpp).
+constexpr long long max_threads = 4096;
+
+/// `threads` as the tool's --threads: 0 leaves TBB's default (all cores).
+std::unique_ptr<tbb::global_control> limit_threads(long long threads) {
+  checked_integer(threads, 0, max_threads, "threads");
+  if (threads == 0)
+    return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               std::size_t(threads));
+}
+
+/// The keyword arguments of stage 1, shared by the three functions.
+struct Mean_shift_options {
+  std::optional<double> geometric_bandwidth, normal_bandwidth;
+  unsigned int number_of_iterations = msseg::Mean_shift_defaults::number_of_iterations;
+  double convergence_tolerance = msseg::Mean_shift_defaults::convergence_tolerance;
+  double mode_merge_tolerance = msseg::Mean_shift_defaults::mode_merge_tolerance;
+  bool literal = false;
+};
+
+Mean_shift_options mean_shift_options(std::optional<double> hg, std::optional<double> hn,
+                                      long long iterations, double tolerance, double merge,
+                                      bool literal) {
+  Mean_shift_options o;
+  o.geometric_bandwidth = hg;
+  o.normal_bandwidth = hn;
+  o.number_of_iterations =
+      unsigned(checked_integer(iterations, 0, 1000000000, "number_of_iterations"));
+  o.convergence_tolerance = tolerance;
+  o.mode_merge_tolerance = merge;
+  o.literal = literal;
+  return o;
+}
+
+/// calls `run` with `np` plus the stage-1 parameters; bandwidths only when given, so that the
+/// library's defaults apply otherwise (as the tool does).
+template <class NamedParameters, class Run>
+void with_mean_shift_parameters(const Mean_shift_options& o, const NamedParameters& np, Run run) {
+  const auto all = mp::literal(
+      o.literal, mp::convergence_tolerance(
+                     o.convergence_tolerance,
+                     mp::mode_merge_tolerance(o.mode_merge_tolerance,
+                                              np.number_of_iterations(o.number_of_iterations))));
+  if (o.geometric_bandwidth && o.normal_bandwidth)
+    run(mp::geometric_bandwidth(*o.geometric_bandwidth,
+                                mp::normal_bandwidth(*o.normal_bandwidth, all)));
+  else if (o.geometric_bandwidth)
+    run(mp::geometric_bandwidth(*o.geometric_bandwidth, all));
+  else if (o.normal_bandwidth)
+    run(mp::normal_bandwidth(*o.normal_bandwidth, all));
+  else
+    run(all);
+}
+
+msseg::Chart_distance parse_distance(const std::string& name) {
+  if (name == "feature")
+    return msseg::Chart_distance::feature_sensitive;
+  if (name == "crease")
+    return msseg::Chart_distance::crease;
+  if (name == "mcgim")
+    return msseg::Chart_distance::mcgim;
+  if (name == "auto")
+    return msseg::Chart_distance::automatic;
+  throw std::invalid_argument("chart_distance must be 'feature', 'crease', 'mcgim' or 'auto', not '" +
+                              name + "'");
+}
+
+/// the statistics of stage 1 under the keys of the tool's --stats JSON.
+void add_mean_shift_statistics(py::dict& d, const msseg::Segmentation_statistics& s) {
+  d["modes"] = s.modes;
+  d["pruned_faces"] = s.pruned_faces;
+  d["degenerate_faces"] = s.degenerate_faces;
+  d["mean_shift_iterations_per_face"] = s.mean_shift_iterations;
+  d["neighbours_per_face"] = s.neighbours_per_face;
+  d["hg"] = s.geometric_bandwidth;
+  d["hg_absolute"] = s.geometric_bandwidth_absolute;
+  d["hn"] = s.normal_bandwidth;
+  d["mean_shift_seconds"] = s.mean_shift_seconds;
+}
+
+py::dict run_statistics(const Loaded_mesh& loaded, const msseg::Segmentation_statistics& s) {
+  py::dict d("input_faces"_a = loaded.input_face_to_face.size(),
+             "faces"_a = num_faces(loaded.mesh), "repairs"_a = loaded.repairs);
+  add_mean_shift_statistics(d, s);
+  return d;
+}
+
+/// one row of 3 per input face, from the mesh face that carries it.
+py::array_t<double> normals_of_input_faces(const Loaded_mesh& loaded,
+                                           const std::vector<msseg_tool::Kernel::Vector_3>& n) {
+  return rows_of_three(loaded.input_face_to_face.size(), [&](std::size_t k, double* out) {
+    const auto& v = n[loaded.input_face_to_face[k]];
+    out[0] = v.x();
+    out[1] = v.y();
+    out[2] = v.z();
+  });
+}
+
+struct Segment_request {
+  std::size_t charts = 20;
+  Mean_shift_options mean_shift;
+  msseg::Chart_distance distance = msseg::Chart_distance::feature_sensitive;
+  std::string distance_name;
+  unsigned int seed = 0;
+  bool use_mean_shift = true;
+  std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
+  long long threads = 0;
+};
+
+py::object segment(const Segment_request& request, Soup soup, bool return_stats) {
+  Loaded_mesh loaded;
+  std::vector<std::size_t> chart;
+  std::size_t count = 0;
+  msseg::Segmentation_statistics stats;
+  {
+    py::gil_scoped_release release;
+    const auto limit = limit_threads(request.threads);
+    loaded = mesh_from_soup(std::move(soup));
+    chart.assign(num_faces(loaded.mesh), 0);
+    auto chart_map =
+        boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
+    const auto np = mp::chart_distance(
+        request.distance,
+        mp::use_mean_shift(request.use_mean_shift,
+                           mp::maximum_growth_iterations(
+                               request.max_iterations,
+                               mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))));
+    with_mean_shift_parameters(request.mean_shift, np, [&](const auto& params) {
+      count = msseg::segment_mesh(loaded.mesh, request.charts, chart_map, params);
+    });
+  }
+  const std::vector<std::size_t> labels = msseg_tool::labels_of_input_faces(loaded, chart);
+  py::array_t<std::int32_t> result = vector_to_array<std::int32_t>(labels);
+  if (!return_stats)
+    return std::move(result);
+  py::dict d = run_statistics(loaded, stats);
+  d["charts"] = count;
+  d["iterations"] = stats.iterations;
+  d["stop_reason"] = msseg::to_string(stats.stop_reason);
+  d["removed_seeds"] = stats.removed_seeds;
+  d["growth_seconds"] = stats.growth_seconds;
+  d["parameters"] = py::dict(
+      "charts"_a = request.charts, "distance"_a = request.distance_name,
+      "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
+      "seed"_a = request.seed, "threads"_a = request.threads,
+      "max_iterations"_a = request.max_iterations);
+  return py::make_tuple(result, d);
+}
+
+py::object segment_mesh(const py::object& V, const py::object& F, long long charts,
+                        std::optional<double> hg, std::optional<double> hn,
+                        const std::string& chart_distance, long long random_seed, bool literal,
+                        bool use_mean_shift, long long maximum_growth_iterations,
+                        long long number_of_iterations, double convergence_tolerance,
+                        double mode_merge_tolerance, long long threads, bool return_stats) {
+  Segment_request request;
+  request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
+  request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
+                                          mode_merge_tolerance, literal);
+  request.distance = parse_distance(chart_distance);
+  request.distance_name = chart_distance;
+  request.seed = unsigned(checked_integer(random_seed, 0, 4294967295LL, "random_seed"));
+  request.use_mean_shift = use_mean_shift;
+  request.max_iterations =
+      std::size_t(checked_integer(maximum_growth_iterations, 0, 1LL << 40, "maximum_growth_iterations"));
+  request.threads = checked_integer(threads, 0, max_threads, "threads");
+  return segment(request, soup_from_arrays(V, F), return_stats);
+}
+
+py::object mean_shift_face_normals(const py::object& V, const py::object& F,
+                                   std::optional<double> hg, std::optional<double> hn,
+                                   long long number_of_iterations, double convergence_tolerance,
+                                   double mode_merge_tolerance, bool literal, long long threads,
+                                   bool return_stats) {
+  const Mean_shift_options options = mean_shift_options(
+      hg, hn, number_of_iterations, convergence_tolerance, mode_merge_tolerance, literal);
+  checked_integer(threads, 0, max_threads, "threads");
+  Soup soup = soup_from_arrays(V, F);
+  Loaded_mesh loaded;
+  std::vector<msseg_tool::Kernel::Vector_3> normals;
+  msseg::Segmentation_statistics stats;
+  {
+    py::gil_scoped_release release;
+    const auto limit = limit_threads(threads);
+    loaded = mesh_from_soup(std::move(soup));
+    normals.resize(num_faces(loaded.mesh));
+    auto normal_map =
+        boost::make_iterator_property_map(normals.begin(), get(CGAL::face_index, loaded.mesh));
+    with_mean_shift_parameters(options, mp::statistics(&stats), [&](const auto& params) {
+      msseg::mean_shift_face_normals(loaded.mesh, normal_map, params);
+    });
+  }
+  py::array_t<double> result = normals_of_input_faces(loaded, normals);
+  if (!return_stats)
+    return std::move(result);
+  return py::make_tuple(result, run_statistics(loaded, stats));
+}
+
+/// new positions of `input` rows: a vertex the repair merged moves with the mesh vertex at
+/// its coordinates (the first such), one no face uses stays where it is.
+py::array_t<double> positions_of_input_vertices(const std::vector<Point>& input,
+                                                const std::vector<Point>& before,
+                                                const Mesh& after) {
+  std::map<Point, std::size_t> vertex_at;
+  for (std::size_t v = before.size(); v-- > 0;)
+    vertex_at[before[v]] = v;
+  return rows_of_three(input.size(), [&](std::size_t i, double* out) {
+    const auto found = vertex_at.find(input[i]);
+    const Point& p = found == vertex_at.end()
+                         ? input[i]
+                         : after.point(Mesh::Vertex_index(Mesh::size_type(found->second)));
+    out[0] = p.x();
+    out[1] = p.y();
+    out[2] = p.z();
+  });
+}
+
+py::object smooth_mesh(const py::object& V, const py::object& F, std::optional<double> hg,
+                       std::optional<double> hn, long long number_of_iterations,
+                       long long number_of_fitting_iterations, double convergence_tolerance,
+                       double mode_merge_tolerance, bool literal, long long threads,
+                       bool return_stats) {
+  const Mean_shift_options options = mean_shift_options(
+      hg, hn, number_of_iterations, convergence_tolerance, mode_merge_tolerance, literal);
+  const unsigned int fitting = unsigned(
+      checked_integer(number_of_fitting_iterations, 0, 1000000000, "number_of_fitting_iterations"));
+  checked_integer(threads, 0, max_threads, "threads");
+  Soup soup = soup_from_arrays(V, F);
+  const std::vector<Point> input = soup.points;
+  Loaded_mesh loaded;
+  std::vector<Point> before;
+  msseg::Segmentation_statistics stats;
+  {
+    py::gil_scoped_release release;
+    const auto limit = limit_threads(threads);
+    loaded = mesh_from_soup(std::move(soup));
+    before.assign(loaded.mesh.points().begin(), loaded.mesh.points().end());
+    const auto np = mp::statistics(&stats, mp::number_of_fitting_iterations(fitting));
+    with_mean_shift_parameters(options, np, [&](const auto& params) {
+      msseg::smooth_mesh_with_mean_shift(loaded.mesh, params);
+    });
+  }
+  py::array_t<double> result = positions_of_input_vertices(input, before, loaded.mesh);
+  if (!return_stats)
+    return std::move(result);
+  return py::make_tuple(result, run_statistics(loaded, stats));
+}
+
+} // namespace
+
+void bind_segmentation(py::module_& m) {
+  m.def("segment_mesh", &segment_mesh, py::arg("V"), py::arg("F"), py::arg("charts") = 20,
+        py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
+        py::arg("normal_bandwidth") = py::none(), py::arg("chart_distance") = "feature",
+        py::arg("random_seed") = 0, py::arg("literal") = false, py::arg("use_mean_shift") = true,
+        py::arg("maximum_growth_iterations") =
+            msseg::Chart_growing_defaults::maximum_growth_iterations,
+        py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
+        py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
+        py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
+        py::arg("threads") = 0, py::arg("return_stats") = false,
+        "segment_mesh(V, F, charts=20, *, ...) -> labels, or (labels, stats) with "
+        "return_stats=True\n\n"
+        "Cuts the triangle mesh (V, F) into charts exactly as `msseg segment` does: labels is\n"
+        "one int32 chart id per row of F. The keywords are the C++ named parameters; see\n"
+        "doc/manual.md, section Python.");
+  m.def("mean_shift_face_normals", &mean_shift_face_normals, py::arg("V"), py::arg("F"),
+        py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
+        py::arg("normal_bandwidth") = py::none(),
+        py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
+        py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
+        py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
+        py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
+        "mean_shift_face_normals(V, F, *, ...) -> normals, or (normals, stats)\n\n"
+        "The unit filtered normal of every row of F (m x 3 float64); stats['modes'] is the\n"
+        "number of distinct modes.");
+  m.def("smooth_mesh", &smooth_mesh, py::arg("V"), py::arg("F"), py::kw_only(),
+        py::arg("geometric_bandwidth") = py::none(), py::arg("normal_bandwidth") = 0.3,
+        py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
+        py::arg("number_of_fitting_iterations") =
+            msseg::Smoothing_defaults::number_of_fitting_iterations,
+        py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
+        py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
+        py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
+        "smooth_mesh(V, F, *, ...) -> new V, or (new V, stats)\n\n"
+        "Feature-sensitive smoothing as `msseg smooth` (normal_bandwidth 0.3 as its --hn):\n"
+        "the new position of every row of V (n x 3 float64).");
+}
+
+} // namespace msseg_python
