@@ -1,0 +1,120 @@
+# segment_mesh gives the labels of `msseg segment`, bit for bit, whatever the array layout.
+import json
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import msseg
+
+
+def tool_labels(tool, mesh_path, tmp_path, *options):
+    seg = tmp_path / "labels.seg"
+    stats = tmp_path / "stats.json"
+    tool("segment", mesh_path, "-o", tmp_path / "out.ply", "--labels", seg, "--stats", stats,
+         "--quiet", *options)
+    return np.loadtxt(seg, dtype=np.int64), json.loads(stats.read_text())
+
+
+def file_order(labels, report):
+    """labels of the mesh's faces, in the file's face order (as --labels writes them)."""
+    return labels[report["input_face_to_face"]]
+
+
+def test_default_parameters_give_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
+    V, F, report = fandisk
+    expected, stats = tool_labels(tool, fandisk_path, tmp_path, "--charts", 20)
+    labels, py_stats = msseg.segment_mesh(V, F, 20, return_stats=True)
+    assert labels.dtype == np.int32 and labels.shape == (len(F),)
+    np.testing.assert_array_equal(file_order(labels, report), expected)
+    for key in ("charts", "modes", "iterations", "stop_reason", "removed_seeds", "pruned_faces",
+                "faces", "input_faces"):
+        assert py_stats[key] == stats[key], key
+    assert py_stats["hn"] == pytest.approx(stats["parameters"]["hn"], rel=1e-9)
+
+
+def test_explicit_parameters_give_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
+    V, F, report = fandisk
+    expected, _ = tool_labels(tool, fandisk_path, tmp_path, "--charts", 12, "--hg", 0.05,
+                              "--hn", 0.4, "--distance", "crease", "--seed", 7, "--threads", 1)
+    labels = msseg.segment_mesh(V, F, 12, geometric_bandwidth=0.05, normal_bandwidth=0.4,
+                                chart_distance="crease", random_seed=7, threads=1)
+    np.testing.assert_array_equal(file_order(labels, report), expected)
+
+
+def test_no_mean_shift_and_literal_give_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
+    V, F, report = fandisk
+    expected, _ = tool_labels(tool, fandisk_path, tmp_path, "--charts", 8, "--no-mean-shift",
+                              "--literal", "--max-iterations", 5)
+    labels = msseg.segment_mesh(V, F, 8, use_mean_shift=False, literal=True,
+                                maximum_growth_iterations=5)
+    np.testing.assert_array_equal(file_order(labels, report), expected)
+
+
+def test_array_layouts_and_dtypes_give_the_same_labels(fandisk):
+    V, F, _ = fandisk
+    expected = msseg.segment_mesh(V, F, 10)
+    wide = np.zeros((len(V), 6))
+    wide[:, ::2] = V  # a strided view, not C-contiguous
+    layouts = [
+        (np.asfortranarray(V), np.asfortranarray(F)),
+        (wide[:, ::2], F.astype(np.int32)),
+        (V, F.astype(np.uint32)),
+        (V.tolist(), F.tolist()),
+    ]
+    for v, f in layouts:
+        np.testing.assert_array_equal(msseg.segment_mesh(v, f, 10), expected)
+
+
+def test_float32_vertices_segment_as_their_float64_values(fandisk):
+    V, F, _ = fandisk
+    V32 = V.astype(np.float32)
+    np.testing.assert_array_equal(msseg.segment_mesh(V32, F, 10),
+                                  msseg.segment_mesh(V32.astype(np.float64), F, 10))
+
+
+def test_thread_count_does_not_change_the_labels(fandisk):
+    V, F, _ = fandisk
+    np.testing.assert_array_equal(msseg.segment_mesh(V, F, 20, threads=1),
+                                  msseg.segment_mesh(V, F, 20, threads=2))
+
+
+def read_off_arrays(path):
+    """V and F of a plain triangle OFF file, as written, without any repair."""
+    lines = [line.split() for line in open(path) if line.strip() and not line.startswith("#")]
+    vertices, faces = int(lines[1][0]), int(lines[1][1])
+    V = np.array(lines[2:2 + vertices], dtype=float)
+    F = np.array([row[1:4] for row in lines[2 + vertices:2 + vertices + faces]], dtype=np.int64)
+    return V, F
+
+
+def test_the_files_own_arrays_give_the_tools_labels(tool, fandisk_path, tmp_path):
+    # The arrays go through the tool's repair, so the labels come in the file's face order.
+    V, F = read_off_arrays(fandisk_path)
+    expected, _ = tool_labels(tool, fandisk_path, tmp_path, "--charts", 20)
+    np.testing.assert_array_equal(msseg.segment_mesh(V, F, 20), expected)
+
+
+def test_read_mesh_arrays_rebuild_the_same_mesh(fandisk_path):
+    V, F = read_off_arrays(fandisk_path)
+    V2, F2, report = msseg.read_mesh(fandisk_path)
+    assert report["actions"] == []
+    np.testing.assert_array_equal(V2, V)
+    np.testing.assert_array_equal(F2, F)
+
+
+def test_the_gil_is_released_while_segmenting(fandisk):
+    V, F, _ = fandisk
+    start = time.perf_counter()
+    msseg.segment_mesh(V, F, 20, threads=1)
+    alone = time.perf_counter() - start
+    worker = threading.Thread(target=msseg.segment_mesh, args=(V, F, 20), kwargs={"threads": 1})
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    worker.join()
+    gaps = np.diff(ticks) if len(ticks) > 1 else [alone]
+    # Holding the GIL would stop this loop for the whole C++ run.
+    assert max(gaps) < 0.5 * alone, (max(gaps), alone)
