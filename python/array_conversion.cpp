@@ -7,33 +7,37 @@ namespace msseg_python {
 
 namespace {
 
-std::string shape_of(const py::array& a) {
+std::string shape_of(const py::array &a) {
   std::string text = "(";
   for (py::ssize_t d = 0; d < a.ndim(); ++d)
     text += (d ? ", " : "") + std::to_string(a.shape(d));
   return text + (a.ndim() == 1 ? ",)" : ")");
 }
 
-std::string dtype_name(const py::array& a) { return py::str(a.dtype()).cast<std::string>(); }
+std::string dtype_name(const py::array &a) {
+  return py::str(a.dtype()).cast<std::string>();
+}
 
 /// `object` as a NumPy array without copying one that already is.
-py::array as_array(const py::handle& object, const std::string& name) {
+py::array as_array(const py::handle &object, const std::string &name) {
   py::array a = py::array::ensure(object);
   if (!a)
     throw std::invalid_argument(name + " must be a NumPy array or convertible to one");
   return a;
 }
 
-void require_columns(const py::array& a, const std::string& name, const char* rows) {
+void require_columns(const py::array &a, const std::string &name, const char *rows) {
   if (a.ndim() != 2 || a.shape(1) != 3)
     throw std::invalid_argument(name + " must have shape (" + rows + ", 3), got " + shape_of(a));
 }
 
-bool is_integer(const py::array& a) { return a.dtype().kind() == 'i' || a.dtype().kind() == 'u'; }
+bool is_integer(const py::array &a) {
+  return a.dtype().kind() == 'i' || a.dtype().kind() == 'u';
+}
 
 } // namespace
 
-Soup soup_from_arrays(const py::handle& V, const py::handle& F) {
+Soup soup_from_arrays(const py::handle &V, const py::handle &F) {
   const py::array vertices = as_array(V, "V");
   const py::array faces = as_array(F, "F");
   const char kind = vertices.dtype().kind();
@@ -52,19 +56,19 @@ Soup soup_from_arrays(const py::handle& V, const py::handle& F) {
   const Indices f = Indices::ensure(faces);
   Soup soup;
   soup.points.reserve(std::size_t(v.shape(0)));
-  const double* p = v.data();
+  const double *p = v.data();
   for (py::ssize_t i = 0; i < v.shape(0); ++i, p += 3)
     soup.points.emplace_back(p[0], p[1], p[2]);
   soup.polygons.reserve(std::size_t(f.shape(0)));
-  const long long* q = f.data();
+  const long long *q = f.data();
   // A negative index wraps to a huge size_t, which the repair reports as written ("-1").
   for (py::ssize_t i = 0; i < f.shape(0); ++i, q += 3)
     soup.polygons.push_back({std::size_t(q[0]), std::size_t(q[1]), std::size_t(q[2])});
   return soup;
 }
 
-std::vector<std::size_t> labels_from_array(const py::handle& labels, std::size_t faces,
-                                           const std::string& name) {
+std::vector<std::size_t> labels_from_array(const py::handle &labels, std::size_t faces,
+                                           const std::string &name) {
   const py::array a = as_array(labels, name);
   if (!is_integer(a))
     throw std::invalid_argument(name + " must hold integer labels, not " + dtype_name(a));
@@ -83,7 +87,7 @@ std::vector<std::size_t> labels_from_array(const py::handle& labels, std::size_t
   return result;
 }
 
-long long checked_integer(long long value, long long low, long long high, const std::string& name) {
+long long checked_integer(long long value, long long low, long long high, const std::string &name) {
   if (value < low)
     throw std::invalid_argument(name + " must be at least " + std::to_string(low) + ", got " +
                                 std::to_string(value));

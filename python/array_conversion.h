@@ -29,30 +29,29 @@ struct Soup {
 };
 
 /// reads `V` and `F`; throws `std::invalid_argument` for a wrong shape or dtype.
-Soup soup_from_arrays(const py::handle& V, const py::handle& F);
+Soup soup_from_arrays(const py::handle &V, const py::handle &F);
 
 /// one non-negative integer label per face: `labels` is 1-D, of integer dtype and has
 /// `faces` entries; `name` is the argument's name in messages.
-std::vector<std::size_t> labels_from_array(const py::handle& labels, std::size_t faces,
-                                           const std::string& name);
+std::vector<std::size_t> labels_from_array(const py::handle &labels, std::size_t faces,
+                                           const std::string &name);
 
 /// an `int` keyword argument that must lie in [low, high]: the tool's bounds and messages.
-long long checked_integer(long long value, long long low, long long high, const std::string& name);
+long long checked_integer(long long value, long long low, long long high, const std::string &name);
 
 /// `rows` x 3 float64, row i filled by `row(i, out)` with `out` pointing at its 3 values.
-template <class RowWriter>
-py::array_t<double> rows_of_three(std::size_t rows, RowWriter row) {
+template <class RowWriter> py::array_t<double> rows_of_three(std::size_t rows, RowWriter row) {
   py::array_t<double> result({py::ssize_t(rows), py::ssize_t(3)});
-  double* data = result.mutable_data();
+  double *data = result.mutable_data();
   for (std::size_t i = 0; i < rows; ++i)
     row(i, data + 3 * i);
   return result;
 }
 
 /// a 1-D NumPy array of `T` with a copy of `values`.
-template <class T, class U> py::array_t<T> vector_to_array(const std::vector<U>& values) {
+template <class T, class U> py::array_t<T> vector_to_array(const std::vector<U> &values) {
   py::array_t<T> result(py::ssize_t(values.size()));
-  T* data = result.mutable_data();
+  T *data = result.mutable_data();
   for (std::size_t i = 0; i < values.size(); ++i)
     data[i] = static_cast<T>(values[i]);
   return result;

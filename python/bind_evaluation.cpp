@@ -14,7 +14,7 @@ namespace {
 
 using namespace pybind11::literals;
 
-py::tuple read_mesh(const std::string& path) {
+py::tuple read_mesh(const std::string &path) {
   Loaded_mesh loaded;
   {
     py::gil_scoped_release release;
@@ -24,7 +24,7 @@ py::tuple read_mesh(const std::string& path) {
 }
 
 /// the metrics under the keys of `msseg evaluate --json`; an undefined Cut Discrepancy is None.
-py::dict metrics_dict(const msseg::Segmentation_metrics& m) {
+py::dict metrics_dict(const msseg::Segmentation_metrics &m) {
   py::dict d;
   const std::vector<std::optional<double>> values = msseg_tool::metric_values(m);
   for (std::size_t i = 0; i < values.size(); ++i)
@@ -34,12 +34,12 @@ py::dict metrics_dict(const msseg::Segmentation_metrics& m) {
 }
 
 /// a 1-D array is one reference; a 2-D array or a sequence holds one per row or item.
-std::vector<py::object> reference_items(const py::object& references) {
+std::vector<py::object> reference_items(const py::object &references) {
   std::vector<py::object> items;
   if (py::isinstance<py::array>(references) && py::array(references).ndim() == 1)
     items.push_back(references);
   else if (py::isinstance<py::array>(references) || py::isinstance<py::sequence>(references))
-    for (const py::handle& item : references)
+    for (const py::handle &item : references)
       items.push_back(py::reinterpret_borrow<py::object>(item));
   else
     throw std::invalid_argument("references must be an array of labels or a sequence of them");
@@ -48,8 +48,8 @@ std::vector<py::object> reference_items(const py::object& references) {
   return items;
 }
 
-py::dict evaluate(const py::object& V, const py::object& F, const py::object& labels,
-                  const py::object& references) {
+py::dict evaluate(const py::object &V, const py::object &F, const py::object &labels,
+                  const py::object &references) {
   Soup soup = soup_from_arrays(V, F);
   const std::size_t faces = soup.polygons.size();
   const std::vector<std::size_t> file_labels = labels_from_array(labels, faces, "labels");
@@ -68,7 +68,7 @@ py::dict evaluate(const py::object& V, const py::object& F, const py::object& la
     const Loaded_mesh loaded = mesh_from_soup(std::move(soup));
     const std::vector<std::size_t> mesh_labels = msseg_tool::mesh_face_labels(loaded, file_labels);
     std::vector<std::vector<std::size_t>> mesh_references;
-    for (const std::vector<std::size_t>& r : file_references) {
+    for (const std::vector<std::size_t> &r : file_references) {
       mesh_references.push_back(msseg_tool::mesh_face_labels(loaded, r));
       reference_segments.push_back(msseg_tool::count_segments(r));
     }
@@ -85,15 +85,14 @@ py::dict evaluate(const py::object& V, const py::object& F, const py::object& la
 
 } // namespace
 
-void bind_evaluation(py::module_& m) {
+void bind_evaluation(py::module_ &m) {
   m.def("read_mesh", &read_mesh, py::arg("path"),
         "read_mesh(path) -> (V, F, report)\n\n"
         "Loads an OFF, OBJ, PLY or STL file with the repair `msseg segment` applies: V is\n"
         "n x 3 float64, F is m x 3 int64, report the repairs as a dict (report['actions'],\n"
         "one line each; report['input_face_to_face'][k], the row of F that carries the k-th\n"
         "face of the file).");
-  m.def("evaluate", &evaluate, py::arg("V"), py::arg("F"), py::arg("labels"),
-        py::arg("references"),
+  m.def("evaluate", &evaluate, py::arg("V"), py::arg("F"), py::arg("labels"), py::arg("references"),
         "evaluate(V, F, labels, references) -> dict\n\n"
         "The Princeton Segmentation Benchmark's metrics of labels (one per row of F) against\n"
         "one reference (an array) or several (a sequence or a 2-D array), as\n"

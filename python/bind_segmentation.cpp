@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace msseg_python {
 
@@ -61,7 +62,7 @@ Mean_shift_options mean_shift_options(std::optional<double> hg, std::optional<do
 /// calls `run` with `np` plus the stage-1 parameters; bandwidths only when given, so that the
 /// library's defaults apply otherwise (as the tool does).
 template <class NamedParameters, class Run>
-void with_mean_shift_parameters(const Mean_shift_options& o, const NamedParameters& np, Run run) {
+void with_mean_shift_parameters(const Mean_shift_options &o, const NamedParameters &np, Run run) {
   const auto all = mp::literal(
       o.literal, mp::convergence_tolerance(
                      o.convergence_tolerance,
@@ -78,21 +79,22 @@ void with_mean_shift_parameters(const Mean_shift_options& o, const NamedParamete
     run(all);
 }
 
-msseg::Chart_distance parse_distance(const std::string& name) {
-  if (name == "feature")
-    return msseg::Chart_distance::feature_sensitive;
-  if (name == "crease")
-    return msseg::Chart_distance::crease;
-  if (name == "mcgim")
-    return msseg::Chart_distance::mcgim;
-  if (name == "auto")
-    return msseg::Chart_distance::automatic;
-  throw std::invalid_argument("chart_distance must be 'feature', 'crease', 'mcgim' or 'auto', not '" +
-                              name + "'");
+/// `chart_distance` by the names of the tool's --distance.
+msseg::Chart_distance parse_distance(const std::string &name) {
+  using D = msseg::Chart_distance;
+  static const std::pair<const char *, D> names[] = {{"feature", D::feature_sensitive},
+                                                     {"crease", D::crease},
+                                                     {"mcgim", D::mcgim},
+                                                     {"auto", D::automatic}};
+  for (const auto &[text, distance] : names)
+    if (name == text)
+      return distance;
+  throw std::invalid_argument(
+      "chart_distance must be 'feature', 'crease', 'mcgim' or 'auto', not '" + name + "'");
 }
 
 /// the statistics of stage 1 under the keys of the tool's --stats JSON.
-void add_mean_shift_statistics(py::dict& d, const msseg::Segmentation_statistics& s) {
+void add_mean_shift_statistics(py::dict &d, const msseg::Segmentation_statistics &s) {
   d["modes"] = s.modes;
   d["pruned_faces"] = s.pruned_faces;
   d["degenerate_faces"] = s.degenerate_faces;
@@ -104,18 +106,18 @@ void add_mean_shift_statistics(py::dict& d, const msseg::Segmentation_statistics
   d["mean_shift_seconds"] = s.mean_shift_seconds;
 }
 
-py::dict run_statistics(const Loaded_mesh& loaded, const msseg::Segmentation_statistics& s) {
-  py::dict d("input_faces"_a = loaded.input_face_to_face.size(),
-             "faces"_a = num_faces(loaded.mesh), "repairs"_a = loaded.repairs);
+py::dict run_statistics(const Loaded_mesh &loaded, const msseg::Segmentation_statistics &s) {
+  py::dict d("input_faces"_a = loaded.input_face_to_face.size(), "faces"_a = num_faces(loaded.mesh),
+             "repairs"_a = loaded.repairs);
   add_mean_shift_statistics(d, s);
   return d;
 }
 
 /// one row of 3 per input face, from the mesh face that carries it.
-py::array_t<double> normals_of_input_faces(const Loaded_mesh& loaded,
-                                           const std::vector<msseg_tool::Kernel::Vector_3>& n) {
-  return rows_of_three(loaded.input_face_to_face.size(), [&](std::size_t k, double* out) {
-    const auto& v = n[loaded.input_face_to_face[k]];
+py::array_t<double> normals_of_input_faces(const Loaded_mesh &loaded,
+                                           const std::vector<msseg_tool::Kernel::Vector_3> &n) {
+  return rows_of_three(loaded.input_face_to_face.size(), [&](std::size_t k, double *out) {
+    const auto &v = n[loaded.input_face_to_face[k]];
     out[0] = v.x();
     out[1] = v.y();
     out[2] = v.z();
@@ -133,7 +135,7 @@ struct Segment_request {
   long long threads = 0;
 };
 
-py::object segment(const Segment_request& request, Soup soup, bool return_stats) {
+py::object segment(const Segment_request &request, Soup soup, bool return_stats) {
   Loaded_mesh loaded;
   std::vector<std::size_t> chart;
   std::size_t count = 0;
@@ -147,11 +149,12 @@ py::object segment(const Segment_request& request, Soup soup, bool return_stats)
         boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
     const auto np = mp::chart_distance(
         request.distance,
-        mp::use_mean_shift(request.use_mean_shift,
-                           mp::maximum_growth_iterations(
-                               request.max_iterations,
-                               mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))));
-    with_mean_shift_parameters(request.mean_shift, np, [&](const auto& params) {
+        mp::use_mean_shift(
+            request.use_mean_shift,
+            mp::maximum_growth_iterations(
+                request.max_iterations,
+                mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))));
+    with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
       count = msseg::segment_mesh(loaded.mesh, request.charts, chart_map, params);
     });
   }
@@ -165,17 +168,17 @@ py::object segment(const Segment_request& request, Soup soup, bool return_stats)
   d["stop_reason"] = msseg::to_string(stats.stop_reason);
   d["removed_seeds"] = stats.removed_seeds;
   d["growth_seconds"] = stats.growth_seconds;
-  d["parameters"] = py::dict(
-      "charts"_a = request.charts, "distance"_a = request.distance_name,
-      "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
-      "seed"_a = request.seed, "threads"_a = request.threads,
-      "max_iterations"_a = request.max_iterations);
+  d["parameters"] =
+      py::dict("charts"_a = request.charts, "distance"_a = request.distance_name,
+               "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
+               "seed"_a = request.seed, "threads"_a = request.threads,
+               "max_iterations"_a = request.max_iterations);
   return py::make_tuple(result, d);
 }
 
-py::object segment_mesh(const py::object& V, const py::object& F, long long charts,
+py::object segment_mesh(const py::object &V, const py::object &F, long long charts,
                         std::optional<double> hg, std::optional<double> hn,
-                        const std::string& chart_distance, long long random_seed, bool literal,
+                        const std::string &chart_distance, long long random_seed, bool literal,
                         bool use_mean_shift, long long maximum_growth_iterations,
                         long long number_of_iterations, double convergence_tolerance,
                         double mode_merge_tolerance, long long threads, bool return_stats) {
@@ -187,13 +190,13 @@ py::object segment_mesh(const py::object& V, const py::object& F, long long char
   request.distance_name = chart_distance;
   request.seed = unsigned(checked_integer(random_seed, 0, 4294967295LL, "random_seed"));
   request.use_mean_shift = use_mean_shift;
-  request.max_iterations =
-      std::size_t(checked_integer(maximum_growth_iterations, 0, 1LL << 40, "maximum_growth_iterations"));
+  request.max_iterations = std::size_t(
+      checked_integer(maximum_growth_iterations, 0, 1LL << 40, "maximum_growth_iterations"));
   request.threads = checked_integer(threads, 0, max_threads, "threads");
   return segment(request, soup_from_arrays(V, F), return_stats);
 }
 
-py::object mean_shift_face_normals(const py::object& V, const py::object& F,
+py::object mean_shift_face_normals(const py::object &V, const py::object &F,
                                    std::optional<double> hg, std::optional<double> hn,
                                    long long number_of_iterations, double convergence_tolerance,
                                    double mode_merge_tolerance, bool literal, long long threads,
@@ -212,7 +215,7 @@ py::object mean_shift_face_normals(const py::object& V, const py::object& F,
     normals.resize(num_faces(loaded.mesh));
     auto normal_map =
         boost::make_iterator_property_map(normals.begin(), get(CGAL::face_index, loaded.mesh));
-    with_mean_shift_parameters(options, mp::statistics(&stats), [&](const auto& params) {
+    with_mean_shift_parameters(options, mp::statistics(&stats), [&](const auto &params) {
       msseg::mean_shift_face_normals(loaded.mesh, normal_map, params);
     });
   }
@@ -224,15 +227,15 @@ py::object mean_shift_face_normals(const py::object& V, const py::object& F,
 
 /// new positions of `input` rows: a vertex the repair merged moves with the mesh vertex at
 /// its coordinates (the first such), one no face uses stays where it is.
-py::array_t<double> positions_of_input_vertices(const std::vector<Point>& input,
-                                                const std::vector<Point>& before,
-                                                const Mesh& after) {
+py::array_t<double> positions_of_input_vertices(const std::vector<Point> &input,
+                                                const std::vector<Point> &before,
+                                                const Mesh &after) {
   std::map<Point, std::size_t> vertex_at;
   for (std::size_t v = before.size(); v-- > 0;)
     vertex_at[before[v]] = v;
-  return rows_of_three(input.size(), [&](std::size_t i, double* out) {
+  return rows_of_three(input.size(), [&](std::size_t i, double *out) {
     const auto found = vertex_at.find(input[i]);
-    const Point& p = found == vertex_at.end()
+    const Point &p = found == vertex_at.end()
                          ? input[i]
                          : after.point(Mesh::Vertex_index(Mesh::size_type(found->second)));
     out[0] = p.x();
@@ -241,7 +244,7 @@ py::array_t<double> positions_of_input_vertices(const std::vector<Point>& input,
   });
 }
 
-py::object smooth_mesh(const py::object& V, const py::object& F, std::optional<double> hg,
+py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<double> hg,
                        std::optional<double> hn, long long number_of_iterations,
                        long long number_of_fitting_iterations, double convergence_tolerance,
                        double mode_merge_tolerance, bool literal, long long threads,
@@ -262,7 +265,7 @@ py::object smooth_mesh(const py::object& V, const py::object& F, std::optional<d
     loaded = mesh_from_soup(std::move(soup));
     before.assign(loaded.mesh.points().begin(), loaded.mesh.points().end());
     const auto np = mp::statistics(&stats, mp::number_of_fitting_iterations(fitting));
-    with_mean_shift_parameters(options, np, [&](const auto& params) {
+    with_mean_shift_parameters(options, np, [&](const auto &params) {
       msseg::smooth_mesh_with_mean_shift(loaded.mesh, params);
     });
   }
@@ -274,7 +277,7 @@ py::object smooth_mesh(const py::object& V, const py::object& F, std::optional<d
 
 } // namespace
 
-void bind_segmentation(py::module_& m) {
+void bind_segmentation(py::module_ &m) {
   m.def("segment_mesh", &segment_mesh, py::arg("V"), py::arg("F"), py::arg("charts") = 20,
         py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
         py::arg("normal_bandwidth") = py::none(), py::arg("chart_distance") = "feature",

@@ -10,10 +10,10 @@
 namespace msseg_python {
 
 /// segment_mesh, mean_shift_face_normals and smooth_mesh.
-void bind_segmentation(pybind11::module_& m);
+void bind_segmentation(pybind11::module_ &m);
 
 /// read_mesh and evaluate.
-void bind_evaluation(pybind11::module_& m);
+void bind_evaluation(pybind11::module_ &m);
 
 } // namespace msseg_python
 

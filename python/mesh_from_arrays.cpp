@@ -9,27 +9,29 @@ namespace msseg_python {
 
 Loaded_mesh mesh_from_soup(Soup soup) {
   Loaded_mesh loaded;
-  msseg::polygon_soup_to_triangle_mesh_with_repair(std::move(soup.points),
-                                                   std::move(soup.polygons), loaded.mesh,
-                                                   loaded.input_face_to_face, loaded.report);
+  msseg::polygon_soup_to_triangle_mesh_with_repair(std::move(soup.points), std::move(soup.polygons),
+                                                   loaded.mesh, loaded.input_face_to_face,
+                                                   loaded.report);
   loaded.repairs = loaded.report.actions;
   return loaded;
 }
 
-Loaded_mesh mesh_from_file(const std::string& path) { return msseg_tool::load_mesh(path); }
+Loaded_mesh mesh_from_file(const std::string &path) {
+  return msseg_tool::load_mesh(path);
+}
 
-py::array_t<double> vertex_array(const Mesh& mesh) {
-  return rows_of_three(mesh.number_of_vertices(), [&](std::size_t i, double* out) {
-    const Point& p = mesh.point(Mesh::Vertex_index(Mesh::size_type(i)));
+py::array_t<double> vertex_array(const Mesh &mesh) {
+  return rows_of_three(mesh.number_of_vertices(), [&](std::size_t i, double *out) {
+    const Point &p = mesh.point(Mesh::Vertex_index(Mesh::size_type(i)));
     out[0] = p.x();
     out[1] = p.y();
     out[2] = p.z();
   });
 }
 
-py::array_t<long long> face_array(const Mesh& mesh) {
+py::array_t<long long> face_array(const Mesh &mesh) {
   py::array_t<long long> result({py::ssize_t(mesh.number_of_faces()), py::ssize_t(3)});
-  long long* out = result.mutable_data();
+  long long *out = result.mutable_data();
   for (Mesh::Face_index f : mesh.faces()) {
     // Euler::add_face() makes halfedge(f) the one that ends at the face's first vertex.
     for (Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
@@ -38,8 +40,8 @@ py::array_t<long long> face_array(const Mesh& mesh) {
   return result;
 }
 
-py::dict report_dict(const Loaded_mesh& loaded) {
-  const msseg::Mesh_repair_report& r = loaded.report;
+py::dict report_dict(const Loaded_mesh &loaded) {
+  const msseg::Mesh_repair_report &r = loaded.report;
   py::dict d;
   d["input_vertices"] = r.input_vertices;
   d["input_faces"] = r.input_faces;

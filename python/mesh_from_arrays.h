@@ -23,17 +23,17 @@ Loaded_mesh mesh_from_soup(Soup soup);
 
 /// the mesh file `path` loaded as `msseg segment` loads it; throws `msseg_tool::Usage_error`
 /// with the tool's message.
-Loaded_mesh mesh_from_file(const std::string& path);
+Loaded_mesh mesh_from_file(const std::string &path);
 
 /// the positions (n x 3 float64) of the mesh's vertices, in index order.
-py::array_t<double> vertex_array(const Mesh& mesh);
+py::array_t<double> vertex_array(const Mesh &mesh);
 
 /// the vertex indices (m x 3 int64) of the mesh's faces, in index order, each in the order
 /// the mesh was built from, so that `mesh_from_soup()` rebuilds the same mesh.
-py::array_t<long long> face_array(const Mesh& mesh);
+py::array_t<long long> face_array(const Mesh &mesh);
 
 /// the repair report as a dict: every count, `actions`, and `input_face_to_face`.
-py::dict report_dict(const Loaded_mesh& loaded);
+py::dict report_dict(const Loaded_mesh &loaded);
 
 } // namespace msseg_python
 

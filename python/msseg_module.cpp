@@ -21,9 +21,9 @@ PYBIND11_MODULE(msseg, m) {
     try {
       if (error)
         std::rethrow_exception(error);
-    } catch (const msseg::Input_error& e) {
+    } catch (const msseg::Input_error &e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const msseg_tool::Usage_error& e) {
+    } catch (const msseg_tool::Usage_error &e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });

@@ -18,7 +18,8 @@ def test_a_segmentation_against_itself_scores_zero(fandisk):
     result = msseg.evaluate(V, F, labels, labels)
     assert result["faces"] == len(F) and result["segments"] == 20
     assert set(result["mean"]) == KEYS
-    assert all(value == 0 for value in result["mean"].values())
+    # Hamming sums areas in a different order on each side: zero up to rounding.
+    assert all(value == pytest.approx(0, abs=1e-12) for value in result["mean"].values())
 
 
 def test_one_segment_has_no_cut_discrepancy():
@@ -27,9 +28,10 @@ def test_one_segment_has_no_cut_discrepancy():
     halves = (np.arange(len(F)) >= len(F) // 2).astype(int)
     result = msseg.evaluate(V, F, np.zeros(len(F), int), halves)
     assert result["mean"]["cut_discrepancy"] is None
-    # One segment against two equal halves: the reference's best match misses half the area.
-    assert result["mean"]["hamming_rm"] == pytest.approx(0.5)
-    assert result["mean"]["hamming_rf"] == pytest.approx(0.0)
+    # One segment against two equal halves (an under-segmentation): every reference half lies
+    # inside the one segment (Rm = 0), whose best-matching half leaves out half the area.
+    assert result["mean"]["hamming_rm"] == pytest.approx(0.0)
+    assert result["mean"]["hamming_rf"] == pytest.approx(0.5)
 
 
 def test_labels_and_references_as_lists_and_2d_arrays():
