@@ -66,7 +66,8 @@ def picture_with_tool(tool, mesh_path, segmentations, file_order, out):
         for i, labels in enumerate(segmentations.values()):
             paths.append(str(pathlib.Path(folder) / f"{i}.seg"))
             save_seg(paths[-1], labels[file_order])
-        subprocess.run([str(tool), "render", mesh_path, *paths, "-o", out], check=True,
+        subprocess.run([str(tool), "render", mesh_path, *paths, "-o", out, "--size", "1500x500"],
+                       check=True,
                        capture_output=True)
 
 

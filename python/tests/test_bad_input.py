@@ -122,4 +122,4 @@ def test_read_mesh_messages_are_the_tools(tool, tmp_path):
             msseg.read_mesh(str(path))
         result = tool("segment", path, "-o", tmp_path / "out.ply", "--quiet", check=False)
         assert result.returncode == 2
-        assert result.stderr.strip() == "msseg segment: " + str(error.value)
+        assert result.stderr.strip() == "msseg segment: error: " + str(error.value)
