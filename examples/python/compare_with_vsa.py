@@ -67,8 +67,7 @@ def picture_with_tool(tool, mesh_path, segmentations, file_order, out):
             paths.append(str(pathlib.Path(folder) / f"{i}.seg"))
             save_seg(paths[-1], labels[file_order])
         subprocess.run([str(tool), "render", mesh_path, *paths, "-o", out, "--size", "1500x500"],
-                       check=True,
-                       capture_output=True)
+                       check=True, capture_output=True)
 
 
 def main():
