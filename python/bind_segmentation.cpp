@@ -3,6 +3,7 @@
 // segment_mesh, mean_shift_face_normals and smooth_mesh over NumPy arrays. Each converts
 // its arguments with the GIL held, then runs the library with the GIL released.
 #include "bindings.h"
+#include "chart_cost_option.h"
 #include "mesh_from_arrays.h"
 
 #include <msseg/segment_mesh.h>
@@ -79,18 +80,14 @@ void with_mean_shift_parameters(const Mean_shift_options &o, const NamedParamete
     run(all);
 }
 
-/// `chart_distance` by the names of the tool's --distance.
-msseg::Chart_distance parse_distance(const std::string &name) {
-  using D = msseg::Chart_distance;
-  static const std::pair<const char *, D> names[] = {{"feature", D::feature_sensitive},
-                                                     {"crease", D::crease},
-                                                     {"mcgim", D::mcgim},
-                                                     {"auto", D::automatic}};
-  for (const auto &[text, distance] : names)
-    if (name == text)
-      return distance;
-  throw std::invalid_argument(
-      "chart_distance must be 'feature', 'crease', 'mcgim' or 'auto', not '" + name + "'");
+/// `chart_cost` by the names of the tool's --distance.
+msseg_tool::Chart_distance parse_chart_cost(const std::string &name) {
+  using D = msseg_tool::Chart_distance;
+  for (D d : {D::feature, D::crease, D::mcgim, D::automatic})
+    if (name == msseg_tool::chart_distance_name(d))
+      return d;
+  throw std::invalid_argument("chart_cost must be 'feature', 'crease', 'mcgim' or 'auto', not '" +
+                              name + "'");
 }
 
 /// the statistics of stage 1 under the keys of the tool's --stats JSON.
@@ -127,8 +124,7 @@ py::array_t<double> normals_of_input_faces(const Loaded_mesh &loaded,
 struct Segment_request {
   std::size_t charts = 20;
   Mean_shift_options mean_shift;
-  msseg::Chart_distance distance = msseg::Chart_distance::feature_sensitive;
-  std::string distance_name;
+  msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::feature;
   unsigned int seed = 0;
   bool use_mean_shift = true;
   std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
@@ -147,15 +143,15 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
     chart.assign(num_faces(loaded.mesh), 0);
     auto chart_map =
         boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-    const auto np = mp::chart_distance(
-        request.distance,
-        mp::use_mean_shift(
-            request.use_mean_shift,
-            mp::maximum_growth_iterations(
-                request.max_iterations,
-                mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))));
+    const auto np = mp::use_mean_shift(
+        request.use_mean_shift,
+        mp::maximum_growth_iterations(
+            request.max_iterations,
+            mp::statistics(&stats, CGAL::parameters::random_seed(request.seed))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
-      count = msseg::segment_mesh(loaded.mesh, request.charts, chart_map, params);
+      count = msseg_tool::run_with_chart_cost(request.distance, params, [&](const auto &all) {
+        return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
+      });
     });
   }
   const std::vector<std::size_t> labels = msseg_tool::labels_of_input_faces(loaded, chart);
@@ -169,7 +165,7 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
   d["removed_seeds"] = stats.removed_seeds;
   d["growth_seconds"] = stats.growth_seconds;
   d["parameters"] =
-      py::dict("charts"_a = request.charts, "distance"_a = request.distance_name,
+      py::dict("charts"_a = request.charts, "distance"_a = msseg_tool::chart_distance_name(request.distance),
                "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
                "seed"_a = request.seed, "threads"_a = request.threads,
                "max_iterations"_a = request.max_iterations);
@@ -178,7 +174,7 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
 
 py::object segment_mesh(const py::object &V, const py::object &F, long long charts,
                         std::optional<double> hg, std::optional<double> hn,
-                        const std::string &chart_distance, long long random_seed, bool literal,
+                        const std::string &chart_cost, long long random_seed, bool literal,
                         bool use_mean_shift, long long maximum_growth_iterations,
                         long long number_of_iterations, double convergence_tolerance,
                         double mode_merge_tolerance, long long threads, bool return_stats) {
@@ -186,8 +182,7 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
   request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
                                           mode_merge_tolerance, literal);
-  request.distance = parse_distance(chart_distance);
-  request.distance_name = chart_distance;
+  request.distance = parse_chart_cost(chart_cost);
   request.seed = unsigned(checked_integer(random_seed, 0, 4294967295LL, "random_seed"));
   request.use_mean_shift = use_mean_shift;
   request.max_iterations = std::size_t(
@@ -207,22 +202,28 @@ py::object mean_shift_face_normals(const py::object &V, const py::object &F,
   Soup soup = soup_from_arrays(V, F);
   Loaded_mesh loaded;
   std::vector<msseg_tool::Kernel::Vector_3> normals;
+  std::vector<std::int32_t> modes;
   msseg::Segmentation_statistics stats;
   {
     py::gil_scoped_release release;
     const auto limit = limit_threads(threads);
     loaded = mesh_from_soup(std::move(soup));
     normals.resize(num_faces(loaded.mesh));
-    auto normal_map =
-        boost::make_iterator_property_map(normals.begin(), get(CGAL::face_index, loaded.mesh));
-    with_mean_shift_parameters(options, mp::statistics(&stats), [&](const auto &params) {
+    modes.assign(num_faces(loaded.mesh), -1); // -1: no mode (a component of degenerate faces)
+    const auto index = get(CGAL::face_index, loaded.mesh);
+    auto normal_map = boost::make_iterator_property_map(normals.begin(), index);
+    const auto np = mp::statistics(
+        &stats, mp::face_mode_map(boost::make_iterator_property_map(modes.begin(), index)));
+    with_mean_shift_parameters(options, np, [&](const auto &params) {
       msseg::mean_shift_face_normals(loaded.mesh, normal_map, params);
     });
   }
   py::array_t<double> result = normals_of_input_faces(loaded, normals);
+  py::array_t<std::int32_t> mode_ids =
+      vector_to_array<std::int32_t>(msseg_tool::labels_of_input_faces(loaded, modes));
   if (!return_stats)
-    return std::move(result);
-  return py::make_tuple(result, run_statistics(loaded, stats));
+    return py::make_tuple(result, mode_ids);
+  return py::make_tuple(result, mode_ids, run_statistics(loaded, stats));
 }
 
 /// new positions of `input` rows: a vertex the repair merged moves with the mesh vertex at
@@ -280,7 +281,7 @@ py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<d
 void bind_segmentation(py::module_ &m) {
   m.def("segment_mesh", &segment_mesh, py::arg("V"), py::arg("F"), py::arg("charts") = 20,
         py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
-        py::arg("normal_bandwidth") = py::none(), py::arg("chart_distance") = "feature",
+        py::arg("normal_bandwidth") = py::none(), py::arg("chart_cost") = "feature",
         py::arg("random_seed") = 0, py::arg("literal") = false, py::arg("use_mean_shift") = true,
         py::arg("maximum_growth_iterations") =
             msseg::Chart_growing_defaults::maximum_growth_iterations,
@@ -300,9 +301,9 @@ void bind_segmentation(py::module_ &m) {
         py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
         py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
-        "mean_shift_face_normals(V, F, *, ...) -> normals, or (normals, stats)\n\n"
-        "The unit filtered normal of every row of F (m x 3 float64); stats['modes'] is the\n"
-        "number of distinct modes.");
+        "mean_shift_face_normals(V, F, *, ...) -> (normals, modes), or (normals, modes, stats)\n\n"
+        "The unit filtered normal of every row of F (m x 3 float64) and its mode id (int32 in\n"
+        "[0, stats['modes'] - 1], -1 for a face without one).");
   m.def("smooth_mesh", &smooth_mesh, py::arg("V"), py::arg("F"), py::kw_only(),
         py::arg("geometric_bandwidth") = py::none(), py::arg("normal_bandwidth") = 0.3,
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,

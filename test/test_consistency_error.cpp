@@ -38,8 +38,6 @@ BOOST_AUTO_TEST_CASE(consistency_error_zero_when_one_refines_the_other) {
   const msseg::Consistency_error e = msseg::consistency_error(mesh, fine, coarse);
   BOOST_TEST(e.gce == 0.);
   BOOST_TEST(e.lce == 0.);
-  // Every segment of a refinement lies inside one reference segment: no false alarm.
-  BOOST_TEST(msseg::hamming_distance(mesh, fine, coarse).rf == 0.);
 }
 
 // A strip of widths 1 and 3: faces 0, 1 of area 1/2, faces 2, 3 of area 3/2, labelled

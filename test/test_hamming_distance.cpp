@@ -44,3 +44,11 @@ BOOST_AUTO_TEST_CASE(hamming_distance_weights_faces_by_area) {
   check_close(h.rf, 0.25);
   check_close(h.distance, 0.3125);
 }
+
+BOOST_AUTO_TEST_CASE(hamming_distance_of_a_refinement_has_no_false_alarm) {
+  // Every segment of a refinement lies inside one reference segment.
+  Mesh mesh = six_faces();
+  auto coarse = labels(mesh, {0, 0, 0, 1, 1, 1}, "f:coarse");
+  auto fine = labels(mesh, {0, 1, 1, 2, 3, 3}, "f:fine");
+  BOOST_TEST(msseg::hamming_distance(mesh, fine, coarse).rf == 0.);
+}

@@ -86,7 +86,7 @@ def main():
     start = time.perf_counter()
     segmentations = {
         "feature (eq. 3)": msseg.segment_mesh(V, F, args.charts),
-        "mcgim (eq. 4)": msseg.segment_mesh(V, F, args.charts, chart_distance="mcgim"),
+        "mcgim (eq. 4)": msseg.segment_mesh(V, F, args.charts, chart_cost="mcgim"),
     }
     print(f"two msseg settings: {time.perf_counter() - start:.2f} s")
     tool = find_tool()

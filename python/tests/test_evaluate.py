@@ -51,7 +51,7 @@ def test_the_tools_metrics(tool, fandisk, fandisk_path, tmp_path):
     V, F, report = fandisk
     assert report["actions"] == []  # F's rows are the file's faces, in order
     ours = msseg.segment_mesh(V, F, 20)
-    other = msseg.segment_mesh(V, F, 12, chart_distance="mcgim")
+    other = msseg.segment_mesh(V, F, 12, chart_cost="mcgim")
     np.savetxt(tmp_path / "ours.seg", ours, fmt="%d")
     np.savetxt(tmp_path / "other.seg", other, fmt="%d")
     tool("evaluate", fandisk_path, tmp_path / "ours.seg", tmp_path / "other.seg", "--json",

@@ -16,10 +16,14 @@ def test_cube_normals_stay_exact():
     # Within h_n = 0.3 of an axis there are only the samples of the same side, which share
     # that normal exactly; the literal mean keeps it, and without pruning each side is a mode.
     V, F = cube()
-    normals, stats = msseg.mean_shift_face_normals(V, F, literal=True, return_stats=True)
+    normals, modes, stats = msseg.mean_shift_face_normals(V, F, literal=True, return_stats=True)
     assert normals.shape == (12, 3) and normals.dtype == np.float64
     np.testing.assert_allclose(normals, raw_normals(V, F), atol=1e-12)
     assert stats["modes"] == 6
+    # One mode per side: faces share a mode exactly when they share a normal.
+    assert modes.dtype == np.int32 and sorted(set(modes.tolist())) == list(range(6))
+    same_normal = np.all(np.isclose(normals[:, None, :], normals[None, :, :]), axis=2)
+    assert np.array_equal(same_normal, modes[:, None] == modes[None, :])
 
 
 def test_normals_of_a_noisy_plane_are_flattened():
@@ -27,7 +31,8 @@ def test_normals_of_a_noisy_plane_are_flattened():
     # normal, so their filtered normals return to (0, 0, 1).
     V, F = grid(8)
     V[40, 2] = 0.05
-    normals = msseg.mean_shift_face_normals(V, F, normal_bandwidth=0.5)
+    normals, modes = msseg.mean_shift_face_normals(V, F, normal_bandwidth=0.5)
+    assert set(modes.tolist()) == {0}
     np.testing.assert_allclose(normals, np.tile([0, 0, 1], (len(F), 1)), atol=1e-3)
 
 

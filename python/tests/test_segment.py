@@ -39,7 +39,7 @@ def test_explicit_parameters_give_the_tools_labels(tool, fandisk, fandisk_path, 
     expected, _ = tool_labels(tool, fandisk_path, tmp_path, "--charts", 12, "--hg", 0.05,
                               "--hn", 0.4, "--distance", "crease", "--seed", 7, "--threads", 1)
     labels = msseg.segment_mesh(V, F, 12, geometric_bandwidth=0.05, normal_bandwidth=0.4,
-                                chart_distance="crease", random_seed=7, threads=1)
+                                chart_cost="crease", random_seed=7, threads=1)
     np.testing.assert_array_equal(file_order(labels, report), expected)
 
 
