@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 build_dir=${1:-build}
 
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev
-          libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev libosmesa6-dev)
+          libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev libosmesa6-dev
+          nlohmann-json3-dev)
 ./scripts/install_packages.sh "${packages[@]}"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release

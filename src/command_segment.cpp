@@ -2,16 +2,15 @@
 #include "chart_colors.h"
 #include "commands.h"
 #include "mesh_io.h"
+#include "mesh_writers.h"
 #include "render_png.h"
 #include "tool_options.h"
 
 #include <msseg/segment_mesh.h>
 
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
 #include <CGAL/Real_timer.h>
 
-#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
 
 #include <tbb/global_control.h>
 
@@ -19,241 +18,201 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
-
-#include <unistd.h>
 
 namespace msseg_tool {
 namespace {
 
 namespace po = boost::program_options;
 
-msseg::Chart_distance parse_distance(const std::string& name) {
-  if (name == "feature")
-    return msseg::Chart_distance::feature_sensitive;
-  if (name == "crease")
-    return msseg::Chart_distance::crease;
-  if (name == "mcgim")
-    return msseg::Chart_distance::mcgim;
-  if (name == "auto")
-    return msseg::Chart_distance::automatic;
-  throw Usage_error("--distance must be feature, crease, mcgim or auto, not '" + name + "'");
-}
-
-const char* distance_name(msseg::Chart_distance d) {
+const char *distance_name(msseg::Chart_distance d) {
   switch (d) {
-  case msseg::Chart_distance::crease: return "crease";
-  case msseg::Chart_distance::mcgim: return "mcgim";
-  case msseg::Chart_distance::automatic: return "auto";
-  default: return "feature";
+  case msseg::Chart_distance::crease:
+    return "crease";
+  case msseg::Chart_distance::mcgim:
+    return "mcgim";
+  case msseg::Chart_distance::automatic:
+    return "auto";
+  default:
+    return "feature";
   }
 }
 
-void write_output(const std::string& path, Mesh& mesh, const std::vector<std::size_t>& chart,
-                  std::size_t count) {
-  const std::vector<CGAL::IO::Color> palette = chart_colors(mesh, chart, count);
-  auto color = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
-  auto chart_id = mesh.add_property_map<Mesh::Face_index, int>("f:chart").first;
-  for (auto f : faces(mesh)) {
-    color[f] = palette[chart[f]];
-    chart_id[f] = int(chart[f]);
-  }
-  const std::string ext = extension_of(path);
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-    throw Usage_error("cannot write '" + path + "'");
-  bool ok = false;
-  if (ext == ".ply") {
-    ok = CGAL::IO::write_PLY(out, mesh, CGAL::parameters::use_binary_mode(false));
-  } else if (ext == ".off") {
-    ok = CGAL::IO::write_OFF(out, mesh, CGAL::parameters::face_color_map(color));
-  }
-  if (!ok || !out)
-    throw std::runtime_error("writing '" + path + "' failed");
-}
+/// Everything `msseg segment` reads from its command line.
+struct Segment_options {
+  std::string input, labels, png;
+  Bandwidths bandwidths;
+  Growth_settings growth;
+  Mesh_output output;
+  Run_settings run;
+};
 
-/// boost::program_options reads "-3" into an unsigned option as 2^64 - 3 (lexical_cast wraps),
-/// so `--charts -3` would ask for 2^64 - 3 charts and `--threads -1` for 2^32 - 1 threads.
-/// Negative values of the unsigned options are refused here, before parsing.
-void reject_negative_values(const Arguments& args) {
-  struct Unsigned_option {
-    std::string name, short_name;
-  };
-  const Unsigned_option unsigned_options[] = {
-      {"--charts", "-n"}, {"--seed", ""}, {"--threads", ""}, {"--max-iterations", ""}};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    for (const Unsigned_option& o : unsigned_options) {
-      std::string value;
-      if ((a == o.name || (!o.short_name.empty() && a == o.short_name)) && i + 1 < args.size())
-        value = args[i + 1];
-      else if (a.rfind(o.name + "=", 0) == 0)
-        value = a.substr(o.name.size() + 1);
-      else if (!o.short_name.empty() && a.size() > o.short_name.size() && a.rfind(o.short_name, 0) == 0)
-        value = a.substr(o.short_name.size());
-      const std::size_t first = value.find_first_not_of(" \t");
-      if (first != std::string::npos && value[first] == '-')
-        throw Usage_error(o.name + " must be a non-negative integer, not '" + value + "'");
-    }
-  }
-}
-
-/// more threads than this is a typing error; TBB would try to allocate them (and hang or
-/// throw std::bad_alloc for 2^31 and more).
-constexpr unsigned int max_threads = 4096;
-
-} // namespace
-
-int run_segment(const Arguments& args) {
-  po::options_description options(
-      "usage: msseg segment INPUT -o OUTPUT [options]\n\n"
+/// parses and checks `args`; returns false on --help.
+bool parse_segment_options(const Arguments &args, Segment_options &o) {
+  Command_line line(
+      "usage: msseg segment INPUT -o OUTPUT [options]",
       "Cuts a triangle mesh into charts: mean-shift filtering of the face normals, then\n"
       "iterated region growing (Yamauchi et al. 2005). OUTPUT is .ply (face colours and an int\n"
-      "property 'chart') or .off (face colours).\n\noptions");
-  std::string input, output, labels, stats_path, png, distance = "feature";
-  std::size_t charts = 20, max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
-  double hg = -1, hn = -1;
-  unsigned int seed = 0, threads = 0;
-  options.add_options()("help,h", "print this help and exit")
-      ("output,o", po::value(&output), "output mesh, .ply or .off (required)")
-      ("charts,n", po::value(&charts)->default_value(charts), "number of charts N_c (>= 1)")
-      ("hg", po::value(&hg), "geometric bandwidth h_g, relative to the longest bounding-box edge "
-                             "(default: 3 x the mean edge length)")
-      ("hn", po::value(&hn), "normal bandwidth h_n on unit normals (default: 0.3, or 1.5 x "
-                             "the median normal difference across edges where larger, at most 0.8)")
-      ("distance", po::value(&distance)->default_value(distance),
-       "chart distance: feature (eq. 3), crease (squared normal difference), mcgim (eq. 4) "
-       "or auto (crease on CAD-like meshes)")
-      ("no-mean-shift", "grow charts on the raw face normals")
-      ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair")
-      ("seed", po::value(&seed)->default_value(seed), "random seed for the first chart seed")
-      ("threads", po::value(&threads)->default_value(threads), "threads (0: all cores)")
-      ("max-iterations", po::value(&max_iterations)->default_value(max_iterations),
-       "limit on Lloyd iterations once all seeds are placed")
-      ("labels", po::value(&labels), "write one chart id per input face (PSB .seg format)")
-      ("stats", po::value(&stats_path), "write run statistics as JSON")
-      ("png", po::value(&png), "also render the charts to this PNG image")
-      ("quiet,q", "no progress on stderr");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&input));
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map vm;
-  reject_negative_values(args);
-  if (!parse_options(args, options, hidden, positional, vm))
-    return exit_ok;
-  if (input.empty())
+      "property 'chart'; binary unless --ascii) or .off (face colours).");
+  line.visible.add_options()("help,h", "print this help and exit");
+  line.visible.add(mesh_output_options(o.output, ".ply or .off"))
+      .add(growth_options(o.growth))
+      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
+                                           "edges where larger, at most 0.8"))
+      .add(run_options(o.run));
+  po::options_description more_output;
+  more_output.add_options()("labels", po::value(&o.labels),
+                            "write one chart id per input face (PSB .seg format)")(
+      "png", po::value(&o.png), "also render the charts to this PNG image");
+  line.visible.add(more_output);
+  line.hidden.add_options()("input", po::value(&o.input));
+  line.positional.add("input", 1);
+  reject_negative_values(
+      args, {{"--charts", "-n"}, {"--seed", ""}, {"--threads", ""}, {"--max-iterations", ""}});
+  if (!line.parse(args))
+    return false;
+  finish_mesh_output(o.output, line.vm);
+  if (o.input.empty())
     throw Usage_error("missing INPUT mesh (see 'msseg segment --help')");
-  if (output.empty())
+  if (o.output.path.empty())
     throw Usage_error("missing -o OUTPUT (see 'msseg segment --help')");
-  const std::string ext = extension_of(output);
+  const std::string ext = extension_of(o.output.path);
   if (ext != ".ply" && ext != ".off")
-    throw Usage_error("OUTPUT must end in .ply or .off, not '" + output + "'");
-  if (charts == 0)
-    throw Usage_error("--charts must be at least 1");
-  if (threads > max_threads)
-    throw Usage_error("--threads must be at most " + std::to_string(max_threads) + " (0: all cores)");
-  if (vm.count("hg") && !(hg > 0 && std::isfinite(hg)))
-    throw Usage_error("--hg must be a positive number");
-  if (vm.count("hn") && !(hn > 0 && std::isfinite(hn)))
-    throw Usage_error("--hn must be a positive number");
-  for (const std::string* path : {&output, &labels, &stats_path, &png})
+    throw Usage_error("OUTPUT must end in .ply or .off, not '" + o.output.path + "'");
+  finish_growth_settings(o.growth, line.vm);
+  check_run_settings(o.run);
+  check_bandwidths(o.bandwidths);
+  for (const std::string *path : {&o.output.path, &o.labels, &o.run.stats_path, &o.png})
     if (!path->empty())
-      check_output_path(input, *path);
-  const bool quiet = vm.count("quiet") > 0;
-  const msseg::Chart_distance chart_distance = parse_distance(distance);
-  std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+      check_output_path(o.input, *path);
+  return true;
+}
 
-  CGAL::Real_timer io_timer;
-  io_timer.start();
-  Progress progress(quiet);
-  progress.line("reading " + input);
-  Loaded_mesh loaded = load_mesh(input);
-  for (const std::string& r : loaded.repairs)
-    if (!quiet)
-      std::cerr << "msseg segment: repaired: " << r << "\n";
-  const double read_seconds = io_timer.time();
+/// the mesh with a colour and the chart id per face.
+void write_segmentation(const std::string &path, const Mesh &mesh, bool ascii,
+                        const std::vector<std::size_t> &chart, std::size_t count) {
+  const std::vector<CGAL::IO::Color> palette = chart_colors(mesh, chart, count);
+  std::vector<CGAL::IO::Color> colors(mesh.num_faces());
+  for (auto f : faces(mesh))
+    colors[f] = palette[chart[f]];
+  write_mesh(path, mesh, ascii, Face_attributes{&colors, &chart});
+}
 
-  msseg::Segmentation_statistics stats;
-  std::vector<std::size_t> chart(num_faces(loaded.mesh));
-  auto chart_map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                std::to_string(charts) + " charts");
+struct Timings {
+  double read = 0, write = 0;
+};
+
+nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_mesh &loaded,
+                                       std::size_t count, const msseg::Segmentation_statistics &s,
+                                       const Timings &t) {
+  nlohmann::ordered_json js;
+  js["input"] = o.input;
+  js["input_faces"] = loaded.input_face_to_face.size();
+  js["faces"] = num_faces(loaded.mesh);
+  js["charts"] = count;
+  js["modes"] = s.modes;
+  js["iterations"] = s.iterations;
+  js["stop_reason"] = msseg::to_string(s.stop_reason);
+  js["removed_seeds"] = s.removed_seeds;
+  js["pruned_faces"] = s.pruned_faces;
+  js["degenerate_faces"] = s.degenerate_faces;
+  js["mean_shift_iterations_per_face"] = s.mean_shift_iterations;
+  js["neighbours_per_face"] = s.neighbours_per_face;
+  js["repairs"] = loaded.repairs;
+  js["seconds"] = {{"read", t.read},
+                   {"mean_shift", s.mean_shift_seconds},
+                   {"growth", s.growth_seconds},
+                   {"write", t.write}};
+  js["parameters"] = {{"charts", o.growth.charts},
+                      {"hg", s.geometric_bandwidth},
+                      {"hg_absolute", s.geometric_bandwidth_absolute},
+                      {"hn", s.normal_bandwidth},
+                      {"distance", distance_name(parse_distance(o.growth.distance))},
+                      {"mean_shift", o.growth.use_mean_shift},
+                      {"literal", o.growth.literal},
+                      {"seed", o.growth.seed},
+                      {"threads", o.run.threads},
+                      {"max_iterations", o.growth.max_iterations}};
+  return js;
+}
+
+/// segments `loaded` into `chart`; returns the number of charts.
+std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
+                    msseg::Segmentation_statistics &stats, Progress &progress) {
+  auto chart_map =
+      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
   std::function<bool(double)> callback = [&](double p) {
     progress.fraction(p);
     return true;
   };
-  auto np = msseg::parameters::chart_distance(chart_distance,
-            msseg::parameters::literal(vm.count("literal") > 0,
-            msseg::parameters::use_mean_shift(vm.count("no-mean-shift") == 0,
-            msseg::parameters::maximum_growth_iterations(max_iterations,
-            msseg::parameters::statistics(&stats,
-            CGAL::parameters::random_seed(seed).callback(callback))))));
-  // Only bandwidths the user gave are passed, so the library's defaults apply otherwise.
-  auto run = [&](const auto& params) { return msseg::segment_mesh(loaded.mesh, charts, chart_map, params); };
-  std::size_t count = 0;
-  try {
-    namespace mp = msseg::parameters;
-    if (vm.count("hg") && vm.count("hn"))
-      count = run(mp::geometric_bandwidth(hg, mp::normal_bandwidth(hn, np)));
-    else if (vm.count("hg"))
-      count = run(mp::geometric_bandwidth(hg, np));
-    else if (vm.count("hn"))
-      count = run(mp::normal_bandwidth(hn, np));
-    else
-      count = run(np);
-  } catch (const std::invalid_argument& e) { // a mesh the segmentation refuses, e.g. all slivers
-    throw Usage_error("'" + input + "': " + e.what());
+  namespace mp = msseg::parameters;
+  const Growth_settings &g = o.growth;
+  auto np = mp::chart_distance(
+      parse_distance(g.distance),
+      mp::literal(g.literal,
+                  mp::use_mean_shift(
+                      g.use_mean_shift,
+                      mp::maximum_growth_iterations(
+                          g.max_iterations,
+                          mp::statistics(
+                              &stats, CGAL::parameters::random_seed(g.seed).callback(callback))))));
+  try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
+    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
+      return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, params);
+    });
+  } catch (const std::invalid_argument &e) { // a mesh the segmentation refuses, e.g. all slivers
+    throw Usage_error("'" + o.input + "': " + e.what());
   }
+}
+
+} // namespace
+
+int run_segment(const Arguments &args) {
+  Segment_options o;
+  if (!parse_segment_options(args, o))
+    return exit_ok;
+  const bool quiet = o.output.quiet;
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.run.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  o.run.threads);
+  Timings timings;
+  CGAL::Real_timer io_timer;
+  io_timer.start();
+  Progress progress(quiet);
+  progress.line("reading " + o.input);
+  Loaded_mesh loaded = load_mesh(o.input);
+  for (const std::string &r : loaded.repairs)
+    if (!quiet)
+      std::cerr << "msseg segment: repaired: " << r << "\n";
+  timings.read = io_timer.time();
+
+  msseg::Segmentation_statistics stats;
+  std::vector<std::size_t> chart(num_faces(loaded.mesh));
+  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
+                std::to_string(o.growth.charts) + " charts");
+  const std::size_t count = segment(o, loaded, chart, stats, progress);
   progress.done();
 
   io_timer.reset();
-  write_output(output, loaded.mesh, chart, count);
-  if (!labels.empty())
-    write_labels(labels, labels_of_input_faces(loaded, chart));
-  if (!png.empty())
-    render_segmentation_png(loaded.mesh, chart, count, png, Render_options());
-  const double write_seconds = io_timer.time();
+  write_segmentation(o.output.path, loaded.mesh, o.output.ascii, chart, count);
+  if (!o.labels.empty())
+    write_labels(o.labels, labels_of_input_faces(loaded, chart));
+  if (!o.png.empty())
+    render_segmentation_png(loaded.mesh, chart, count, o.png, Render_options());
+  timings.write = io_timer.time();
 
-  if (!stats_path.empty()) {
-    std::ofstream js(stats_path);
-    js << std::setprecision(10) << "{\n"
-       << "  \"input\": \"" << json_escape(input) << "\",\n"
-       << "  \"input_faces\": " << loaded.input_face_to_face.size() << ",\n"
-       << "  \"faces\": " << num_faces(loaded.mesh) << ",\n"
-       << "  \"charts\": " << count << ",\n"
-       << "  \"modes\": " << stats.modes << ",\n"
-       << "  \"iterations\": " << stats.iterations << ",\n"
-       << "  \"stop_reason\": \"" << msseg::to_string(stats.stop_reason) << "\",\n"
-       << "  \"removed_seeds\": " << stats.removed_seeds << ",\n"
-       << "  \"pruned_faces\": " << stats.pruned_faces << ",\n"
-       << "  \"degenerate_faces\": " << stats.degenerate_faces << ",\n"
-       << "  \"mean_shift_iterations_per_face\": " << stats.mean_shift_iterations << ",\n"
-       << "  \"neighbours_per_face\": " << stats.neighbours_per_face << ",\n"
-       << "  \"repairs\": [";
-    for (std::size_t i = 0; i < loaded.repairs.size(); ++i)
-      js << (i ? ", " : "") << "\"" << json_escape(loaded.repairs[i]) << "\"";
-    js << "],\n"
-       << "  \"seconds\": {\"read\": " << read_seconds << ", \"mean_shift\": "
-       << stats.mean_shift_seconds << ", \"growth\": " << stats.growth_seconds
-       << ", \"write\": " << write_seconds << "},\n"
-       << "  \"parameters\": {\"charts\": " << charts << ", \"hg\": " << stats.geometric_bandwidth
-       << ", \"hg_absolute\": " << stats.geometric_bandwidth_absolute << ", \"hn\": " << stats.normal_bandwidth
-       << ", \"distance\": \"" << distance_name(chart_distance) << "\", \"mean_shift\": "
-       << (vm.count("no-mean-shift") ? "false" : "true") << ", \"literal\": "
-       << (vm.count("literal") ? "true" : "false") << ", \"seed\": " << seed
-       << ", \"threads\": " << threads << ", \"max_iterations\": " << max_iterations << "}\n}\n";
+  if (!o.run.stats_path.empty()) {
+    std::ofstream js(o.run.stats_path);
+    js << statistics_json(o, loaded, count, stats, timings).dump(2) << "\n";
     if (!js)
-      throw std::runtime_error("writing '" + stats_path + "' failed");
+      throw std::runtime_error("writing '" + o.run.stats_path + "' failed");
   }
   if (!quiet)
     std::cout << "msseg segment: " << num_faces(loaded.mesh) << " faces, " << stats.modes
               << " modes, " << count << " charts, " << stats.iterations << " iterations ("
-              << msseg::to_string(stats.stop_reason) << "); mean shift "
-              << std::fixed << std::setprecision(2) << stats.mean_shift_seconds << " s, growth "
-              << stats.growth_seconds << " s; wrote " << output << "\n";
+              << msseg::to_string(stats.stop_reason) << "); mean shift " << std::fixed
+              << std::setprecision(2) << stats.mean_shift_seconds << " s, growth "
+              << stats.growth_seconds << " s; wrote " << o.output.path << "\n";
   return exit_ok;
 }
 

@@ -6,15 +6,13 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "mesh_io.h"
+#include "mesh_writers.h"
+#include "tool_options.h"
 
-#include <msseg/input_error.h>
 #include <msseg/segmentation_statistics.h>
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
-#include <boost/program_options.hpp>
-
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -28,23 +26,7 @@ namespace {
 namespace po = boost::program_options;
 
 const char *const usage_line =
-    "usage: msseg smooth INPUT -o OUTPUT [--hg H] [--hn H] [--iterations K] [--quiet]";
-
-bool has_mesh_extension(const std::string &path) {
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos)
-    return false;
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == "off" || ext == "obj" || ext == "ply" || ext == "stl";
-}
-
-std::string to_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
+    "usage: msseg smooth INPUT -o OUTPUT [--hg H] [--hn H] [--iterations K] [--ascii] [--quiet]";
 
 double mean_edge_length(const Mesh &mesh) {
   double total = 0;
@@ -54,125 +36,112 @@ double mean_edge_length(const Mesh &mesh) {
   return mesh.number_of_edges() > 0 ? total / double(mesh.number_of_edges()) : 0;
 }
 
+/// Everything `msseg smooth` reads from its command line.
+struct Smooth_options {
+  std::string input;
+  Bandwidths bandwidths;
+  Mesh_output output;
+  int iterations = int(msseg::Smoothing_defaults::number_of_fitting_iterations);
+};
+
+/// parses and checks `args`; returns false on --help.
+bool parse_smooth_options(const Arguments &args, Smooth_options &o) {
+  Command_line line(
+      usage_line,
+      "Smooths INPUT while keeping, and sharpening, its creases: every face normal is\n"
+      "replaced by its mean-shift mode in the joint space of face centroids and\n"
+      "normals (Yamauchi et al., SMI 2005, Figure 3), then the vertices are moved to\n"
+      "fit the filtered normals with the update of Ohtake, Belyaev and Seidel:\n"
+      "  x_i += sum_T A_T n_T (n_T . (c_T - x_i)) / sum_T A_T   over the faces T at x_i\n"
+      "The connectivity is unchanged. See doc/smoothing.md.");
+  std::ostringstream hn_default;
+  hn_default << msseg::Mean_shift_defaults::normal_bandwidth;
+  line.visible.add_options()("help,h", "print this help and exit");
+  line.visible.add(mesh_output_options(o.output, "OFF, OBJ, PLY or STL"))
+      .add(bandwidth_options(o.bandwidths, hn_default.str()));
+  po::options_description fitting;
+  fitting.add_options()(
+      "iterations", po::value<int>(&o.iterations)->default_value(o.iterations)->value_name("K"),
+      "vertex-fitting iterations after the normals are filtered; more iterations follow the "
+      "filtered normals more closely, 0 leaves the mesh unchanged");
+  line.visible.add(fitting);
+  std::vector<std::string> inputs;
+  line.hidden.add_options()("input", po::value(&inputs));
+  line.positional.add("input", -1);
+  if (!line.parse(args))
+    return false;
+  finish_mesh_output(o.output, line.vm);
+  if (inputs.empty())
+    throw Usage_error(std::string("missing INPUT (") + usage_line + ")");
+  if (inputs.size() > 1)
+    throw Usage_error("one INPUT only, got '" + inputs[0] + "' and '" + inputs[1] + "' (" +
+                      usage_line + ")");
+  o.input = inputs[0];
+  if (o.output.path.empty())
+    throw Usage_error(std::string("missing -o OUTPUT (") + usage_line + ")");
+  // smooth has always filtered with h_n = 0.3 unless told otherwise
+  if (!o.bandwidths.hn)
+    o.bandwidths.hn = msseg::Mean_shift_defaults::normal_bandwidth;
+  check_bandwidths(o.bandwidths);
+  if (o.iterations < 0)
+    throw Usage_error("--iterations must be 0 or more, got " + std::to_string(o.iterations));
+  if (!is_writable_mesh_extension(extension_of(o.output.path)))
+    throw Usage_error("cannot write '" + o.output.path +
+                      "': the extension must be .off, .obj, .ply or .stl");
+  check_output_path(o.input, o.output.path);
+  return true;
+}
+
+void print_summary(const Smooth_options &o, const Mesh &mesh, const std::vector<Point> &before,
+                   const msseg::Segmentation_statistics &stats, std::size_t modes) {
+  double total = 0, largest = 0;
+  for (auto v : mesh.vertices()) {
+    const double d = std::sqrt(CGAL::squared_distance(before[std::size_t(v)], mesh.point(v)));
+    total += d;
+    largest = std::max(largest, d);
+  }
+  const double edge = mean_edge_length(mesh);
+  std::cout << "smoothed '" << o.input << "' (" << mesh.number_of_vertices() << " vertices, "
+            << mesh.number_of_faces() << " faces) with h_g = " << stats.geometric_bandwidth << " ("
+            << stats.geometric_bandwidth_absolute << " in model units), h_n = " << *o.bandwidths.hn
+            << ", " << o.iterations << " fitting iterations: " << modes << " normal modes; "
+            << "vertices moved by " << total / double(mesh.number_of_vertices()) / edge
+            << " mean edge lengths on average, " << largest / edge << " at most; wrote '"
+            << o.output.path << "'\n";
+}
+
+int smooth(const Arguments &args) {
+  Smooth_options o;
+  if (!parse_smooth_options(args, o))
+    return exit_ok;
+  Loaded_mesh loaded = load_mesh(o.input);
+  Mesh &mesh = loaded.mesh;
+  if (!o.output.quiet)
+    for (const std::string &repair : loaded.repairs)
+      std::cerr << "msseg smooth: note: " << repair << "\n";
+  const std::vector<Point> before(mesh.points().begin(), mesh.points().end());
+
+  msseg::Segmentation_statistics stats;
+  namespace mp = msseg::parameters;
+  const auto np = mp::statistics(&stats, mp::number_of_fitting_iterations(unsigned(o.iterations)));
+  std::size_t modes = 0;
+  try { // h_g only when given, so that the library's default (relative to the mean edge) applies
+    modes = with_bandwidths(o.bandwidths, np, [&](const auto &params) {
+      return msseg::smooth_mesh_with_mean_shift(mesh, params);
+    });
+  } catch (const std::invalid_argument &e) { // e.g. non-finite coordinates
+    throw Usage_error(e.what());
+  }
+  write_mesh(o.output.path, mesh, o.output.ascii);
+  if (!o.output.quiet)
+    print_summary(o, mesh, before, stats, modes);
+  return exit_ok;
+}
+
 } // namespace
 
 int run_smooth(const Arguments &args) {
-  try {
-    std::string input, output;
-    double h_g = 0, h_n = msseg::Mean_shift_defaults::normal_bandwidth;
-    int iterations = int(msseg::Smoothing_defaults::number_of_fitting_iterations);
-    std::ostringstream hg_default, hn_default;
-    hg_default << msseg::Mean_shift_defaults::geometric_bandwidth_in_mean_edges
-               << " x mean edge length";
-    hn_default << h_n;
-    po::options_description visible("options");
-    visible.add_options()("help,h", "print this help and exit")(
-        "output,o", po::value<std::string>(&output)->value_name("OUTPUT"),
-        "the smoothed mesh (OFF, OBJ, PLY or STL, by extension); required, never the input")(
-        "hg", po::value<double>(&h_g)->value_name("H"),
-        ("geometric bandwidth h_g, relative to the longest edge of the bounding box (the paper's "
-         "convention); a larger h_g removes larger features. Default: " +
-         hg_default.str())
-            .c_str())(
-        "hn", po::value<double>(&h_n)->default_value(h_n, hn_default.str())->value_name("H"),
-        "normal bandwidth h_n, on unit normals: a larger h_n averages normals over wider angles, "
-        "so it smooths more and keeps only sharper creases (h_n = 2 sin(a/2) for an angle a: "
-        "0.3 is about 17 degrees)")(
-        "iterations", po::value<int>(&iterations)->default_value(iterations)->value_name("K"),
-        "vertex-fitting iterations after the normals are filtered; more iterations follow the "
-        "filtered normals more closely, 0 leaves the mesh unchanged")("quiet,q",
-                                                                      "print nothing on success");
-    po::options_description all;
-    all.add(visible).add_options()("input", po::value<std::vector<std::string>>());
-    po::positional_options_description positional;
-    positional.add("input", -1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout
-          << usage_line << "\n\n"
-          << "Smooths INPUT while keeping, and sharpening, its creases: every face normal is\n"
-             "replaced by its mean-shift mode in the joint space of face centroids and\n"
-             "normals (Yamauchi et al., SMI 2005, Figure 3), then the vertices are moved to\n"
-             "fit the filtered normals with the update of Ohtake, Belyaev and Seidel:\n"
-             "  x_i += sum_T A_T n_T (n_T . (c_T - x_i)) / sum_T A_T   over the faces T at x_i\n"
-             "The connectivity is unchanged. See doc/smoothing.md.\n\n"
-          << visible << "\n";
-      return exit_ok;
-    }
-    po::notify(vm);
-    const std::vector<std::string> inputs =
-        vm.count("input") ? vm["input"].as<std::vector<std::string>>() : std::vector<std::string>();
-    if (inputs.empty())
-      throw Usage_error(std::string("missing INPUT (") + usage_line + ")");
-    if (inputs.size() > 1)
-      throw Usage_error("one INPUT only, got '" + inputs[0] + "' and '" + inputs[1] + "' (" +
-                        usage_line + ")");
-    input = inputs[0];
-    if (output.empty())
-      throw Usage_error(std::string("missing -o OUTPUT (") + usage_line + ")");
-    const bool has_hg = vm.count("hg") > 0;
-    if (has_hg && !(h_g > 0 && std::isfinite(h_g)))
-      throw Usage_error("--hg must be a positive number, got " + to_text(h_g));
-    if (!(h_n > 0 && std::isfinite(h_n)))
-      throw Usage_error("--hn must be a positive number, got " + to_text(h_n));
-    if (iterations < 0)
-      throw Usage_error("--iterations must be 0 or more, got " + std::to_string(iterations));
-    if (!has_mesh_extension(output))
-      throw Usage_error("cannot write '" + output +
-                        "': the extension must be .off, .obj, .ply or .stl");
-    check_output_path(input, output);
-
-    Loaded_mesh loaded = load_mesh(input);
-    Mesh &mesh = loaded.mesh;
-    if (!vm.count("quiet"))
-      for (const std::string &repair : loaded.repairs)
-        std::cerr << "msseg smooth: note: " << repair << "\n";
-    const std::vector<Point> before(mesh.points().begin(), mesh.points().end());
-
-    msseg::Segmentation_statistics stats;
-    const auto np = msseg::parameters::statistics(
-        &stats, msseg::parameters::normal_bandwidth(
-                    h_n, msseg::parameters::number_of_fitting_iterations(unsigned(iterations))));
-    // h_g only when given, so that the library's default (relative to the mean edge) applies.
-    const std::size_t modes = has_hg ? msseg::smooth_mesh_with_mean_shift(
-                                           mesh, msseg::parameters::geometric_bandwidth(h_g, np))
-                                     : msseg::smooth_mesh_with_mean_shift(mesh, np);
-
-    if (!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
-      throw std::runtime_error("cannot write '" + output + "'");
-
-    if (!vm.count("quiet")) {
-      double total = 0, largest = 0;
-      for (auto v : mesh.vertices()) {
-        const double d = std::sqrt(CGAL::squared_distance(before[std::size_t(v)], mesh.point(v)));
-        total += d;
-        largest = std::max(largest, d);
-      }
-      const double edge = mean_edge_length(mesh);
-      std::cout << "smoothed '" << input << "' (" << mesh.number_of_vertices() << " vertices, "
-                << mesh.number_of_faces() << " faces) with h_g = " << stats.geometric_bandwidth
-                << " (" << stats.geometric_bandwidth_absolute << " in model units), h_n = " << h_n
-                << ", " << iterations << " fitting iterations: " << modes << " normal modes; "
-                << "vertices moved by " << total / double(mesh.number_of_vertices()) / edge
-                << " mean edge lengths on average, " << largest / edge << " at most; wrote '"
-                << output << "'\n";
-    }
-    return exit_ok;
-  } catch (const po::error &e) {
-    std::cerr << "msseg smooth: " << e.what() << " (see 'msseg smooth --help')\n";
-    return exit_usage;
-  } catch (const Usage_error &e) {
-    std::cerr << "msseg smooth: " << e.what() << "\n";
-    return exit_usage;
-  } catch (const msseg::Input_error &e) {
-    std::cerr << "msseg smooth: " << e.what() << "\n";
-    return exit_usage;
-  } catch (const std::invalid_argument &e) {
-    // The library rejects unusable meshes (e.g. non-finite coordinates) this way.
-    std::cerr << "msseg smooth: " << e.what() << "\n";
-    return exit_usage;
-  }
+  return run_reporting_errors("smooth", [&] { return smooth(args); });
 }
 
 } // namespace msseg_tool

@@ -15,13 +15,13 @@
 
 namespace msseg_tool {
 
-std::vector<std::size_t> mesh_face_labels(const Loaded_mesh& loaded,
-                                          const std::vector<std::size_t>& file_labels) {
-  const Mesh& mesh = loaded.mesh;
+std::vector<std::size_t> mesh_face_labels(const Loaded_mesh &loaded,
+                                          const std::vector<std::size_t> &file_labels) {
+  const Mesh &mesh = loaded.mesh;
   const std::size_t none = std::size_t(-1);
   std::vector<std::size_t> labels(num_faces(mesh), none);
   for (std::size_t k = 0; k < file_labels.size(); ++k) {
-    std::size_t& label = labels[loaded.input_face_to_face[k]];
+    std::size_t &label = labels[loaded.input_face_to_face[k]];
     if (label == none) // input faces merged into one mesh face: the first one wins
       label = file_labels[k];
   }
@@ -40,34 +40,34 @@ std::vector<std::size_t> mesh_face_labels(const Loaded_mesh& loaded,
       }
     }
   }
-  for (std::size_t& label : labels) // a component with no labelled face at all
+  for (std::size_t &label : labels) // a component with no labelled face at all
     if (label == none)
       label = 0;
   return labels;
 }
 
-std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh& loaded, const std::string& path) {
-  return mesh_face_labels(loaded,
-                          msseg::read_face_labels(path, loaded.input_face_to_face.size()));
+std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const std::string &path) {
+  return mesh_face_labels(loaded, msseg::read_face_labels(path, loaded.input_face_to_face.size()));
 }
 
-std::size_t count_segments(const std::vector<std::size_t>& labels) {
+std::size_t count_segments(const std::vector<std::size_t> &labels) {
   return std::unordered_set<std::size_t>(labels.begin(), labels.end()).size();
 }
 
-msseg::Segmentation_metrics evaluate_labels(const Mesh& mesh, const std::vector<std::size_t>& labels,
-                                            const std::vector<std::size_t>& reference) {
+msseg::Segmentation_metrics evaluate_labels(const Mesh &mesh,
+                                            const std::vector<std::size_t> &labels,
+                                            const std::vector<std::size_t> &reference) {
   const auto index = get(CGAL::face_index, mesh);
   return msseg::segmentation_metrics(mesh, boost::make_iterator_property_map(labels.begin(), index),
                                      boost::make_iterator_property_map(reference.begin(), index));
 }
 
-msseg::Segmentation_metrics mean_against(const Mesh& mesh, const std::vector<std::size_t>& labels,
-                                         const std::vector<std::vector<std::size_t>>& references,
-                                         std::vector<msseg::Segmentation_metrics>* per_reference) {
+msseg::Segmentation_metrics mean_against(const Mesh &mesh, const std::vector<std::size_t> &labels,
+                                         const std::vector<std::vector<std::size_t>> &references,
+                                         std::vector<msseg::Segmentation_metrics> *per_reference) {
   std::vector<msseg::Segmentation_metrics> all;
   all.reserve(references.size());
-  for (const auto& reference : references)
+  for (const auto &reference : references)
     all.push_back(evaluate_labels(mesh, labels, reference));
   const msseg::Segmentation_metrics mean = msseg::mean_over_references(all);
   if (per_reference)
@@ -76,13 +76,17 @@ msseg::Segmentation_metrics mean_against(const Mesh& mesh, const std::vector<std
 }
 
 const std::vector<std::string> metric_names = {"CD", "HD", "Rm", "Rf", "1-RI", "GCE", "LCE"};
-const std::vector<std::string> metric_json_keys = {
-    "cut_discrepancy", "hamming_distance", "hamming_rm", "hamming_rf", "one_minus_rand_index",
-    "global_consistency_error", "local_consistency_error"};
+const std::vector<std::string> metric_json_keys = {"cut_discrepancy",
+                                                   "hamming_distance",
+                                                   "hamming_rm",
+                                                   "hamming_rf",
+                                                   "one_minus_rand_index",
+                                                   "global_consistency_error",
+                                                   "local_consistency_error"};
 
-std::vector<std::optional<double>> metric_values(const msseg::Segmentation_metrics& m) {
-  return {m.cut_discrepancy,   m.hamming.distance, m.hamming.rm,     m.hamming.rf,
-          1 - m.rand_index,    m.consistency.gce,  m.consistency.lce};
+std::vector<std::optional<double>> metric_values(const msseg::Segmentation_metrics &m) {
+  return {m.cut_discrepancy, m.hamming.distance, m.hamming.rm,     m.hamming.rf,
+          1 - m.rand_index,  m.consistency.gce,  m.consistency.lce};
 }
 
 std::string format_cell(std::optional<double> value, int width, int digits) {
@@ -94,40 +98,21 @@ std::string format_cell(std::optional<double> value, int width, int digits) {
   return buffer;
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += char(c);
-    } else if (c < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", unsigned(c));
-      out += buffer;
-    } else {
-      out += char(c);
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(std::optional<double> value) {
+nlohmann::ordered_json json_number(std::optional<double> value) {
   if (!value || !std::isfinite(*value))
-    return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", *value);
-  return buffer;
+    return nullptr;
+  return *value;
 }
 
-std::string metrics_json(const msseg::Segmentation_metrics& m) {
+nlohmann::ordered_json metrics_json(const msseg::Segmentation_metrics &m) {
   const auto values = metric_values(m);
-  std::string out = "{";
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? ", " : "") + json_string(metric_json_keys[i]) + ": " + json_number(values[i]);
-  return out + "}";
+    out[metric_json_keys[i]] = json_number(values[i]);
+  return out;
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
+void write_text_file(const std::string &path, const std::string &text) {
   if (path == "-") {
     std::cout << text;
     return;

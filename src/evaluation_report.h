@@ -9,6 +9,8 @@
 
 #include <msseg/segmentation_metrics.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <optional>
 #include <ostream>
@@ -19,43 +21,44 @@ namespace msseg_tool {
 
 /// the label of every mesh face, from labels in the input file's face order. Mesh faces that
 /// no input face names (should loading ever split faces) take a neighbour's label.
-std::vector<std::size_t> mesh_face_labels(const Loaded_mesh& loaded,
-                                          const std::vector<std::size_t>& file_labels);
+std::vector<std::size_t> mesh_face_labels(const Loaded_mesh &loaded,
+                                          const std::vector<std::size_t> &file_labels);
 
 /// reads the `.seg` file `path` (input file order) and maps it to mesh faces; throws
 /// `msseg::Input_error` for a malformed file or a line count other than the input's faces.
-std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh& loaded, const std::string& path);
+std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const std::string &path);
 
 /// the number of distinct labels.
-std::size_t count_segments(const std::vector<std::size_t>& labels);
+std::size_t count_segments(const std::vector<std::size_t> &labels);
 
 /// all four metrics of `labels` against `reference`, both given per mesh face.
-msseg::Segmentation_metrics evaluate_labels(const Mesh& mesh, const std::vector<std::size_t>& labels,
-                                            const std::vector<std::size_t>& reference);
+msseg::Segmentation_metrics evaluate_labels(const Mesh &mesh,
+                                            const std::vector<std::size_t> &labels,
+                                            const std::vector<std::size_t> &reference);
 
 /// the metrics of `labels` against each of `references`, then their mean over references.
-msseg::Segmentation_metrics mean_against(const Mesh& mesh, const std::vector<std::size_t>& labels,
-                                         const std::vector<std::vector<std::size_t>>& references,
-                                         std::vector<msseg::Segmentation_metrics>* per_reference = nullptr);
+msseg::Segmentation_metrics
+mean_against(const Mesh &mesh, const std::vector<std::size_t> &labels,
+             const std::vector<std::vector<std::size_t>> &references,
+             std::vector<msseg::Segmentation_metrics> *per_reference = nullptr);
 
 /// The column names of the metrics, in the order `metric_values` gives them.
-extern const std::vector<std::string> metric_names;        // CD, HD, Rm, Rf, 1-RI, GCE, LCE
-extern const std::vector<std::string> metric_json_keys;    // cut_discrepancy, ...
+extern const std::vector<std::string> metric_names;     // CD, HD, Rm, Rf, 1-RI, GCE, LCE
+extern const std::vector<std::string> metric_json_keys; // cut_discrepancy, ...
 
 /// CD, HD, Rm, Rf, 1 - RI, GCE, LCE; CD is empty when undefined.
-std::vector<std::optional<double>> metric_values(const msseg::Segmentation_metrics& m);
+std::vector<std::optional<double>> metric_values(const msseg::Segmentation_metrics &m);
 
 /// `value` with `digits` decimals, or "n/a", right-aligned in `width`.
 std::string format_cell(std::optional<double> value, int width, int digits = 4);
 
-/// JSON text: a quoted escaped string; a number that reads back exactly, or null.
-std::string json_string(const std::string& text);
-std::string json_number(std::optional<double> value);
+/// `value` as JSON: the number, or null when empty or not finite.
+nlohmann::ordered_json json_number(std::optional<double> value);
 /// `{"cut_discrepancy": ..., "hamming_distance": ..., ...}`
-std::string metrics_json(const msseg::Segmentation_metrics& m);
+nlohmann::ordered_json metrics_json(const msseg::Segmentation_metrics &m);
 
 /// writes `text` to the file `path`, or to standard output for "-"; throws `Usage_error`.
-void write_text_file(const std::string& path, const std::string& text);
+void write_text_file(const std::string &path, const std::string &text);
 
 } // namespace msseg_tool
 

@@ -23,36 +23,36 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-double dot(const Vec3& a, const Vec3& b) {
+double dot(const Vec3 &a, const Vec3 &b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-Vec3 cross(const Vec3& a, const Vec3& b) {
+Vec3 cross(const Vec3 &a, const Vec3 &b) {
   return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
-Vec3 normalized(const Vec3& a) {
+Vec3 normalized(const Vec3 &a) {
   const double n = std::sqrt(dot(a, a));
   return n > 0 ? Vec3{{a[0] / n, a[1] / n, a[2] / n}} : a;
 }
-Vec3 to_vec(const Point& p) {
+Vec3 to_vec(const Point &p) {
   return {{p.x(), p.y(), p.z()}};
 }
 
-std::string trimmed(const std::string& s) {
+std::string trimmed(const std::string &s) {
   const auto b = s.find_first_not_of(" \t");
   if (b == std::string::npos)
     return "";
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-bool parse_number(const std::string& token, double& value) {
+bool parse_number(const std::string &token, double &value) {
   if (token.empty())
     return false;
-  char* end = nullptr;
+  char *end = nullptr;
   value = std::strtod(token.c_str(), &end);
   return end == token.c_str() + token.size() && std::isfinite(value);
 }
 
-View view_towards(const Vec3& direction, const Vec3& up) {
+View view_towards(const Vec3 &direction, const Vec3 &up) {
   View v;
   v.direction = direction;
   v.up = up;
@@ -61,7 +61,7 @@ View view_towards(const Vec3& direction, const Vec3& up) {
   const Vec3 d = normalized(direction), u = normalized(up);
   if (std::abs(dot(d, u)) > 0.99) {
     Vec3 across{{0, 0, 1}};
-    for (const Vec3& axis : {Vec3{{0, 0, 1}}, Vec3{{0, 1, 0}}, Vec3{{1, 0, 0}}})
+    for (const Vec3 &axis : {Vec3{{0, 0, 1}}, Vec3{{0, 1, 0}}, Vec3{{1, 0, 0}}})
       if (std::abs(dot(axis, u)) < 0.9) {
         across = axis;
         break;
@@ -76,7 +76,7 @@ struct Frame {
   Vec3 x, y, z;
 };
 
-Frame frame_of(const View& view) {
+Frame frame_of(const View &view) {
   Frame f;
   f.z = normalized(view.direction);
   f.x = normalized(cross(view.up, f.z));
@@ -104,11 +104,11 @@ public:
     }
   }
   ~Offscreen_context() { OSMesaDestroyContext(context_); }
-  Offscreen_context(const Offscreen_context&) = delete;
-  Offscreen_context& operator=(const Offscreen_context&) = delete;
+  Offscreen_context(const Offscreen_context &) = delete;
+  Offscreen_context &operator=(const Offscreen_context &) = delete;
 
   /// RGBA rows, bottom row first (OSMesa's default).
-  const std::vector<unsigned char>& pixels() const { return buffer_; }
+  const std::vector<unsigned char> &pixels() const { return buffer_; }
 
 private:
   std::vector<unsigned char> buffer_;
@@ -129,7 +129,7 @@ int feasible_supersampling(int width, int height, int wanted) {
 
 } // namespace
 
-std::vector<View> parse_views(const std::string& list, const std::array<double, 3>& up) {
+std::vector<View> parse_views(const std::string &list, const std::array<double, 3> &up) {
   if (!(dot(up, up) > 0))
     throw Usage_error("the up direction 0,0,0 has no direction");
   std::vector<std::string> tokens;
@@ -179,8 +179,10 @@ std::vector<View> parse_views(const std::string& list, const std::array<double, 
   return views;
 }
 
-Rgb_image render_mesh(const Mesh& mesh, const std::vector<CGAL::IO::Color>& face_color,
-                      const std::vector<std::size_t>& face_group, const Render_options& options) {
+namespace {
+
+void check_render_input(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
+                        const std::vector<std::size_t> &face_group, const Render_options &options) {
   if (mesh.has_garbage())
     throw std::invalid_argument("render_mesh: the mesh has garbage; call collect_garbage()");
   if (face_color.size() < num_faces(mesh) ||
@@ -188,18 +190,23 @@ Rgb_image render_mesh(const Mesh& mesh, const std::vector<CGAL::IO::Color>& face
     throw std::invalid_argument("render_mesh: fewer face colours or groups than faces");
   if (options.width <= 0 || options.height <= 0 || options.views.empty())
     throw std::invalid_argument("render_mesh: empty image or no views");
-  const int n_views = int(options.views.size());
-  if (options.width < n_views)
+  if (options.width < int(options.views.size()))
     throw std::invalid_argument("render_mesh: fewer pixel columns than views");
+}
 
-  const int ss = feasible_supersampling(options.width, options.height, options.supersampling);
-  const int W = options.width * ss, H = options.height * ss;
-  Offscreen_context context(W, H);
-
-  // Unshared vertices (three per face) so that each face keeps its own flat colour.
-  std::vector<Vec3> face_normal(num_faces(mesh));
+/// The mesh as OpenGL draws it: unshared vertices (three per face) so that each face keeps its
+/// own flat colour, the face normals, and a bounding sphere.
+struct Flat_mesh {
   std::vector<double> triangle_xyz;
-  triangle_xyz.reserve(9 * num_faces(mesh));
+  std::vector<Vec3> face_normal;
+  Vec3 centre;
+  double radius = 1;
+};
+
+Flat_mesh flat_mesh(const Mesh &mesh) {
+  Flat_mesh flat;
+  flat.face_normal.resize(num_faces(mesh));
+  flat.triangle_xyz.reserve(9 * num_faces(mesh));
   Vec3 lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
            std::numeric_limits<double>::max()}};
   Vec3 hi{{-lo[0], -lo[1], -lo[2]}};
@@ -219,146 +226,167 @@ Rgb_image render_mesh(const Mesh& mesh, const std::vector<CGAL::IO::Color>& face
     if (k != 3)
       throw std::invalid_argument("render_mesh: the mesh has non-triangle faces");
     for (int i = 0; i < 3; ++i)
-      triangle_xyz.insert(triangle_xyz.end(), p[i].begin(), p[i].end());
-    face_normal[std::size_t(f)] =
+      flat.triangle_xyz.insert(flat.triangle_xyz.end(), p[i].begin(), p[i].end());
+    flat.face_normal[std::size_t(f)] =
         normalized(cross({{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]}},
                          {{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]}}));
   }
-  const Vec3 centre{{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
+  flat.centre = Vec3{{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
   double radius = 0;
   for (auto v : vertices(mesh)) {
     const Vec3 p = to_vec(mesh.point(v));
-    const Vec3 d{{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]}};
+    const Vec3 d{{p[0] - flat.centre[0], p[1] - flat.centre[1], p[2] - flat.centre[2]}};
     radius = std::max(radius, std::sqrt(dot(d, d)));
   }
-  if (!(radius > 0))
-    radius = 1;
+  flat.radius = radius > 0 ? radius : 1;
+  return flat;
+}
 
-  auto edge_endpoints = [&](auto e, std::vector<double>& out) {
-    for (auto v : {source(e, mesh), target(e, mesh)}) {
-      const Point& p = mesh.point(v);
-      out.insert(out.end(), {p.x(), p.y(), p.z()});
-    }
-  };
+void append_edge(const Mesh &mesh, Mesh::Edge_index e, std::vector<double> &out) {
+  for (auto v : {source(e, mesh), target(e, mesh)}) {
+    const Point &p = mesh.point(v);
+    out.insert(out.end(), {p.x(), p.y(), p.z()});
+  }
+}
+
+/// the edges between two faces of different groups, as line end points.
+std::vector<double> boundary_lines(const Mesh &mesh, const std::vector<std::size_t> &face_group) {
   std::vector<double> boundary_xyz;
-  if (options.chart_boundaries && !face_group.empty())
-    for (auto e : edges(mesh)) {
-      const auto h = halfedge(e, mesh);
-      if (!is_border_edge(h, mesh) && face_group[std::size_t(face(h, mesh))] !=
-                                          face_group[std::size_t(face(opposite(h, mesh), mesh))])
-        edge_endpoints(e, boundary_xyz);
-    }
+  for (auto e : edges(mesh)) {
+    const auto h = halfedge(e, mesh);
+    if (!is_border_edge(h, mesh) && face_group[std::size_t(face(h, mesh))] !=
+                                        face_group[std::size_t(face(opposite(h, mesh), mesh))])
+      append_edge(mesh, e, boundary_xyz);
+  }
+  return boundary_xyz;
+}
 
-  // One scale for all views, so that side-by-side views compare; each view is centred on the
-  // mesh's projection.
-  const int column_width = options.width / n_views;
-  const double margin = 0.04;
+/// Where the views go: one scale for all views, so that side-by-side views compare; each view
+/// is centred on the mesh's projection.
+struct View_layout {
   std::vector<Frame> frames;
   std::vector<std::array<double, 4>> extents; // projected x/y bounding box per view
   double pixels_per_unit = std::numeric_limits<double>::max();
+  int column_width = 0;
+  /// the pixel width of view `i`: the last takes what the others leave.
+  int width(int i, int total) const {
+    const int n = int(frames.size());
+    return i + 1 < n ? column_width : total - column_width * (n - 1);
+  }
+};
+
+View_layout layout_views(const Mesh &mesh, const Render_options &options, double radius) {
+  const int n_views = int(options.views.size());
+  const double margin = 0.04;
+  View_layout layout;
+  layout.column_width = options.width / n_views;
   for (int i = 0; i < n_views; ++i) {
-    frames.push_back(frame_of(options.views[std::size_t(i)]));
+    layout.frames.push_back(frame_of(options.views[std::size_t(i)]));
     std::array<double, 4> box{
         {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
          std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()}};
     for (auto v : vertices(mesh)) {
       const Vec3 p = to_vec(mesh.point(v));
-      const double x = dot(frames.back().x, p), y = dot(frames.back().y, p);
+      const double x = dot(layout.frames.back().x, p), y = dot(layout.frames.back().y, p);
       box = {{std::min(box[0], x), std::max(box[1], x), std::min(box[2], y), std::max(box[3], y)}};
     }
-    const int w = i + 1 < n_views ? column_width : options.width - column_width * (n_views - 1);
+    layout.extents.push_back(box);
+  }
+  for (int i = 0; i < n_views; ++i) {
+    const auto &box = layout.extents[std::size_t(i)];
+    const int w = layout.width(i, options.width);
     const double bw = std::max(box[1] - box[0], 1e-9 * radius);
     const double bh = std::max(box[3] - box[2], 1e-9 * radius);
-    pixels_per_unit = std::min(
-        {pixels_per_unit, w * (1 - 2 * margin) / bw, options.height * (1 - 2 * margin) / bh});
-    extents.push_back(box);
+    layout.pixels_per_unit = std::min({layout.pixels_per_unit, w * (1 - 2 * margin) / bw,
+                                       options.height * (1 - 2 * margin) / bh});
   }
+  return layout;
+}
 
-  glClearColor(options.background.red() / 255.f, options.background.green() / 255.f,
-               options.background.blue() / 255.f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_LIGHTING); // shading is computed here per face: exact, two-sided Lambert
-  glDisable(GL_CULL_FACE);
-  glShadeModel(GL_FLAT);
-  glEnableClientState(GL_VERTEX_ARRAY);
+/// sets the viewport, projection and model view of view `i` at supersampling `ss`.
+void set_view(const View_layout &layout, int i, const Flat_mesh &flat,
+              const Render_options &options, int ss) {
+  const Frame &fr = layout.frames[std::size_t(i)];
+  const int w = layout.width(i, options.width);
+  glViewport(layout.column_width * i * ss, 0, w * ss, options.height * ss);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const auto &box = layout.extents[std::size_t(i)];
+  const double cx = (box[0] + box[1]) / 2, cy = (box[2] + box[3]) / 2;
+  const double hx = w / (2 * layout.pixels_per_unit),
+               hy = options.height / (2 * layout.pixels_per_unit);
+  const double cz = dot(fr.z, flat.centre);
+  glOrtho(cx - hx, cx + hx, cy - hy, cy + hy, -cz - 1.01 * flat.radius, -cz + 1.01 * flat.radius);
+  glMatrixMode(GL_MODELVIEW);
+  // World to eye: the rows of the frame (OpenGL wants column-major).
+  const double m[16] = {fr.x[0], fr.y[0], fr.z[0], 0, fr.x[1], fr.y[1], fr.z[1], 0,
+                        fr.x[2], fr.y[2], fr.z[2], 0, 0,       0,       0,       1};
+  glLoadMatrixd(m);
+}
 
-  std::vector<unsigned char> triangle_rgb(9 * num_faces(mesh));
+/// the colour of each of the three vertices of every face, shaded for the view `fr`.
+void shade_faces(const Flat_mesh &flat, const std::vector<CGAL::IO::Color> &face_color,
+                 const Frame &fr, std::vector<unsigned char> &triangle_rgb) {
+  // A light from the upper left of the eye, so that faces facing the viewer differ by tilt.
+  const Vec3 light = normalized(
+      {{-0.35 * fr.x[0] + 0.45 * fr.y[0] + fr.z[0], -0.35 * fr.x[1] + 0.45 * fr.y[1] + fr.z[1],
+        -0.35 * fr.x[2] + 0.45 * fr.y[2] + fr.z[2]}});
+  for (std::size_t fi = 0; fi < flat.face_normal.size(); ++fi) {
+    // |n.l|: open meshes and inconsistent orientations still shade from either side.
+    const double shade = 0.3 + 0.7 * std::abs(dot(flat.face_normal[fi], light));
+    const CGAL::IO::Color &c = face_color[fi];
+    const unsigned char rgb[3] = {(unsigned char)std::lround(c.red() * shade),
+                                  (unsigned char)std::lround(c.green() * shade),
+                                  (unsigned char)std::lround(c.blue() * shade)};
+    for (int k = 0; k < 3; ++k)
+      std::memcpy(&triangle_rgb[9 * fi + 3 * k], rgb, 3);
+  }
+}
+
+/// the border edges and the edges between a front- and a back-facing face of the view `fr`.
+std::vector<double> silhouette_lines(const Mesh &mesh, const Flat_mesh &flat, const Frame &fr) {
   std::vector<double> silhouette_xyz;
-  for (int i = 0; i < n_views; ++i) {
-    const Frame& fr = frames[std::size_t(i)];
-    const int x0 = column_width * i;
-    const int w = i + 1 < n_views ? column_width : options.width - column_width * (n_views - 1);
-    glViewport(x0 * ss, 0, w * ss, H);
-
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    const auto& box = extents[std::size_t(i)];
-    const double cx = (box[0] + box[1]) / 2, cy = (box[2] + box[3]) / 2;
-    const double hx = w / (2 * pixels_per_unit), hy = options.height / (2 * pixels_per_unit);
-    const double cz = dot(fr.z, centre);
-    glOrtho(cx - hx, cx + hx, cy - hy, cy + hy, -cz - 1.01 * radius, -cz + 1.01 * radius);
-    glMatrixMode(GL_MODELVIEW);
-    // World to eye: the rows of the frame (OpenGL wants column-major).
-    const double m[16] = {fr.x[0], fr.y[0], fr.z[0], 0, fr.x[1], fr.y[1], fr.z[1], 0,
-                          fr.x[2], fr.y[2], fr.z[2], 0, 0,       0,       0,       1};
-    glLoadMatrixd(m);
-
-    // A light from the upper left of the eye, so that faces facing the viewer differ by tilt.
-    const Vec3 light = normalized(
-        {{-0.35 * fr.x[0] + 0.45 * fr.y[0] + fr.z[0], -0.35 * fr.x[1] + 0.45 * fr.y[1] + fr.z[1],
-          -0.35 * fr.x[2] + 0.45 * fr.y[2] + fr.z[2]}});
-    for (auto f : faces(mesh)) {
-      const std::size_t fi = std::size_t(f);
-      // |n.l|: open meshes and inconsistent orientations still shade from either side.
-      const double shade = 0.3 + 0.7 * std::abs(dot(face_normal[fi], light));
-      const CGAL::IO::Color& c = face_color[fi];
-      const unsigned char rgb[3] = {(unsigned char)std::lround(c.red() * shade),
-                                    (unsigned char)std::lround(c.green() * shade),
-                                    (unsigned char)std::lround(c.blue() * shade)};
-      for (int k = 0; k < 3; ++k)
-        std::memcpy(&triangle_rgb[9 * fi + 3 * k], rgb, 3);
-    }
-
-    // Faces pushed back a little so that lines on them pass the depth test.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.f, 1.f);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_DOUBLE, 0, triangle_xyz.data());
-    glColorPointer(3, GL_UNSIGNED_BYTE, 0, triangle_rgb.data());
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * num_faces(mesh)));
-    glDisableClientState(GL_COLOR_ARRAY);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-
-    silhouette_xyz.clear();
-    if (options.silhouette)
-      for (auto e : edges(mesh)) {
-        const auto h = halfedge(e, mesh);
-        if (is_border_edge(h, mesh) ||
-            (dot(face_normal[std::size_t(face(h, mesh))], fr.z) > 0) !=
-                (dot(face_normal[std::size_t(face(opposite(h, mesh), mesh))], fr.z) > 0))
-          edge_endpoints(e, silhouette_xyz);
-      }
-    glLineWidth(float(std::max(1.0, options.line_width * ss)));
-    glColor3ub(options.line_color.red(), options.line_color.green(), options.line_color.blue());
-    for (const std::vector<double>* lines : {&boundary_xyz, &silhouette_xyz}) {
-      if (lines->empty())
-        continue;
-      glVertexPointer(3, GL_DOUBLE, 0, lines->data());
-      glDrawArrays(GL_LINES, 0, GLsizei(lines->size() / 3));
-    }
+  for (auto e : edges(mesh)) {
+    const auto h = halfedge(e, mesh);
+    if (is_border_edge(h, mesh) ||
+        (dot(flat.face_normal[std::size_t(face(h, mesh))], fr.z) > 0) !=
+            (dot(flat.face_normal[std::size_t(face(opposite(h, mesh), mesh))], fr.z) > 0))
+      append_edge(mesh, e, silhouette_xyz);
   }
-  glFinish();
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-    throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
+  return silhouette_xyz;
+}
 
-  // Box filter down to the output size; OSMesa's rows run bottom to top.
+void draw_triangles(const Flat_mesh &flat, const std::vector<unsigned char> &triangle_rgb) {
+  // Faces pushed back a little so that lines on them pass the depth test.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.f, 1.f);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_DOUBLE, 0, flat.triangle_xyz.data());
+  glColorPointer(3, GL_UNSIGNED_BYTE, 0, triangle_rgb.data());
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(flat.triangle_xyz.size() / 3));
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void draw_lines(const std::vector<const std::vector<double> *> &all_lines,
+                const Render_options &options, int ss) {
+  glLineWidth(float(std::max(1.0, options.line_width * ss)));
+  glColor3ub(options.line_color.red(), options.line_color.green(), options.line_color.blue());
+  for (const std::vector<double> *lines : all_lines) {
+    if (lines->empty())
+      continue;
+    glVertexPointer(3, GL_DOUBLE, 0, lines->data());
+    glDrawArrays(GL_LINES, 0, GLsizei(lines->size() / 3));
+  }
+}
+
+/// box-filters `px` (W x H, RGBA, rows bottom to top as OSMesa gives them) down by `ss`.
+Rgb_image downsampled(const std::vector<unsigned char> &px, int width, int height, int ss) {
+  const int W = width * ss, H = height * ss;
   Rgb_image image;
-  image.width = options.width;
-  image.height = options.height;
+  image.width = width;
+  image.height = height;
   image.rgb.resize(std::size_t(3) * image.width * image.height);
-  const std::vector<unsigned char>& px = context.pixels();
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)
       for (int c = 0; c < 3; ++c) {
@@ -374,7 +402,46 @@ Rgb_image render_mesh(const Mesh& mesh, const std::vector<CGAL::IO::Color>& face
   return image;
 }
 
-void write_png(const Rgb_image& image, const std::string& png_path) {
+} // namespace
+
+Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
+                      const std::vector<std::size_t> &face_group, const Render_options &options) {
+  check_render_input(mesh, face_color, face_group, options);
+  const int ss = feasible_supersampling(options.width, options.height, options.supersampling);
+  Offscreen_context context(options.width * ss, options.height * ss);
+  const Flat_mesh flat = flat_mesh(mesh);
+  const std::vector<double> boundary_xyz = options.chart_boundaries && !face_group.empty()
+                                               ? boundary_lines(mesh, face_group)
+                                               : std::vector<double>();
+  const View_layout layout = layout_views(mesh, options, flat.radius);
+
+  glClearColor(options.background.red() / 255.f, options.background.green() / 255.f,
+               options.background.blue() / 255.f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_LIGHTING); // shading is computed here per face: exact, two-sided Lambert
+  glDisable(GL_CULL_FACE);
+  glShadeModel(GL_FLAT);
+  glEnableClientState(GL_VERTEX_ARRAY);
+
+  std::vector<unsigned char> triangle_rgb(9 * num_faces(mesh));
+  for (int i = 0; i < int(layout.frames.size()); ++i) {
+    const Frame &fr = layout.frames[std::size_t(i)];
+    set_view(layout, i, flat, options, ss);
+    shade_faces(flat, face_color, fr, triangle_rgb);
+    draw_triangles(flat, triangle_rgb);
+    const std::vector<double> silhouette_xyz =
+        options.silhouette ? silhouette_lines(mesh, flat, fr) : std::vector<double>();
+    draw_lines({&boundary_xyz, &silhouette_xyz}, options, ss);
+  }
+  glFinish();
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
+  return downsampled(context.pixels(), options.width, options.height, ss);
+}
+
+void write_png(const Rgb_image &image, const std::string &png_path) {
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
@@ -385,8 +452,8 @@ void write_png(const Rgb_image& image, const std::string& png_path) {
     throw std::runtime_error("cannot write '" + png_path + "': " + png.message);
 }
 
-Rgb_image render_segmentation(const Mesh& mesh, const std::vector<std::size_t>& face_chart,
-                              std::size_t number_of_charts, const Render_options& options) {
+Rgb_image render_segmentation(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
+                              std::size_t number_of_charts, const Render_options &options) {
   if (face_chart.size() < num_faces(mesh))
     throw std::invalid_argument("render_segmentation: fewer chart ids than faces");
   for (auto f : faces(mesh))
@@ -399,19 +466,19 @@ Rgb_image render_segmentation(const Mesh& mesh, const std::vector<std::size_t>& 
   return render_mesh(mesh, face_color, face_chart, options);
 }
 
-Rgb_image side_by_side(const std::vector<Rgb_image>& images) {
+Rgb_image side_by_side(const std::vector<Rgb_image> &images) {
   Rgb_image all;
   if (images.empty())
     return all;
   all.height = images.front().height;
-  for (const Rgb_image& image : images) {
+  for (const Rgb_image &image : images) {
     if (image.height != all.height)
       throw std::invalid_argument("side_by_side: images of different heights");
     all.width += image.width;
   }
   all.rgb.resize(std::size_t(3) * all.width * all.height);
   int x0 = 0;
-  for (const Rgb_image& image : images) {
+  for (const Rgb_image &image : images) {
     for (int y = 0; y < all.height; ++y)
       std::copy_n(&image.rgb[std::size_t(3) * y * image.width], 3 * image.width,
                   &all.rgb[3 * (std::size_t(y) * all.width + x0)]);
@@ -420,14 +487,14 @@ Rgb_image side_by_side(const std::vector<Rgb_image>& images) {
   return all;
 }
 
-void render_segmentation_png(const Mesh& mesh, const std::vector<std::size_t>& face_chart,
-                             std::size_t number_of_charts, const std::string& png_path,
-                             const Render_options& options) {
+void render_segmentation_png(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
+                             std::size_t number_of_charts, const std::string &png_path,
+                             const Render_options &options) {
   write_png(render_segmentation(mesh, face_chart, number_of_charts, options), png_path);
 }
 
-void render_mesh_png(const Mesh& mesh, const CGAL::IO::Color& color, const std::string& png_path,
-                     const Render_options& options) {
+void render_mesh_png(const Mesh &mesh, const CGAL::IO::Color &color, const std::string &png_path,
+                     const Render_options &options) {
   const std::vector<CGAL::IO::Color> face_color(num_faces(mesh), color);
   write_png(render_mesh(mesh, face_color, {}, options), png_path);
 }

@@ -1,11 +1,18 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "tool_options.h"
 
+#include "segmentation_methods.h"
+
+#include <msseg/input_error.h>
+#include <msseg/segment_mesh.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -13,43 +20,184 @@ namespace msseg_tool {
 
 namespace po = boost::program_options;
 
-bool parse_options(const Arguments& args, const po::options_description& visible,
-                   const po::options_description& hidden,
-                   const po::positional_options_description& positional, po::variables_map& vm) {
+bool Command_line::parse(const Arguments &args) {
   po::options_description all;
   all.add(visible).add(hidden);
   try {
     po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
     if (vm.count("help")) {
-      std::cout << visible << "\n";
+      std::cout << usage << "\n\n" << description << "\n\n" << visible << "\n";
       return false;
     }
     po::notify(vm);
-  } catch (const po::error& e) {
-    throw Usage_error(e.what());
+  } catch (const po::error &e) {
+    throw Option_error(e.what());
   }
   return true;
 }
 
-std::string extension_of(const std::string& path) {
+int run_reporting_errors(const std::string &name, const std::function<int()> &body) {
+  const std::string prefix = "msseg " + name + ": ";
+  try {
+    return body();
+  } catch (const Option_error &e) {
+    std::cerr << prefix << e.what() << " (see 'msseg " << name << " --help')\n";
+  } catch (const Usage_error &e) {
+    std::cerr << prefix << e.what() << "\n";
+  } catch (const msseg::Input_error &e) {
+    std::cerr << prefix << e.what() << "\n";
+  }
+  return exit_usage;
+}
+
+namespace {
+
+std::string to_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+} // namespace
+
+po::options_description bandwidth_options(Bandwidths &b, const std::string &hn_default) {
+  po::options_description options;
+  // clang-format off
+  options.add_options()
+      ("hg", po::value<double>()->value_name("H")->notifier([&b](double h) { b.hg = h; }),
+       "geometric bandwidth h_g, relative to the longest edge of the bounding box (the paper's "
+       "convention); a larger h_g removes larger features (default: 3 x the mean edge length)")
+      ("hn", po::value<double>()->value_name("H")->notifier([&b](double h) { b.hn = h; }),
+       ("normal bandwidth h_n, on unit normals: a larger h_n averages normals over wider "
+        "angles, so it smooths more and keeps only sharper creases (h_n = 2 sin(a/2) for an "
+        "angle a: 0.3 is about 17 degrees); default: " + hn_default).c_str());
+  // clang-format on
+  return options;
+}
+
+void check_bandwidths(const Bandwidths &b) {
+  if (b.hg && !(*b.hg > 0 && std::isfinite(*b.hg)))
+    throw Usage_error("--hg must be a positive number, got " + to_text(*b.hg));
+  if (b.hn && !(*b.hn > 0 && std::isfinite(*b.hn)))
+    throw Usage_error("--hn must be a positive number, got " + to_text(*b.hn));
+}
+
+po::options_description growth_options(Growth_settings &g) {
+  g.max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
+  po::options_description options;
+  // clang-format off
+  options.add_options()
+      ("charts,n", po::value(&g.charts)->default_value(g.charts), "number of charts N_c (>= 1)")
+      ("distance", po::value(&g.distance)->default_value(g.distance),
+       "chart distance: feature (eq. 3), crease (squared normal difference), mcgim (eq. 4) "
+       "or auto (crease on CAD-like meshes)")
+      ("no-mean-shift", "grow charts on the raw face normals")
+      ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair")
+      ("seed", po::value(&g.seed)->default_value(g.seed), "random seed for the first chart seed")
+      ("max-iterations", po::value(&g.max_iterations)->default_value(g.max_iterations),
+       "limit on Lloyd iterations once all seeds are placed");
+  // clang-format on
+  return options;
+}
+
+void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
+  g.literal = vm.count("literal") > 0;
+  g.use_mean_shift = vm.count("no-mean-shift") == 0;
+  if (g.charts == 0)
+    throw Usage_error("--charts must be at least 1");
+  parse_distance(g.distance);
+}
+
+msseg::Chart_distance parse_distance(const std::string &name) {
+  if (name == "feature")
+    return msseg::Chart_distance::feature_sensitive;
+  if (name == "crease")
+    return msseg::Chart_distance::crease;
+  if (name == "mcgim")
+    return msseg::Chart_distance::mcgim;
+  if (name == "auto")
+    return msseg::Chart_distance::automatic;
+  throw Usage_error("--distance must be feature, crease, mcgim or auto, not '" + name + "'");
+}
+
+po::options_description method_options(Method_settings &s, std::string &distance) {
+  po::options_description options;
+  options.add_options()("sdf-clusters", po::value<std::size_t>(&s.sdf_clusters)->default_value(5),
+                        "number of SDF clusters of CGAL's SDF segmentation")(
+      "distance", po::value<std::string>(&distance)->default_value(distance)->value_name("D"),
+      "chart distance of ours and ours-no-ms: feature (eq. 3), crease (squared normal "
+      "difference) or auto (see 'msseg segment --help')");
+  return options;
+}
+
+void finish_method_settings(Method_settings &s, const std::string &distance) {
+  if (s.sdf_clusters < 2)
+    throw Usage_error("--sdf-clusters must be at least 2");
+  s.distance = parse_ours_distance(distance);
+}
+
+po::options_description mesh_output_options(Mesh_output &o, const std::string &formats) {
+  po::options_description options;
+  // clang-format off
+  options.add_options()
+      ("output,o", po::value(&o.path)->value_name("OUTPUT"),
+       ("the output mesh, " + formats + " by extension; required, never the input").c_str())
+      ("ascii", "write PLY as text rather than binary little-endian (coordinates exact either way)")
+      ("quiet,q", "print nothing but errors: no progress, no summary");
+  // clang-format on
+  return options;
+}
+
+void finish_mesh_output(Mesh_output &o, const po::variables_map &vm) {
+  o.ascii = vm.count("ascii") > 0;
+  o.quiet = vm.count("quiet") > 0;
+}
+
+/// more threads than this is a typing error; TBB would try to allocate them (and hang or
+/// throw std::bad_alloc for 2^31 and more).
+constexpr unsigned int max_threads = 4096;
+
+po::options_description run_options(Run_settings &r) {
+  po::options_description options;
+  options.add_options()("threads", po::value(&r.threads)->default_value(r.threads),
+                        "threads (0: all cores)")("stats", po::value(&r.stats_path),
+                                                  "write run statistics as JSON");
+  return options;
+}
+
+void check_run_settings(const Run_settings &r) {
+  if (r.threads > max_threads)
+    throw Usage_error("--threads must be at most " + std::to_string(max_threads) +
+                      " (0: all cores)");
+}
+
+void reject_negative_values(const Arguments &args,
+                            const std::vector<std::pair<std::string, std::string>> &names) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string &a = args[i];
+    for (const auto &[name, short_name] : names) {
+      std::string value;
+      if ((a == name || (!short_name.empty() && a == short_name)) && i + 1 < args.size())
+        value = args[i + 1];
+      else if (a.rfind(name + "=", 0) == 0)
+        value = a.substr(name.size() + 1);
+      else if (!short_name.empty() && a.size() > short_name.size() && a.rfind(short_name, 0) == 0)
+        value = a.substr(short_name.size());
+      const std::size_t first = value.find_first_not_of(" \t");
+      if (first != std::string::npos && value[first] == '-')
+        throw Usage_error(name + " must be a non-negative integer, not '" + value + "'");
+    }
+  }
+}
+
+std::string extension_of(const std::string &path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20)
-      continue;
-    out += c;
-  }
-  return out;
-}
-
-void write_labels(const std::string& path, const std::vector<std::size_t>& labels) {
+void write_labels(const std::string &path, const std::vector<std::size_t> &labels) {
   std::ofstream out(path);
   if (!out)
     throw Usage_error("cannot write '" + path + "'");
@@ -61,7 +209,7 @@ void write_labels(const std::string& path, const std::vector<std::size_t>& label
 
 Progress::Progress(bool quiet) : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0) {}
 
-void Progress::line(const std::string& message) {
+void Progress::line(const std::string &message) {
   if (!quiet_)
     std::cerr << "msseg: " << message << "\n";
 }

@@ -1,39 +1,133 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// What the subcommands share: option parsing, progress on stderr, small output helpers.
+// What the subcommands share: the command line and its --help, the option groups (mean shift,
+// chart growth, mesh output, run), error reporting, progress on stderr, small output helpers.
 #ifndef MSSEG_TOOL_OPTIONS_H
 #define MSSEG_TOOL_OPTIONS_H
 
 #include "commands.h"
 #include "exit_codes.h"
 
+#include <msseg/parameters.h>
+
 #include <boost/program_options.hpp>
 
+#include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace msseg_tool {
 
-/// parses `args`; prints `visible` and returns false on --help; throws `Usage_error` on a bad
-/// option. `hidden` holds the positional arguments.
-bool parse_options(const Arguments& args, const boost::program_options::options_description& visible,
-                   const boost::program_options::options_description& hidden,
-                   const boost::program_options::positional_options_description& positional,
-                   boost::program_options::variables_map& vm);
+/// A bad option as Boost.Program_options reports it; segment's messages are `Usage_error`'s,
+/// the other commands add a pointer to --help.
+struct Option_error : Usage_error {
+  using Usage_error::Usage_error;
+};
+
+/// The command line of one subcommand: its --help text, its options and its positionals.
+struct Command_line {
+  /// `usage` is the "usage: msseg ..." line, `description` the paragraph --help prints
+  /// between it and the options.
+  Command_line(std::string usage, std::string description)
+      : usage(std::move(usage)), description(std::move(description)) {}
+
+  const std::string usage, description;
+  boost::program_options::options_description visible{"options"};
+  boost::program_options::options_description hidden; ///< the positional arguments
+  boost::program_options::positional_options_description positional;
+  boost::program_options::variables_map vm;
+
+  /// parses `args` into `vm`; prints the help and returns false on --help; throws
+  /// `Option_error` on a bad option.
+  bool parse(const Arguments &args);
+};
+
+/// runs `body` of the subcommand `name`; a `Usage_error` or `msseg::Input_error` becomes one
+/// line "msseg NAME: ..." on stderr and exit status 2 (`Option_error` adds a pointer to --help).
+int run_reporting_errors(const std::string &name, const std::function<int()> &body);
+
+/// --hg and --hn; unset when not given, so that the library's defaults apply.
+struct Bandwidths {
+  std::optional<double> hg, hn;
+};
+/// the two bandwidth options; `hn_default` says what h_n is when not given.
+boost::program_options::options_description bandwidth_options(Bandwidths &b,
+                                                              const std::string &hn_default);
+/// throws `Usage_error` unless each bandwidth given is positive and finite.
+void check_bandwidths(const Bandwidths &b);
+
+/// calls `f(np')`, where np' is `np` with the bandwidths given added.
+template <class NamedParameters, class F>
+auto with_bandwidths(const Bandwidths &b, const NamedParameters &np, F &&f) {
+  namespace mp = msseg::parameters;
+  if (b.hg && b.hn)
+    return f(mp::geometric_bandwidth(*b.hg, mp::normal_bandwidth(*b.hn, np)));
+  if (b.hg)
+    return f(mp::geometric_bandwidth(*b.hg, np));
+  if (b.hn)
+    return f(mp::normal_bandwidth(*b.hn, np));
+  return f(np);
+}
+
+/// The options of chart growth.
+struct Growth_settings {
+  std::size_t charts = 20;
+  std::string distance = "feature";
+  bool literal = false, use_mean_shift = true;
+  unsigned int seed = 0;
+  std::size_t max_iterations = 0; ///< set to the library's default by `growth_options`
+};
+boost::program_options::options_description growth_options(Growth_settings &g);
+/// checks `g` after parsing (the flags are read from `vm`); throws `Usage_error`.
+void finish_growth_settings(Growth_settings &g, const boost::program_options::variables_map &vm);
+/// `--distance`: feature, crease, mcgim or auto; throws `Usage_error`.
+msseg::Chart_distance parse_distance(const std::string &name);
+
+struct Method_settings;
+/// --sdf-clusters and --distance of the methods compare and benchmark run; `distance` gets
+/// the name given, for `finish_method_settings`.
+boost::program_options::options_description method_options(Method_settings &s,
+                                                           std::string &distance);
+/// checks `s` and sets its distance from `distance`; throws `Usage_error`.
+void finish_method_settings(Method_settings &s, const std::string &distance);
+
+/// The written mesh: -o, --ascii and --quiet.
+struct Mesh_output {
+  std::string path;
+  bool ascii = false, quiet = false;
+};
+/// `formats` names the accepted extensions in the help of -o.
+boost::program_options::options_description mesh_output_options(Mesh_output &o,
+                                                                const std::string &formats);
+void finish_mesh_output(Mesh_output &o, const boost::program_options::variables_map &vm);
+
+/// How a run goes and what it reports besides the mesh: --threads and --stats.
+struct Run_settings {
+  unsigned int threads = 0;
+  std::string stats_path;
+};
+boost::program_options::options_description run_options(Run_settings &r);
+/// throws `Usage_error` for too many threads.
+void check_run_settings(const Run_settings &r);
+
+/// Boost.Program_options reads "-3" into an unsigned option as 2^64 - 3 (lexical_cast wraps):
+/// throws `Usage_error` when one of the unsigned options `names` (long, short) is negative.
+void reject_negative_values(const Arguments &args,
+                            const std::vector<std::pair<std::string, std::string>> &names);
 
 /// the lower-case extension of `path`, with its dot ("" if none).
-std::string extension_of(const std::string& path);
-
-std::string json_escape(const std::string& s);
+std::string extension_of(const std::string &path);
 
 /// writes one label per line (the Princeton Segmentation Benchmark's .seg format).
-void write_labels(const std::string& path, const std::vector<std::size_t>& labels);
+void write_labels(const std::string &path, const std::vector<std::size_t> &labels);
 
 /// Progress on stderr: a bar when stderr is a terminal, sparse plain lines otherwise.
 class Progress {
 public:
   explicit Progress(bool quiet);
-  void line(const std::string& message);
+  void line(const std::string &message);
   void fraction(double done); // in [0, 1]
   void done();
 

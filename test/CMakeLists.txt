@@ -3,6 +3,10 @@ find_package(PNG REQUIRED)
 
 # One Boost.Test module per file test_<name>.cpp. Files named test_shared_*.cpp read
 # ../shared/data, carry the CTest label "shared-data", and skip (exit 77) where it is absent.
+if(TARGET msseg_tool)
+  find_package(nlohmann_json 3 REQUIRED) # the tool tests parse the JSON the tool writes
+endif()
+
 file(GLOB MSSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${MSSEG_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -23,7 +27,7 @@ foreach(source ${MSSEG_TEST_SOURCES})
   if(name MATCHES "^test_tool_")
     target_compile_definitions(${name} PRIVATE MSSEG_TOOL_PATH="$<TARGET_FILE:msseg_tool>")
     add_dependencies(${name} msseg_tool)
-    target_link_libraries(${name} PRIVATE PNG::PNG)
+    target_link_libraries(${name} PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
     set_tests_properties(${name} PROPERTIES LABELS "tool")
   endif()
 endforeach()

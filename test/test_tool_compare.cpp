@@ -43,10 +43,10 @@ const std::size_t quads_per_side = grid * grid;
 std::string cube_off(bool triangles) {
   std::ostringstream points, polygons;
   std::size_t n_points = 0, n_faces = 0;
-  for (const auto& side : cube_sides) {
-    const double* a = cube_corners[side[0]];
-    const double* b = cube_corners[side[1]];
-    const double* d = cube_corners[side[3]];
+  for (const auto &side : cube_sides) {
+    const double *a = cube_corners[side[0]];
+    const double *b = cube_corners[side[1]];
+    const double *d = cube_corners[side[3]];
     const std::size_t first = n_points;
     for (int i = 0; i <= grid; ++i)
       for (int j = 0; j <= grid; ++j, ++n_points) {
@@ -76,7 +76,7 @@ std::string cube_off(bool triangles) {
 
 /// one segment per side, for `faces_per_side` consecutive faces each, with the side's id
 /// from `ids`.
-std::string sides_seg(std::size_t faces_per_side, const std::vector<int>& ids) {
+std::string sides_seg(std::size_t faces_per_side, const std::vector<int> &ids) {
   std::string seg;
   for (int id : ids)
     for (std::size_t f = 0; f < faces_per_side; ++f)
@@ -95,11 +95,11 @@ struct Files : tool_test::Sandbox {
     // The quad cube's sides, in its input order, with other ids than the methods use.
     write("quad_sides.seg", sides_seg(quads_per_side, {7, 3, 9, 1, 4, 0}));
   }
-  Run compare(const std::string& arguments) const { return run("compare", arguments); }
+  Run compare(const std::string &arguments) const { return run("compare", arguments); }
 };
 
 /// the labels of a .seg file, one per line; fails the test on a line that is not a number.
-std::vector<long> read_labels(const std::string& path) {
+std::vector<long> read_labels(const std::string &path) {
   std::ifstream in(path);
   BOOST_TEST_REQUIRE(bool(in), "cannot read " << path);
   std::vector<long> labels;
@@ -113,12 +113,12 @@ std::vector<long> read_labels(const std::string& path) {
   return labels;
 }
 
-std::size_t distinct(const std::vector<long>& labels) {
+std::size_t distinct(const std::vector<long> &labels) {
   return std::set<long>(labels.begin(), labels.end()).size();
 }
 
 /// true when `a` and `b` are the same partition (equal up to renaming labels).
-bool same_partition(const std::vector<long>& a, const std::vector<long>& b) {
+bool same_partition(const std::vector<long> &a, const std::vector<long> &b) {
   if (a.size() != b.size())
     return false;
   std::map<long, long> a_to_b, b_to_a;
@@ -132,7 +132,7 @@ bool same_partition(const std::vector<long>& a, const std::vector<long>& b) {
 }
 
 /// the words of the table row that starts with `name`; fails the test if there is none.
-std::vector<std::string> table_row(const std::string& out, const std::string& name) {
+std::vector<std::string> table_row(const std::string &out, const std::string &name) {
   std::istringstream lines(out);
   std::string line;
   while (std::getline(lines, line)) {
@@ -147,33 +147,21 @@ std::vector<std::string> table_row(const std::string& out, const std::string& na
   return {};
 }
 
-/// the number after `"key": ` in a JSON text, from `from` on; NaN for null or when absent.
-double json_value(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const std::string quoted = "\"" + key + "\": ";
-  const std::size_t at = json.find(quoted, from);
-  if (at == std::string::npos)
-    return std::nan("");
-  const char* begin = json.c_str() + at + quoted.size();
-  char* end = nullptr;
-  const double value = std::strtod(begin, &end);
-  return end == begin ? std::nan("") : value;
-}
-
 } // namespace
 
 BOOST_AUTO_TEST_CASE(compare_saves_the_labels_of_every_method) {
   Files files;
   const std::string labels = files.path("labels");
   const std::string json_path = files.path("out.json");
-  const Run run = files.compare(files.path("cube.off") + " --charts 6 --methods ours,ours-no-ms,sharp" +
-                                " --reference " + files.path("sides.seg") + " --save-labels " +
-                                labels + " --json " + json_path);
+  const Run run = files.compare(
+      files.path("cube.off") + " --charts 6 --methods ours,ours-no-ms,sharp" + " --reference " +
+      files.path("sides.seg") + " --save-labels " + labels + " --json " + json_path);
   BOOST_TEST_REQUIRE(run.status == 0, run.err);
   BOOST_TEST(run.out.find("192 faces; 6 charts asked") != std::string::npos, run.out);
 
   // One file per method run, none for the others; 192 lines each.
   std::set<std::string> written;
-  for (const auto& entry : fs::directory_iterator(labels))
+  for (const auto &entry : fs::directory_iterator(labels))
     written.insert(entry.path().filename().string());
   BOOST_TEST((written == std::set<std::string>{"ours.seg", "ours-no-ms.seg", "sharp.seg"}));
   const std::vector<long> sides = read_labels(files.path("sides.seg"));
@@ -191,16 +179,19 @@ BOOST_AUTO_TEST_CASE(compare_saves_the_labels_of_every_method) {
       BOOST_TEST(std::stod(row[i]) == 0., method << " column " << i << "\n" << run.out);
   }
 
-  const std::string json = Files::read(json_path);
-  BOOST_TEST(json_value(json, "faces") == 192.);
-  BOOST_TEST(json_value(json, "charts") == 6.);
-  BOOST_TEST(json.find("\"distance\": \"feature\"") != std::string::npos, json);
-  const std::size_t sharp = json.find("\"method\": \"sharp\"");
-  BOOST_TEST_REQUIRE(sharp != std::string::npos, json);
-  BOOST_TEST(json_value(json, "segments", sharp) == 6.);
-  BOOST_TEST(json_value(json, "hamming_distance", sharp) == 0.);
-  BOOST_TEST(json_value(json, "one_minus_rand_index", sharp) == 0.);
-  BOOST_TEST(json.find("sharp.seg\"", sharp) != std::string::npos, json);
+  const nlohmann::json json = Files::read_json(json_path);
+  BOOST_TEST(json["faces"].get<double>() == 192.);
+  BOOST_TEST(json["charts"].get<double>() == 6.);
+  BOOST_TEST(json["distance"].get<std::string>() == "feature");
+  const nlohmann::json *sharp = nullptr;
+  for (const nlohmann::json &method : json["methods"])
+    if (method["method"] == "sharp")
+      sharp = &method;
+  BOOST_TEST_REQUIRE(sharp != nullptr, json.dump());
+  BOOST_TEST((*sharp)["segments"].get<double>() == 6.);
+  BOOST_TEST((*sharp)["metrics"]["hamming_distance"].get<double>() == 0.);
+  BOOST_TEST((*sharp)["metrics"]["one_minus_rand_index"].get<double>() == 0.);
+  BOOST_TEST((*sharp)["labels"].get<std::string>() == labels + "/sharp.seg");
 }
 
 BOOST_AUTO_TEST_CASE(compare_labels_follow_the_input_faces) {
@@ -282,7 +273,8 @@ BOOST_AUTO_TEST_CASE(benchmark_on_a_one_model_folder) {
   files.write("psb/nSeg-ByModel.txt", "6\n");
   const std::string tool = std::string("'") + MSSEG_TOOL_PATH + "' benchmark " + psb.string();
   const std::string out = files.path("bench.txt");
-  int raw = std::system((tool + " --methods ours,sharp --distance crease >'" + out + "' 2>/dev/null").c_str());
+  int raw = std::system(
+      (tool + " --methods ours,sharp --distance crease >'" + out + "' 2>/dev/null").c_str());
   BOOST_TEST_REQUIRE((WIFEXITED(raw) && WEXITSTATUS(raw) == 0));
   const std::string text = Files::read(out);
   BOOST_TEST(text.find("ours and ours-no-ms with --distance crease") != std::string::npos, text);

@@ -18,7 +18,7 @@ namespace {
 
 // Faces 2c = (b_c, b_c+1, t_c) and 2c+1 = (b_c+1, t_c+1, t_c) of three unit columns, with
 // b_c = (c, 0, 0) as vertex 2c and t_c = (c, 1, 0) as vertex 2c+1; all of area 1/2.
-const char* const strip_off = "OFF\n8 6 0\n"
+const char *const strip_off = "OFF\n8 6 0\n"
                               "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n2 1 0\n3 0 0\n3 1 0\n"
                               "3 0 2 1\n3 2 3 1\n3 2 4 3\n3 4 5 3\n3 4 6 5\n3 6 7 5\n";
 const double strip_radius = (std::sqrt(50.) + std::sqrt(26.) + std::sqrt(2.)) / 18;
@@ -32,23 +32,11 @@ struct Files : tool_test::Sandbox {
     write("r.seg", "0\n1\n3\n2\n2\n2\n");
     write("one.seg", "4\n4\n4\n4\n4\n4\n");
   }
-  Run evaluate(const std::string& arguments) const { return run("evaluate", arguments); }
+  Run evaluate(const std::string &arguments) const { return run("evaluate", arguments); }
 };
 
-/// the number after `"key": ` in a JSON text (the first one); NaN for null or when absent.
-double json_value(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const std::string quoted = "\"" + key + "\": ";
-  const std::size_t at = json.find(quoted, from);
-  if (at == std::string::npos)
-    return std::nan("");
-  const char* begin = json.c_str() + at + quoted.size();
-  char* end = nullptr;
-  const double value = std::strtod(begin, &end);
-  return end == begin ? std::nan("") : value;
-}
-
 /// the mean column of the table row `name`; NaN for n/a.
-double table_mean(const std::string& out, const std::string& name) {
+double table_mean(const std::string &out, const std::string &name) {
   std::istringstream lines(out);
   std::string line;
   while (std::getline(lines, line)) {
@@ -90,33 +78,33 @@ BOOST_AUTO_TEST_CASE(evaluate_json_per_reference_and_mean) {
                                  files.path("r.seg") + " " + files.path("s.seg") + " " +
                                  files.path("one.seg") + " --json " + json_path);
   BOOST_TEST_REQUIRE(run.status == 0, run.err);
-  const std::string json = Files::read(json_path);
-  BOOST_TEST_REQUIRE(!json.empty());
-  BOOST_TEST(json_value(json, "faces") == 6.);
-  BOOST_TEST(json_value(json, "segments") == 3.);
+  const nlohmann::json json = Files::read_json(json_path);
+  BOOST_TEST(json["faces"].get<double>() == 6.);
+  BOOST_TEST(json["segments"].get<double>() == 3.);
+  BOOST_TEST_REQUIRE(json["references"].size() == 3u);
 
-  const std::size_t first = json.find("\"references\"");
-  BOOST_TEST_REQUIRE(first != std::string::npos);
-  check_close(json_value(json, "hamming_rm", first), 1. / 6, 1e-12);
-  check_close(json_value(json, "hamming_rf", first), 1. / 3, 1e-12);
-  check_close(json_value(json, "one_minus_rand_index", first), 4. / 15, 1e-12);
-  check_close(json_value(json, "global_consistency_error", first), 2. / 9, 1e-12);
-  check_close(json_value(json, "local_consistency_error", first), 1. / 12, 1e-12);
-  check_close(json_value(json, "cut_discrepancy", first), 0.25 / strip_radius, 1e-12);
+  const nlohmann::json &first = json["references"][0]["metrics"];
+  check_close(first["hamming_rm"].get<double>(), 1. / 6, 1e-12);
+  check_close(first["hamming_rf"].get<double>(), 1. / 3, 1e-12);
+  check_close(first["one_minus_rand_index"].get<double>(), 4. / 15, 1e-12);
+  check_close(first["global_consistency_error"].get<double>(), 2. / 9, 1e-12);
+  check_close(first["local_consistency_error"].get<double>(), 1. / 12, 1e-12);
+  check_close(first["cut_discrepancy"].get<double>(), 0.25 / strip_radius, 1e-12);
 
   // Against one segment: Rm = 2/3 (the best segment covers a third), Rf = 0, and no CD.
-  const std::size_t third = json.find("one.seg", first);
-  BOOST_TEST_REQUIRE(third != std::string::npos);
-  BOOST_TEST(json.find("\"cut_discrepancy\": null", third) != std::string::npos);
-  check_close(json_value(json, "hamming_rm", third), 2. / 3, 1e-12);
-  check_close(json_value(json, "hamming_rf", third), 0, 1e-12);
+  const nlohmann::json &third = json["references"][2];
+  BOOST_TEST(third["path"].get<std::string>() == files.path("one.seg"));
+  BOOST_TEST(third["metrics"]["cut_discrepancy"].is_null());
+  check_close(third["metrics"]["hamming_rm"].get<double>(), 2. / 3, 1e-12);
+  check_close(third["metrics"]["hamming_rf"].get<double>(), 0, 1e-12);
 
   // Means over the three references; CD over the two where it is defined.
-  check_close(json_value(json, "hamming_rm"), (1. / 6 + 0 + 2. / 3) / 3, 1e-12);
-  check_close(json_value(json, "hamming_rf"), (1. / 3 + 0 + 0) / 3, 1e-12);
-  check_close(json_value(json, "cut_discrepancy"), 0.25 / strip_radius / 2, 1e-12);
+  const nlohmann::json &mean = json["mean"];
+  check_close(mean["hamming_rm"].get<double>(), (1. / 6 + 0 + 2. / 3) / 3, 1e-12);
+  check_close(mean["hamming_rf"].get<double>(), (1. / 3 + 0 + 0) / 3, 1e-12);
+  check_close(mean["cut_discrepancy"].get<double>(), 0.25 / strip_radius / 2, 1e-12);
   // 1 - RI against one segment: the 3 pairs inside segments agree, the other 12 do not.
-  check_close(json_value(json, "one_minus_rand_index"), (4. / 15 + 0 + 12. / 15) / 3, 1e-12);
+  check_close(mean["one_minus_rand_index"].get<double>(), (4. / 15 + 0 + 12. / 15) / 3, 1e-12);
   BOOST_TEST(run.out.find("CD is defined for 2 of 3 references") != std::string::npos, run.out);
 }
 

@@ -8,6 +8,8 @@
 #define BOOST_TEST_MODULE test_tool_hostile_input
 #include <boost/test/unit_test.hpp>
 
+#include "tool_sandbox.h"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,107 +28,61 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const tetrahedron = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+const char *const tetrahedron = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
                                 "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 /// an octahedron-like closed mesh of 8 faces.
-const char* const octahedron = "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+const char *const octahedron = "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
                                "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n"
                                "3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
 
-struct Run {
-  int status = -1; ///< exit status; -1 when killed or not exited normally
-  bool timed_out = false;
-  std::string out, err;
-};
+using tool_test::Run;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string read_file(const fs::path &path) {
+  return tool_test::Sandbox::read(path.string());
 }
 
-struct Sandbox {
-  fs::path dir = fs::temp_directory_path() / ("msseg_test_tool_hostile_" + std::to_string(getpid()));
-  fs::path scratch = fs::temp_directory_path() / ("msseg_test_tool_hostile_out_" + std::to_string(getpid()));
-  Sandbox() {
-    fs::remove_all(dir);
-    fs::remove_all(scratch);
-    fs::create_directories(dir);
-    fs::create_directories(scratch);
-  }
+struct Sandbox : tool_test::Sandbox {
+  Sandbox() : tool_test::Sandbox("test_tool_hostile") {}
   ~Sandbox() {
-    std::error_code ec;
+    std::error_code ec; // let the base class remove a read-only folder a test made
     fs::permissions(dir / "readonly", fs::perms::owner_all, ec);
-    fs::remove_all(dir, ec);
-    fs::remove_all(scratch, ec);
-  }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(dir / name, std::ios::binary) << bytes;
-    return path(name);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-  std::string out(const std::string& name) const { return (scratch / name).string(); }
-
-  /// every regular file of `dir` with its bytes: the inputs, which no run may modify.
-  std::map<std::string, std::string> snapshot() const {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-      if (entry.is_regular_file())
-        files[entry.path().string()] = read_file(entry.path());
-    return files;
   }
 
-  /// runs `msseg segment ARGUMENTS` under timeout(1); checks the inputs are unchanged.
-  Run segment(const std::string& arguments) const {
+  /// runs `msseg segment ARGUMENTS`, killed after 120 s; checks the inputs are unchanged.
+  Run segment(const std::string &arguments) const {
     const auto before = snapshot();
-    const std::string out_file = (scratch / "stdout.txt").string(), err_file = (scratch / "stderr.txt").string();
-    const std::string command = "timeout -k 5 120 '" + std::string(MSSEG_TOOL_PATH) + "' segment " +
-                                arguments + " >'" + out_file + "' 2>'" + err_file + "' </dev/null";
-    const int raw = std::system(command.c_str());
-    Run run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.timed_out = run.status == 124 || run.status == 137;
-    run.out = read_file(out_file);
-    run.err = read_file(err_file);
+    const Run run = tool_test::Sandbox::run("segment", arguments, 120);
     BOOST_TEST(!run.timed_out, "timed out (hang?): segment " << arguments);
     BOOST_TEST(snapshot() == before, "an input file was modified by: segment " << arguments);
     return run;
   }
 };
 
-std::string quote(const std::string& path) { return "'" + path + "'"; }
+std::string quote(const std::string &path) {
+  return "'" + path + "'";
+}
 
 /// exit status 2, exactly one line on stderr, starting with the subcommand's prefix and
 /// containing `needle`.
-void expect_error(const Run& run, const std::string& needle, const std::string& what) {
+void expect_error(const Run &run, const std::string &needle, const std::string &what) {
   BOOST_TEST(run.status == 2, what << ": status " << run.status << ", stderr: " << run.err);
   BOOST_TEST(!run.err.empty(), what);
   BOOST_TEST(run.err.find('\n') == run.err.size() - 1, what << ": not one line: " << run.err);
   BOOST_TEST(run.err.rfind("msseg segment: error: ", 0) == 0, what << ": " << run.err);
-  BOOST_TEST(run.err.find(needle) != std::string::npos, what << ": expected '" << needle << "' in: " << run.err);
+  BOOST_TEST(run.err.find(needle) != std::string::npos,
+             what << ": expected '" << needle << "' in: " << run.err);
 }
 
-/// the number after `"key": ` in a JSON text; -1 when absent.
-double json_number(const std::string& json, const std::string& key) {
-  const std::string quoted = "\"" + key + "\": ";
-  const std::size_t at = json.find(quoted);
-  if (at == std::string::npos)
-    return -1;
-  return std::strtod(json.c_str() + at + quoted.size(), nullptr);
+/// whether one of the repairs the statistics list contains `text`.
+bool has_repair(const nlohmann::json &stats, const std::string &text) {
+  for (const nlohmann::json &repair : stats["repairs"])
+    if (repair.get<std::string>().find(text) != std::string::npos)
+      return true;
+  return false;
 }
 
-std::string json_string(const std::string& json, const std::string& key) {
-  const std::string quoted = "\"" + key + "\": \"";
-  const std::size_t at = json.find(quoted);
-  if (at == std::string::npos)
-    return "";
-  const std::size_t begin = at + quoted.size();
-  return json.substr(begin, json.find('"', begin) - begin);
-}
-
-std::vector<long> read_labels(const std::string& path) {
+std::vector<long> read_labels(const std::string &path) {
   std::ifstream in(path);
   std::vector<long> labels;
   long l;
@@ -137,9 +93,11 @@ std::vector<long> read_labels(const std::string& path) {
 
 /// a successful run: status 0, the output mesh written, one label per input face, and the
 /// statistics; returns the statistics JSON.
-std::string expect_success(const Sandbox& box, const std::string& input, const std::string& options,
-                           std::size_t input_faces, const std::string& what) {
-  const std::string out = box.out("result.ply"), labels = box.out("result.seg"), stats = box.out("result.json");
+nlohmann::json expect_success(const Sandbox &box, const std::string &input,
+                              const std::string &options, std::size_t input_faces,
+                              const std::string &what) {
+  const std::string out = box.out("result.ply"), labels = box.out("result.seg"),
+                    stats = box.out("result.json");
   fs::remove(out);
   fs::remove(labels);
   fs::remove(stats);
@@ -150,12 +108,12 @@ std::string expect_success(const Sandbox& box, const std::string& input, const s
   BOOST_TEST(read_file(out).rfind("ply", 0) == 0, what);
   const std::vector<long> l = read_labels(labels);
   BOOST_TEST(l.size() == input_faces, what);
-  const std::string json = read_file(stats);
-  const double charts = json_number(json, "charts");
+  const nlohmann::json json = Sandbox::read_json(stats);
+  const double charts = json["charts"].get<double>();
   for (long x : l)
     BOOST_TEST((x >= 0 && x < charts), what << ": label " << x << " of " << charts << " charts");
-  BOOST_TEST(json_string(json, "stop_reason") != "", what);
-  BOOST_TEST(json_string(json, "stop_reason") != "not run", what);
+  BOOST_TEST(json["stop_reason"].get<std::string>() != "", what);
+  BOOST_TEST(json["stop_reason"].get<std::string>() != "not run", what);
   return json;
 }
 
@@ -165,7 +123,7 @@ BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
   Sandbox box;
   std::mt19937 rng(6);
   std::string garbage(4096, '\0');
-  for (char& c : garbage)
+  for (char &c : garbage)
     c = char(rng() & 0xff);
   const std::string tet(tetrahedron);
   struct Case {
@@ -187,54 +145,68 @@ BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
       {"truncated_face.off", tet.substr(0, tet.size() - 4), "announces 3 vertices but lists 1"},
       {"huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n", "truncated"},
       {"truncated.ply",
-       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float "
+       "y\n"
        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
            std::string(20, '\0'),
        "truncated"},
       {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "NaN"},
       {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "NaN"},
       {"nan.ply",
-       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 nan 0\n0 1 0\n3 0 1 2\n",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 nan 0\n0 1 "
+       "0\n3 0 1 2\n",
        "NaN"},
       {"inf.off", "OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "infinite"},
       {"minus_inf.off", "OFF\n3 1 0\n0 0 0\n-inf 0 0\n0 1 0\n3 0 1 2\n", "infinite"},
       {"overflow.off", "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n", "infinite"},
       {"inf.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n", "infinite"},
-      {"big.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n", "beyond the supported magnitude"},
+      {"big.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n",
+       "beyond the supported magnitude"},
       {"big.obj", "v 0 0 0\nv 0 -1e300 0\nv 0 1 0\nf 1 2 3\n", "beyond the supported magnitude"},
       {"index_out_of_range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "out of range"},
-      {"negative_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "not a non-negative integer"},
-      {"huge_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999999999\n", "non-negative integer"},
-      {"index_out_of_range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "has vertex index 9, out of range (3 vertices)"},
+      {"negative_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
+       "not a non-negative integer"},
+      {"huge_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999999999\n",
+       "non-negative integer"},
+      {"index_out_of_range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+       "has vertex index 9, out of range (3 vertices)"},
       {"index_next.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "out of range"},
       {"index_zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "out of range"},
       {"index_negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "out of range"},
       {"index_out_of_range.ply",
-       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 "
+       "0 1 3\n",
        "out of range"},
-      {"slivers.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0.5 1e-17 0\n0.5 -1e-17 0\n3 0 1 2\n3 0 3 1\n", "degenerate"},
+      {"slivers.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0.5 1e-17 0\n0.5 -1e-17 0\n3 0 1 2\n3 0 3 1\n",
+       "degenerate"},
       {"no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
-      {"all_degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 2 2 2\n", "every face is degenerate"},
-      {"all_collinear.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", "every face has zero area"},
+      {"all_degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 2 2 2\n",
+       "every face is degenerate"},
+      {"all_collinear.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n",
+       "every face has zero area"},
       {"homogeneous.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", "not supported"},
       {"binary.off", "OFF BINARY\n" + garbage.substr(0, 64), "not supported"},
       {"unknown.xyz", tet, "unsupported format"},
       {"noextension", tet, "no extension"},
   };
-  for (const Case& c : cases) {
+  for (const Case &c : cases) {
     const std::string input = box.write(c.name, c.bytes);
     // An existing output must survive a failed run untouched.
     const std::string out = box.out("kept.ply");
     std::ofstream(out, std::ios::binary) << "previous result";
     const Run run = box.segment(quote(input) + " -o " + quote(out) + " --quiet");
     expect_error(run, c.needle, c.name);
-    BOOST_TEST(run.err.find(c.name) != std::string::npos, c.name << ": message names the file: " << run.err);
+    BOOST_TEST(run.err.find(c.name) != std::string::npos,
+               c.name << ": message names the file: " << run.err);
     BOOST_TEST(read_file(out) == "previous result", c.name << ": existing output modified");
   }
   // missing file, and a directory as input
-  Run run = box.segment(quote(box.path("missing.off")) + " -o " + quote(box.out("o.ply")) + " --quiet");
+  Run run =
+      box.segment(quote(box.path("missing.off")) + " -o " + quote(box.out("o.ply")) + " --quiet");
   expect_error(run, "no such file", "missing input");
   fs::create_directories(box.dir / "folder.off");
   run = box.segment(quote(box.path("folder.off")) + " -o " + quote(box.out("o.ply")) + " --quiet");
@@ -245,62 +217,70 @@ BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
 BOOST_AUTO_TEST_CASE(repairable_input_gives_the_documented_result) {
   Sandbox box;
   // isolated vertices: removed and reported, labels still one per input face
-  const std::string isolated = box.write(
-      "isolated.off", "OFF\n6 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n6 6 6\n"
-                      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
-  std::string json = expect_success(box, isolated, "--charts 2", 4, "isolated vertices");
-  BOOST_TEST(json.find("removed 2 vertices used by no face") != std::string::npos, json);
-  BOOST_TEST(json_number(json, "faces") == 4);
-  BOOST_TEST(json_number(json, "charts") == 2);
+  const std::string isolated =
+      box.write("isolated.off", "OFF\n6 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n6 6 6\n"
+                                "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  nlohmann::json json = expect_success(box, isolated, "--charts 2", 4, "isolated vertices");
+  BOOST_TEST(has_repair(json, "removed 2 vertices used by no face"), json.dump());
+  BOOST_TEST(json["faces"].get<double>() == 4);
+  BOOST_TEST(json["charts"].get<double>() == 2);
   // the repair is reported on stderr too
   Run run = box.segment(quote(isolated) + " -o " + quote(box.out("r.ply")));
   BOOST_TEST(run.status == 0);
-  BOOST_TEST(run.err.find("repaired: removed 2 vertices used by no face") != std::string::npos, run.err);
+  BOOST_TEST(run.err.find("repaired: removed 2 vertices used by no face") != std::string::npos,
+             run.err);
 
   // a single triangle: 1 face, 1 chart, whatever N_c asks for
-  const std::string triangle = box.write("triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  for (const char* charts : {"1", "20", "1000000"}) {
+  const std::string triangle =
+      box.write("triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  for (const char *charts : {"1", "20", "1000000"}) {
     json = expect_success(box, triangle, std::string("--charts ") + charts, 1, "single triangle");
-    BOOST_TEST(json_number(json, "faces") == 1);
-    BOOST_TEST(json_number(json, "charts") == 1);
-    BOOST_TEST(json.find("\"repairs\": []") != std::string::npos, json);
+    BOOST_TEST(json["faces"].get<double>() == 1);
+    BOOST_TEST(json["charts"].get<double>() == 1);
+    BOOST_TEST(json["repairs"].empty(), json.dump());
   }
   // single triangle with --hg/--hn given, literal, and without mean shift
-  for (const char* options : {"--hg 0.5 --hn 0.5", "--literal", "--no-mean-shift", "--distance mcgim"})
+  for (const char *options :
+       {"--hg 0.5 --hn 0.5", "--literal", "--no-mean-shift", "--distance mcgim"})
     expect_success(box, triangle, options, 1, std::string("single triangle ") + options);
 
   // a triangle in OBJ, STL and PLY
-  expect_success(box, box.write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "", 1, "OBJ triangle");
+  expect_success(box, box.write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "", 1,
+                 "OBJ triangle");
   expect_success(box,
-                 box.write("triangle.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
-                                           "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"),
+                 box.write("triangle.stl",
+                           "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                           "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"),
                  "", 1, "STL triangle");
-  expect_success(box,
-                 box.write("triangle.ply",
-                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
-                 "", 1, "PLY triangle");
+  expect_success(
+      box,
+      box.write("triangle.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+      "", 1, "PLY triangle");
 
   // a degenerate face among good ones: dropped, reported, and still labelled
-  const std::string with_degenerate = box.write(
-      "with_degenerate.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                             "3 0 2 1\n3 0 1 3\n3 1 1 2\n3 0 3 2\n3 1 2 3\n");
+  const std::string with_degenerate =
+      box.write("with_degenerate.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                       "3 0 2 1\n3 0 1 3\n3 1 1 2\n3 0 3 2\n3 1 2 3\n");
   json = expect_success(box, with_degenerate, "--charts 4", 5, "degenerate face");
-  BOOST_TEST(json.find("dropped 1 degenerate face") != std::string::npos, json);
+  BOOST_TEST(has_repair(json, "dropped 1 degenerate face"), json.dump());
   // a zero-area face kept among good ones
-  const std::string with_zero_area = box.write(
-      "with_zero_area.off", "OFF\n5 3 0\n0 0 0\n2 0 0\n0 1 0\n1 0 0\n3 0 0\n3 0 1 2\n3 0 3 1\n3 1 3 4\n");
+  const std::string with_zero_area =
+      box.write("with_zero_area.off",
+                "OFF\n5 3 0\n0 0 0\n2 0 0\n0 1 0\n1 0 0\n3 0 0\n3 0 1 2\n3 0 3 1\n3 1 3 4\n");
   json = expect_success(box, with_zero_area, "--charts 2", 3, "zero-area faces");
-  BOOST_TEST(json.find("zero-area face") != std::string::npos, json);
+  BOOST_TEST(has_repair(json, "zero-area face"), json.dump());
   // quads and CRLF
-  const std::string quads = box.write(
-      "quads_crlf.off", "OFF\r\n8 6 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n0 0 1\r\n1 0 1\r\n1 1 1\r\n"
-                        "0 1 1\r\n4 0 3 2 1\r\n4 4 5 6 7\r\n4 0 1 5 4\r\n4 1 2 6 5\r\n4 2 3 7 6\r\n"
-                        "4 3 0 4 7\r\n");
+  const std::string quads =
+      box.write("quads_crlf.off",
+                "OFF\r\n8 6 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n0 0 1\r\n1 0 1\r\n1 1 1\r\n"
+                "0 1 1\r\n4 0 3 2 1\r\n4 4 5 6 7\r\n4 0 1 5 4\r\n4 1 2 6 5\r\n4 2 3 7 6\r\n"
+                "4 3 0 4 7\r\n");
   json = expect_success(box, quads, "--charts 6", 6, "quads with CRLF");
-  BOOST_TEST(json_number(json, "faces") == 12);
-  BOOST_TEST(json.find("triangulated 6 non-triangle faces into 12 triangles") != std::string::npos, json);
+  BOOST_TEST(json["faces"].get<double>() == 12);
+  BOOST_TEST(has_repair(json, "triangulated 6 non-triangle faces into 12 triangles"), json.dump());
 }
 
 BOOST_AUTO_TEST_CASE(chart_counts_at_the_extremes) {
@@ -314,53 +294,58 @@ BOOST_AUTO_TEST_CASE(chart_counts_at_the_extremes) {
   expect_error(run, "charts", "N_c = many");
   // Boost.Program_options wraps negative values of unsigned options: they must be refused,
   // in every spelling; and thread counts TBB cannot create (it hung or threw bad_alloc).
-  for (const char* option : {"--charts -3", "--charts=-3", "-n -3", "-n-3", "--seed -1", "--threads -1",
-                             "--max-iterations -1", "--charts 99999999999999999999999"}) {
+  for (const char *option :
+       {"--charts -3", "--charts=-3", "-n -3", "-n-3", "--seed -1", "--threads -1",
+        "--max-iterations -1", "--charts 99999999999999999999999"}) {
     run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + option + " --quiet");
-    expect_error(run, std::string(option).find("-n") == 0 ? "--charts" : std::string(option).substr(0, 7), option);
+    expect_error(
+        run, std::string(option).find("-n") == 0 ? "--charts" : std::string(option).substr(0, 7),
+        option);
   }
-  for (const char* option : {"--threads 4097", "--threads 2147483648", "--threads 4294967295"}) {
+  for (const char *option : {"--threads 4097", "--threads 2147483648", "--threads 4294967295"}) {
     run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + option + " --quiet");
     expect_error(run, "--threads must be at most", option);
   }
   expect_success(box, octa, "--threads 1 --charts 3", 8, "one thread");
   expect_success(box, octa, "--threads 64 --charts 3", 8, "64 threads");
   // no Lloyd iteration allowed after seeding: stops at the limit, still with every chart
-  std::string limit_json = expect_success(box, octa, "--max-iterations 0 --charts 4", 8, "limit 0");
-  BOOST_TEST(json_number(limit_json, "charts") == 4);
-  BOOST_TEST(json_string(limit_json, "stop_reason") == "limit");
+  nlohmann::json limit_json =
+      expect_success(box, octa, "--max-iterations 0 --charts 4", 8, "limit 0");
+  BOOST_TEST(limit_json["charts"].get<double>() == 4);
+  BOOST_TEST(limit_json["stop_reason"].get<std::string>() == "limit");
   limit_json = expect_success(box, octa, "--max-iterations 1 --charts 4 --literal", 8, "limit 1");
-  BOOST_TEST(json_number(limit_json, "charts") == 4);
+  BOOST_TEST(limit_json["charts"].get<double>() == 4);
   BOOST_TEST(!fs::exists(box.out("o.ply")));
 
   // N_c greater than the number of faces: one chart per face
-  for (const char* charts : {"8", "9", "1000", "18446744073709551615"}) {
-    const std::string json = expect_success(box, octa, std::string("--charts ") + charts, 8,
-                                            std::string("N_c = ") + charts);
-    BOOST_TEST(json_number(json, "charts") == 8, charts);
+  for (const char *charts : {"8", "9", "1000", "18446744073709551615"}) {
+    const nlohmann::json json = expect_success(box, octa, std::string("--charts ") + charts, 8,
+                                               std::string("N_c = ") + charts);
+    BOOST_TEST(json["charts"].get<double>() == 8, charts);
   }
   // N_c smaller than the number of connected components: one chart per component
   std::string two = "OFF\n12 16 0\n";
   for (int shift : {0, 5})
-    for (const char* p : {"1 0 0", "-1 0 0", "0 1 0", "0 -1 0", "0 0 1", "0 0 -1"}) {
+    for (const char *p : {"1 0 0", "-1 0 0", "0 1 0", "0 -1 0", "0 0 1", "0 0 -1"}) {
       std::istringstream in(p);
       double x, y, z;
       in >> x >> y >> z;
       two += std::to_string(x + shift) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
     }
-  const char* faces[] = {"0 2 4", "2 1 4", "1 3 4", "3 0 4", "2 0 5", "1 2 5", "3 1 5", "0 3 5"};
+  const char *faces[] = {"0 2 4", "2 1 4", "1 3 4", "3 0 4", "2 0 5", "1 2 5", "3 1 5", "0 3 5"};
   for (int shift : {0, 6})
-    for (const char* f : faces) {
+    for (const char *f : faces) {
       std::istringstream in(f);
       int a, b, c;
       in >> a >> b >> c;
-      two += "3 " + std::to_string(a + shift) + " " + std::to_string(b + shift) + " " + std::to_string(c + shift) + "\n";
+      two += "3 " + std::to_string(a + shift) + " " + std::to_string(b + shift) + " " +
+             std::to_string(c + shift) + "\n";
     }
   const std::string pair = box.write("two_octahedra.off", two);
-  for (const char* charts : {"1", "2"}) {
-    const std::string json = expect_success(box, pair, std::string("--charts ") + charts, 16,
-                                            std::string("two components, N_c = ") + charts);
-    BOOST_TEST(json_number(json, "charts") == 2, charts);
+  for (const char *charts : {"1", "2"}) {
+    const nlohmann::json json = expect_success(box, pair, std::string("--charts ") + charts, 16,
+                                               std::string("two components, N_c = ") + charts);
+    BOOST_TEST(json["charts"].get<double>() == 2, charts);
     const std::vector<long> labels = read_labels(box.out("result.seg"));
     BOOST_TEST(labels.size() == 16u);
     for (int f = 1; f < 8; ++f) {
@@ -369,25 +354,28 @@ BOOST_AUTO_TEST_CASE(chart_counts_at_the_extremes) {
     }
     BOOST_TEST(labels[0] != labels[8]);
   }
-  const std::string json = expect_success(box, pair, "--charts 5", 16, "two components, N_c = 5");
-  BOOST_TEST(json_number(json, "charts") == 5);
+  const nlohmann::json json =
+      expect_success(box, pair, "--charts 5", 16, "two components, N_c = 5");
+  BOOST_TEST(json["charts"].get<double>() == 5);
 }
 
 BOOST_AUTO_TEST_CASE(bandwidths_out_of_range) {
   Sandbox box;
   const std::string octa = box.write("octahedron.off", octahedron);
-  for (const char* option : {"--hg", "--hn"}) {
-    for (const char* value : {"0", "-0", "-1", "-1e-300", "nan", "NaN", "-nan", "inf", "-inf", "1e999", "abc", "''"}) {
+  for (const char *option : {"--hg", "--hn"}) {
+    for (const char *value :
+         {"0", "-0", "-1", "-1e-300", "nan", "NaN", "-nan", "inf", "-inf", "1e999", "abc", "''"}) {
       const std::string what = std::string(option) + " " + value;
-      const Run run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + what + " --quiet");
+      const Run run =
+          box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + what + " --quiet");
       expect_error(run, option, what);
     }
     BOOST_TEST(!fs::exists(box.out("o.ply")));
     // so large that every face is every face's neighbour: valid, documented, and finishes
-    for (const char* value : {"2", "1e6", "1e100", "1e300", "1.7e308", "1e-300"}) {
+    for (const char *value : {"2", "1e6", "1e100", "1e300", "1.7e308", "1e-300"}) {
       const std::string what = std::string(option) + " " + value;
-      const std::string json = expect_success(box, octa, what + " --charts 4", 8, what);
-      BOOST_TEST(json_number(json, "charts") == 4, what);
+      const nlohmann::json json = expect_success(box, octa, what + " --charts 4", 8, what);
+      BOOST_TEST(json["charts"].get<double>() == 4, what);
     }
   }
   // both huge at once, and both tiny
@@ -402,7 +390,8 @@ BOOST_AUTO_TEST_CASE(output_paths_that_must_be_refused) {
   // the output is the input file, under its own name or another spelling
   Run run = box.segment(quote(octa) + " -o " + quote(octa) + " --quiet");
   expect_error(run, "is the input file", "output = input");
-  const std::string other_spelling = (box.dir / "." / ".." / box.dir.filename() / "octahedron.off").string();
+  const std::string other_spelling =
+      (box.dir / "." / ".." / box.dir.filename() / "octahedron.off").string();
   run = box.segment(quote(octa) + " -o " + quote(other_spelling) + " --quiet");
   expect_error(run, "is the input file", "output = input, other spelling");
   fs::create_symlink(box.dir / "octahedron.off", box.scratch / "link.off");
@@ -411,8 +400,9 @@ BOOST_AUTO_TEST_CASE(output_paths_that_must_be_refused) {
   fs::create_hard_link(box.dir / "octahedron.off", box.dir / "hardlink.off");
   run = box.segment(quote(octa) + " -o " + quote(box.path("hardlink.off")) + " --quiet");
   expect_error(run, "is the input file", "output = hard link to input");
-  for (const char* option : {"--labels", "--stats", "--png"}) {
-    run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + option + " " + quote(octa) + " --quiet");
+  for (const char *option : {"--labels", "--stats", "--png"}) {
+    run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + option + " " +
+                      quote(octa) + " --quiet");
     expect_error(run, "is the input file", std::string(option) + " = input");
   }
   // an output format that is not written
@@ -435,7 +425,8 @@ BOOST_AUTO_TEST_CASE(output_paths_that_must_be_refused) {
   fs::create_directories(readonly);
   fs::permissions(readonly, fs::perms::owner_read | fs::perms::owner_exec);
   const bool enforced = access(readonly.c_str(), W_OK) != 0;
-  const std::string unwritable = enforced ? (readonly / "o.ply").string() : std::string("/proc/msseg_test_o.ply");
+  const std::string unwritable =
+      enforced ? (readonly / "o.ply").string() : std::string("/proc/msseg_test_o.ply");
   run = box.segment(quote(octa) + " -o " + quote(unwritable) + " --quiet");
   expect_error(run, "cannot write", "unwritable folder");
   BOOST_TEST(!fs::exists(unwritable));
