@@ -117,19 +117,18 @@ nlohmann::json expect_success(const Sandbox &box, const std::string &input,
   return json;
 }
 
-} // namespace
+/// A file that loading must refuse, and a word the error names.
+struct Malformed_file {
+  std::string name, bytes, needle;
+};
 
-BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
-  Sandbox box;
+std::vector<Malformed_file> malformed_files() {
   std::mt19937 rng(6);
   std::string garbage(4096, '\0');
   for (char &c : garbage)
     c = char(rng() & 0xff);
   const std::string tet(tetrahedron);
-  struct Case {
-    std::string name, bytes, needle;
-  };
-  const std::vector<Case> cases = {
+  return {
       {"empty.off", "", "empty file"},
       {"empty.ply", "", "empty file"},
       {"empty.obj", "", "empty file"},
@@ -193,7 +192,13 @@ BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
       {"unknown.xyz", tet, "unsupported format"},
       {"noextension", tet, "no extension"},
   };
-  for (const Case &c : cases) {
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
+  Sandbox box;
+  for (const Malformed_file &c : malformed_files()) {
     const std::string input = box.write(c.name, c.bytes);
     // An existing output must survive a failed run untouched.
     const std::string out = box.out("kept.ply");
