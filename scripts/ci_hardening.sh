@@ -16,16 +16,17 @@ ctest_args=${MSSEG_ASAN_CTEST_ARGS:--LE slow|shared-data}
 # clang and its libFuzzer/sanitizer runtimes, on top of what setup.sh installs.
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev
           libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev
-          clang libclang-rt-14-dev)
+          libosmesa6-dev nlohmann-json3-dev clang libclang-rt-14-dev)
 ./scripts/install_packages.sh "${packages[@]}"
 
 echo "== 1/2: test suite under ASan + UBSan (build-asan)"
 sanitize="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-# -O1 keeps the instrumented suite fast enough; NDEBUG as in the Release build.
+# -O1 keeps the instrumented suite fast enough; NDEBUG as in the Release build. The Python
+# module stays out: an ASan-built extension cannot load into Debian's uninstrumented python3.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DMSSEG_BUILD_EXAMPLES=OFF -DMSSEG_BUILD_BENCH=OFF
+  -DMSSEG_BUILD_EXAMPLES=OFF -DMSSEG_BUILD_BENCH=OFF -DMSSEG_BUILD_PYTHON=OFF
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
