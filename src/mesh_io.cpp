@@ -13,11 +13,11 @@ namespace msseg_tool {
 Loaded_mesh load_mesh(const std::string& path) {
   Loaded_mesh loaded;
   try {
-    msseg::read_triangle_mesh_with_repair(path, loaded.mesh, loaded.input_face_to_face,
-                                          loaded.report);
+    loaded.report = msseg::read_triangle_mesh_with_repair(path, loaded.mesh);
   } catch (const msseg::Input_error& e) {
     throw Usage_error(e.what()); // bad input is the user's to fix: exit 2
   }
+  loaded.input_face_to_face = loaded.report.input_face_to_face;
   loaded.repairs = loaded.report.actions;
   return loaded;
 }

@@ -61,7 +61,8 @@ struct Loaded {
 Loaded load(const std::string& name, const std::string& contents) {
   Temp_dir dir;
   Loaded l;
-  msseg::read_triangle_mesh_with_repair(dir.write(name, contents), l.mesh, l.map, l.report);
+  l.report = msseg::read_triangle_mesh_with_repair(dir.write(name, contents), l.mesh);
+  l.map = l.report.input_face_to_face;
   return l;
 }
 
@@ -105,10 +106,8 @@ const std::string tetrahedron = "OFF\n4 4 0\n" + tetrahedron_vertices + tetrahed
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_missing_file) {
   Mesh mesh;
-  std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
   try {
-    msseg::read_triangle_mesh_with_repair("/nonexistent/msseg/mesh.off", mesh, map, report);
+    msseg::read_triangle_mesh_with_repair("/nonexistent/msseg/mesh.off", mesh);
     BOOST_FAIL("no error");
   } catch (const msseg::Input_error& e) {
     BOOST_CHECK_EQUAL(std::string(e.what()), "cannot read '/nonexistent/msseg/mesh.off': no such file");
@@ -119,10 +118,8 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_directory) {
   Temp_dir dir;
   fs::create_directory(dir.path / "folder.off");
   Mesh mesh;
-  std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
   BOOST_CHECK_EXCEPTION(
-      msseg::read_triangle_mesh_with_repair((dir.path / "folder.off").string(), mesh, map, report),
+      msseg::read_triangle_mesh_with_repair((dir.path / "folder.off").string(), mesh),
       msseg::Input_error, [](const msseg::Input_error& e) { return contains(e.what(), "it is a directory"); });
 }
 
@@ -339,14 +336,12 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_crlf_and_variants) {
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
   Mesh mesh;
-  std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
   std::istringstream ply("ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
                          "property double z\nelement face 2\nproperty list uchar int vertex_indices\n"
                          "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 0 1\n");
-  msseg::read_triangle_mesh_with_repair(ply, "PLY", mesh, map, report);
+  msseg::Mesh_repair_report report = msseg::read_triangle_mesh_with_repair(ply, "PLY", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 2u);
-  BOOST_CHECK(map == std::vector<std::size_t>({0, 0}));
+  BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 0}));
   BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
   BOOST_CHECK_EQUAL(report.dropped_degenerate_faces, 1u);
 
@@ -360,12 +355,12 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
   const std::int32_t ids[3] = {0, 1, 2};
   bin.append(reinterpret_cast<const char*>(ids), sizeof ids);
   std::istringstream binary(bin);
-  msseg::read_triangle_mesh_with_repair(binary, ".ply", mesh, map, report);
+  report = msseg::read_triangle_mesh_with_repair(binary, ".ply", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 1u);
   BOOST_CHECK(report.empty());
 
   std::istringstream off(tetrahedron);
-  BOOST_CHECK_THROW(msseg::read_triangle_mesh_with_repair(off, "gltf", mesh, map, report), msseg::Input_error);
+  BOOST_CHECK_THROW(msseg::read_triangle_mesh_with_repair(off, "gltf", mesh), msseg::Input_error);
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_polyhedron) {
@@ -373,11 +368,10 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_polyhedron) {
   const std::string soup = "OFF\n4 6 0\n" + tetrahedron_vertices +
                            "3 0 2 1\n3 0 0 3\n3 0 1 3\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   Polyhedron polyhedron;
-  std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
-  msseg::read_triangle_mesh_with_repair(dir.write("p.off", soup), polyhedron, map, report);
+  const msseg::Mesh_repair_report report =
+      msseg::read_triangle_mesh_with_repair(dir.write("p.off", soup), polyhedron);
   BOOST_CHECK_EQUAL(num_faces(polyhedron), 4u);
-  BOOST_CHECK(map == std::vector<std::size_t>({0, 1, 1, 1, 2, 3}));
+  BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 1, 1, 1, 2, 3}));
   // faces(polyhedron) is in insertion order: face 2 is the soup's (1 2 3)
   auto f = std::next(faces(polyhedron).begin(), 2);
   std::set<double> sum;

@@ -46,8 +46,9 @@ struct Loaded {
 
 Loaded load(const std::string& name) {
   Loaded l;
-  msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name, l.mesh,
-                                        l.map, l.report);
+  l.report =
+      msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name, l.mesh);
+  l.map = l.report.input_face_to_face;
   BOOST_TEST_MESSAGE(name << ": " << l.report.summary());
   BOOST_CHECK_EQUAL(l.report.input_faces, meshes.at(name).faces);
   BOOST_CHECK_EQUAL(l.report.input_vertices, meshes.at(name).vertices);
@@ -136,10 +137,8 @@ BOOST_AUTO_TEST_CASE(shared_load_real_meshes_stanford_bunny_unreferenced_vertice
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_polyhedron) {
   CGAL::Polyhedron_3<Kernel> polyhedron;
-  std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
-  msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/crank.off",
-                                        polyhedron, map, report);
+  const msseg::Mesh_repair_report report = msseg::read_triangle_mesh_with_repair(
+      msseg_test::shared_data_dir() + "meshes/crank.off", polyhedron);
   BOOST_CHECK_EQUAL(num_faces(polyhedron), 100016u);
   BOOST_CHECK_EQUAL(report.removed_duplicate_faces, 12u);
 }

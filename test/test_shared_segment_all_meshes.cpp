@@ -79,9 +79,9 @@ void segment_file(const std::string& path, Summary& summary) {
   CGAL::Real_timer timer;
   timer.start();
   Surface_mesh mesh;
-  std::vector<std::size_t> input_face_to_face;
   msseg::Mesh_repair_report report;
-  BOOST_REQUIRE_NO_THROW(msseg::read_triangle_mesh_with_repair(path, mesh, input_face_to_face, report));
+  BOOST_REQUIRE_NO_THROW(report = msseg::read_triangle_mesh_with_repair(path, mesh));
+  const std::vector<std::size_t>& input_face_to_face = report.input_face_to_face;
   BOOST_TEST(input_face_to_face.size() == report.input_faces, name);
   BOOST_TEST(CGAL::is_valid_polygon_mesh(mesh), name);
   BOOST_TEST(CGAL::is_triangle_mesh(mesh), name);
@@ -119,10 +119,8 @@ void segment_file(const std::string& path, Summary& summary) {
     BOOST_TEST(run(mesh, again_stats, again_count) == chart, name << ": second run differs");
     BOOST_TEST(again_count == count, name);
     Polyhedron poly;
-    std::vector<std::size_t> poly_map;
-    msseg::Mesh_repair_report poly_report;
-    msseg::read_triangle_mesh_with_repair(path, poly, poly_map, poly_report);
-    BOOST_TEST(poly_map == input_face_to_face, name);
+    const msseg::Mesh_repair_report poly_report = msseg::read_triangle_mesh_with_repair(path, poly);
+    BOOST_TEST(poly_report.input_face_to_face == input_face_to_face, name);
     std::map<Polyhedron::Facet_const_handle, std::size_t> store;
     BOOST_TEST(msseg::segment_mesh(poly, charts_wanted, boost::make_assoc_property_map(store)) == count, name);
     std::vector<std::size_t> poly_chart;

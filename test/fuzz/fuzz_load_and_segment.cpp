@@ -42,17 +42,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string format = bytes.compare(0, 3, "ply") == 0 ? "ply" : "off";
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   Mesh mesh;
-  std::vector<std::size_t> input_face_to_face;
   msseg::Mesh_repair_report report;
   try {
-    msseg::read_triangle_mesh_with_repair(in, format, mesh, input_face_to_face, report);
+    report = msseg::read_triangle_mesh_with_repair(in, format, mesh);
   } catch (const msseg::Input_error& e) {
     const std::string message = e.what();
     require(!message.empty() && message.find('\n') == std::string::npos, "one-line message");
     return 0;
   }
-  require(input_face_to_face.size() == report.input_faces, "one entry per input face");
-  for (std::size_t f : input_face_to_face)
+  require(report.input_face_to_face.size() == report.input_faces, "one entry per input face");
+  for (std::size_t f : report.input_face_to_face)
     require(f < num_faces(mesh), "entries are faces of the mesh");
   require(num_faces(mesh) > 0, "a mesh has faces");
   require(CGAL::is_valid_polygon_mesh(mesh), "valid halfedge mesh");

@@ -1,0 +1,333 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The steps of `polygon_soup_to_triangle_mesh_with_repair()`, one function each, in the order
+// it runs them. Each counts what it did in the report and adds its line to `report.actions`.
+// CGAL's `repair_polygon_soup()` steps that drop or merge polygons (`remove_invalid_polygons_
+// in_polygon_soup`, `split_pinched_polygons_in_polygon_soup`, `merge_duplicate_polygons_in_
+// polygon_soup`) erase polygons or append new ones at the end, and return only a count: after
+// them nothing says which input polygon became which triangle, so steps 2 and 4 are our own.
+#ifndef MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#define MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+
+#include <msseg/Mesh_repair_report.h>
+#include <msseg/input_error.h>
+#include <msseg/internal/text_cursor.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+using Triangle = std::array<std::size_t, 3>;
+using Polygons = std::vector<std::vector<std::size_t>>;
+constexpr std::size_t no_face = std::numeric_limits<std::size_t>::max();
+
+struct Triangle_hash {
+  std::size_t operator()(const Triangle &t) const {
+    std::size_t h = t[0];
+    h = h * 1000003u ^ t[1];
+    h = h * 1000003u ^ t[2];
+    return h;
+  }
+};
+
+/// the triangles of every polygon: polygon i became `triangles[first[i] .. first[i + 1])`.
+struct Polygon_triangles {
+  std::vector<Triangle> triangles;
+  std::vector<std::size_t> first{0};
+};
+
+/// throws `Input_error` for an empty soup, an index out of range, or a NaN, infinite or
+/// beyond `max_coordinate` coordinate: what no repair can fix.
+template <class Point>
+void check_polygon_soup(const std::vector<Point> &points, const Polygons &polygons,
+                        double max_coordinate) {
+  if (points.empty())
+    throw Input_error("no vertices");
+  if (polygons.empty())
+    throw Input_error("no faces");
+  for (std::size_t i = 0; i < polygons.size(); ++i)
+    for (std::size_t index : polygons[i])
+      if (index >= points.size()) {
+        // show a negative index read into size_t (OBJ, PLY) as written
+        const std::string shown = index > std::numeric_limits<std::size_t>::max() / 2
+                                      ? "-" + std::to_string(std::size_t(0) - index)
+                                      : std::to_string(index);
+        throw Input_error("face " + std::to_string(i) + " has vertex index " + shown +
+                          ", out of range (" + plural(points.size(), "vertex") + ")");
+      }
+  for (std::size_t v = 0; v < points.size(); ++v)
+    for (int c = 0; c < 3; ++c) {
+      const double x = CGAL::to_double(points[v][c]);
+      if (std::isnan(x))
+        throw Input_error("vertex " + std::to_string(v) + " has a NaN coordinate");
+      if (std::isinf(x))
+        throw Input_error("vertex " + std::to_string(v) + " has an infinite coordinate");
+      if (std::abs(x) > max_coordinate) {
+        std::ostringstream s;
+        s << "vertex " << v << " has coordinate " << x << ", beyond the supported magnitude "
+          << max_coordinate << " (rescale the mesh)";
+        throw Input_error(s.str());
+      }
+    }
+}
+
+/// step 1: merges vertices with identical coordinates. CGAL's merge renumbers vertices but
+/// keeps polygon order and count, so polygon i is still input face i.
+template <class Point>
+void merge_duplicate_vertices(std::vector<Point> &points, Polygons &polygons,
+                              Mesh_repair_report &report) {
+  report.merged_duplicate_vertices =
+      CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup(points, polygons);
+  if (report.merged_duplicate_vertices > 0)
+    report.actions.push_back("merged " + plural(report.merged_duplicate_vertices, "vertex") +
+                             " with the coordinates of an earlier vertex");
+}
+
+/// step 2: removes consecutive repeated vertices from each polygon, and returns, ascending,
+/// the polygons then left with fewer than 3 vertices or meeting a vertex twice (pinched),
+/// which are dropped. Throws `Input_error` when every polygon is.
+template <class Point>
+std::vector<std::size_t> drop_degenerate_polygons(std::vector<Point> &points, Polygons &polygons,
+                                                  Mesh_repair_report &report) {
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  // repair_polygon_soup's own step (CGAL-internal in 5.5): in place, polygons stay where they
+  // are. After step 1, equal coordinates mean equal indices.
+  CGAL::Polygon_mesh_processing::internal::simplify_polygons_in_polygon_soup<Kernel>(points,
+                                                                                     polygons);
+  std::vector<std::size_t> dropped;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    std::vector<std::size_t> sorted(polygons[i]);
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      dropped.push_back(i);
+  }
+  report.dropped_degenerate_faces = dropped.size();
+  if (dropped.size() == polygons.size())
+    throw Input_error("every face is degenerate (" + plural(dropped.size(), "face") +
+                      " with fewer than 3 distinct vertices)");
+  if (!dropped.empty())
+    report.actions.push_back(
+        "dropped " + plural(dropped.size(), "degenerate face") +
+        " (fewer than 3 distinct vertices, or a vertex met twice), each labelled like a "
+        "neighbouring face");
+  return dropped;
+}
+
+/// triangulates the polygon `polygon` (distinct indices into `points`, at least 4) with
+/// CGAL's `triangulate_face()` (a constrained Delaunay triangulation in the polygon's
+/// plane), falling back to a fan from the first vertex when that fails (degenerate polygon).
+/// Orientation is kept.
+template <class Point>
+std::vector<Triangle> triangulate_polygon(const std::vector<Point> &points,
+                                          const std::vector<std::size_t> &polygon) {
+  typedef CGAL::Surface_mesh<Point> Small_mesh;
+  Small_mesh small;
+  std::vector<typename Small_mesh::Vertex_index> vertices;
+  for (std::size_t index : polygon)
+    vertices.push_back(small.add_vertex(points[index]));
+  typename Small_mesh::Face_index f = CGAL::Euler::add_face(vertices, small);
+  std::vector<Triangle> triangles;
+  if (f != Small_mesh::null_face() && CGAL::Polygon_mesh_processing::triangulate_face(f, small) &&
+      CGAL::is_triangle_mesh(small)) {
+    for (typename Small_mesh::Face_index g : small.faces()) {
+      Triangle t;
+      std::size_t k = 0;
+      for (typename Small_mesh::Vertex_index v :
+           CGAL::vertices_around_face(small.halfedge(g), small))
+        t[k++] = polygon[static_cast<std::size_t>(v)]; // small's vertex i is polygon[i]
+      triangles.push_back(t);
+    }
+    if (triangles.size() == polygon.size() - 2)
+      return triangles;
+    triangles.clear();
+  }
+  for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
+    triangles.push_back(Triangle{{polygon[0], polygon[i], polygon[i + 1]}});
+  return triangles;
+}
+
+/// step 3: the triangles of every polygon but the `dropped` ones (ascending), which get
+/// none; polygons with more than 3 vertices go through `triangulate_polygon()`. CGAL 5.5 has
+/// no soup triangulation (`triangulate_polygons()` came with 6.0).
+template <class Point>
+Polygon_triangles triangulate_polygons(const std::vector<Point> &points, const Polygons &polygons,
+                                       const std::vector<std::size_t> &dropped,
+                                       Mesh_repair_report &report) {
+  Polygon_triangles result;
+  result.triangles.reserve(polygons.size());
+  result.first.reserve(polygons.size() + 1);
+  std::vector<std::size_t>::const_iterator next_dropped = dropped.begin();
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const std::vector<std::size_t> &polygon = polygons[i];
+    if (next_dropped != dropped.end() && *next_dropped == i) {
+      ++next_dropped;
+    } else if (polygon.size() == 3) {
+      result.triangles.push_back(Triangle{{polygon[0], polygon[1], polygon[2]}});
+    } else {
+      const std::vector<Triangle> pieces = triangulate_polygon(points, polygon);
+      result.triangles.insert(result.triangles.end(), pieces.begin(), pieces.end());
+      ++report.triangulated_faces;
+      report.triangles_from_polygons += pieces.size();
+    }
+    result.first.push_back(result.triangles.size());
+  }
+  if (report.triangulated_faces > 0)
+    report.actions.push_back("triangulated " +
+                             plural(report.triangulated_faces, "non-triangle face") + " into " +
+                             plural(report.triangles_from_polygons, "triangle"));
+  return result;
+}
+
+/// step 4: the triangles of `pieces` without those that have the same three vertices as an
+/// earlier one (either orientation). Sets `report.input_face_to_face[i]` to the triangle that
+/// polygon i's first triangle became (itself or its twin), `no_face` for a dropped polygon.
+inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles &pieces,
+                                                        Mesh_repair_report &report) {
+  const std::size_t polygons = pieces.first.size() - 1;
+  report.input_face_to_face.assign(polygons, no_face);
+  std::vector<Triangle> triangles;
+  triangles.reserve(polygons);
+  std::unordered_map<Triangle, std::size_t, Triangle_hash> triangle_of;
+  triangle_of.reserve(polygons);
+  for (std::size_t i = 0; i < polygons; ++i)
+    for (std::size_t p = pieces.first[i]; p < pieces.first[i + 1]; ++p) {
+      Triangle key = pieces.triangles[p];
+      std::sort(key.begin(), key.end());
+      auto inserted = triangle_of.emplace(key, triangles.size());
+      if (inserted.second)
+        triangles.push_back(pieces.triangles[p]);
+      else
+        ++report.removed_duplicate_faces;
+      if (p == pieces.first[i])
+        report.input_face_to_face[i] = inserted.first->second;
+    }
+  if (report.removed_duplicate_faces > 0)
+    report.actions.push_back("removed " + plural(report.removed_duplicate_faces, "duplicate face") +
+                             " (same vertices as an earlier face), each labelled like its twin");
+  return triangles;
+}
+
+/// step 2, continued once the triangles are known: maps each `dropped` polygon to the
+/// lowest-index triangle that shares one of its edges, else one of its vertices, else to 0.
+inline void map_dropped_polygons_to_neighbours(const Polygons &polygons,
+                                               const std::vector<std::size_t> &dropped,
+                                               const std::vector<Triangle> &triangles,
+                                               std::size_t number_of_points,
+                                               std::vector<std::size_t> &input_face_to_face) {
+  if (dropped.empty())
+    return;
+  std::vector<std::vector<std::size_t>> triangles_at(number_of_points); // ascending
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::size_t v : triangles[t])
+      triangles_at[v].push_back(t);
+  for (std::size_t i : dropped) {
+    const std::vector<std::size_t> &polygon = polygons[i];
+    std::size_t best = no_face;
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const std::size_t a = polygon[k], b = polygon[(k + 1) % polygon.size()];
+      for (std::size_t t : triangles_at[a])
+        if (a != b && t < best && std::count(triangles[t].begin(), triangles[t].end(), b) > 0)
+          best = t;
+    }
+    for (std::size_t v : polygon)
+      if (best == no_face && !triangles_at[v].empty())
+        best = triangles_at[v].front();
+    input_face_to_face[i] = best == no_face ? 0 : best;
+  }
+}
+
+/// step 5: removes the vertices no triangle uses. CGAL's function only renumbers vertices:
+/// triangle i stays triangle i.
+template <class Point>
+void remove_isolated_vertices(std::vector<Point> &points, std::vector<Triangle> &triangles,
+                              Mesh_repair_report &report) {
+  report.removed_isolated_vertices =
+      CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(points, triangles);
+  if (report.removed_isolated_vertices > 0)
+    report.actions.push_back("removed " + plural(report.removed_isolated_vertices, "vertex") +
+                             " used by no face");
+}
+
+/// counts what `orient_polygon_soup()` does.
+struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_visitor {
+  Mesh_repair_report *report;
+  std::shared_ptr<std::set<std::pair<std::size_t, std::size_t>>> edges; // CGAL copies visitors
+  explicit Orientation_counter(Mesh_repair_report &r)
+      : report(&r), edges(std::make_shared<std::set<std::pair<std::size_t, std::size_t>>>()) {}
+  // called once per face of the edge: count each edge once
+  void non_manifold_edge(std::size_t a, std::size_t b, std::size_t) {
+    if (edges->insert(std::minmax(a, b)).second)
+      ++report->non_manifold_edges;
+  }
+  void non_manifold_vertex(std::size_t, std::size_t) { ++report->non_manifold_vertices; }
+  void duplicated_vertex(std::size_t, std::size_t) { ++report->added_vertex_copies; }
+  void polygon_orientation_reversed(std::size_t) { ++report->reversed_faces; }
+};
+
+/// step 6: orients each component consistently with `orient_polygon_soup()`, which cuts
+/// non-manifold edges and splits pinched vertices by copying vertices, flips triangles, but
+/// never moves one.
+template <class Point>
+void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &triangles,
+                          Mesh_repair_report &report) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Orientation_counter counter(report);
+  PMP::orient_polygon_soup(points, triangles, CGAL::parameters::visitor(counter));
+  if (report.reversed_faces > 0)
+    report.actions.push_back("reversed " + plural(report.reversed_faces, "face") +
+                             " to orient each component consistently");
+  if (report.non_manifold_edges > 0)
+    report.actions.push_back("cut " + plural(report.non_manifold_edges, "non-manifold edge") +
+                             " (3 or more faces) apart");
+  if (report.non_manifold_vertices > 0)
+    report.actions.push_back("split " +
+                             plural(report.non_manifold_vertices, "non-manifold vertex") +
+                             ", adding " + plural(report.added_vertex_copies, "vertex copy"));
+  if (!PMP::is_polygon_soup_a_polygon_mesh(triangles))
+    throw std::logic_error("msseg: the oriented soup is not a polygon mesh");
+}
+
+/// counts the triangles of zero area (collinear vertices), which are kept; throws
+/// `Input_error` when every triangle has zero area.
+template <class Point>
+void count_zero_area_triangles(const std::vector<Point> &points,
+                               const std::vector<Triangle> &triangles, Mesh_repair_report &report) {
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  const typename Kernel::Collinear_3 collinear = Kernel().collinear_3_object();
+  for (const Triangle &t : triangles)
+    if (collinear(points[t[0]], points[t[1]], points[t[2]]))
+      ++report.zero_area_faces;
+  if (report.zero_area_faces == triangles.size())
+    throw Input_error("every face has zero area (" + plural(triangles.size(), "face") +
+                      " with collinear vertices)");
+  if (report.zero_area_faces > 0)
+    report.actions.push_back("kept " + plural(report.zero_area_faces, "zero-area face") +
+                             " (collinear vertices)");
+}
+
+} // namespace internal
+} // namespace msseg
+
+#endif // MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H

@@ -1,0 +1,143 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Scanning the text of a mesh file the way CGAL's ASCII readers do, for the byte checks that
+// run before them: words, counts, numbers, and a cursor that knows its line for the messages.
+#ifndef MSSEG_INTERNAL_TEXT_CURSOR_H
+#define MSSEG_INTERNAL_TEXT_CURSOR_H
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+enum class Number_kind { number, nan, infinite, not_a_number };
+
+/// what CGAL's ASCII double reader (`IO::iformat`) would make of `token`, conservatively:
+/// `number` only when the token is made of the characters that reader accepts and parses in full.
+inline Number_kind classify_number(const std::string &token, double &value) {
+  std::string lower(token);
+  for (char &c : lower)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::size_t start = (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) ? 1 : 0;
+  const std::string body = lower.substr(start);
+  if (body.rfind("nan", 0) == 0 || body.find("#ind") != std::string::npos ||
+      body.find("#qnan") != std::string::npos)
+    return Number_kind::nan;
+  if (body.rfind("inf", 0) == 0 || body.find("#inf") != std::string::npos)
+    return Number_kind::infinite;
+  if (token.empty() || token.find_first_not_of("0123456789.eE+-") != std::string::npos)
+    return Number_kind::not_a_number;
+  char *end = nullptr;
+  errno = 0;
+  value = std::strtod(token.c_str(), &end);
+  if (end != token.c_str() + token.size())
+    return Number_kind::not_a_number;
+  if (std::isinf(value))
+    return Number_kind::infinite; // a finite literal beyond DBL_MAX, e.g. 1e999
+  return Number_kind::number;
+}
+
+inline bool is_space(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
+
+/// splits on white space.
+inline std::vector<std::string> split_words(const std::string &line) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i]))
+      ++i;
+    std::size_t j = i;
+    while (j < line.size() && !is_space(line[j]))
+      ++j;
+    if (j > i)
+      words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return words;
+}
+
+/// a non-negative decimal count of at most 12 digits.
+inline bool parse_count(const std::string &word, std::size_t &value) {
+  if (word.empty() || word.size() > 12 || word.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  value = std::stoull(word);
+  return true;
+}
+
+/// a cursor over the bytes that counts lines, for the messages.
+struct Text_cursor {
+  const std::string &text;
+  std::size_t pos = 0;
+  std::size_t line = 1;
+
+  explicit Text_cursor(const std::string &t) : text(t) {}
+  bool at_end() const { return pos >= text.size(); }
+  void advance() {
+    if (text[pos] == '\n')
+      ++line;
+    ++pos;
+  }
+  void skip_spaces() {
+    while (!at_end() && is_space(text[pos]))
+      advance();
+  }
+  void skip_to_next_line() {
+    while (!at_end() && text[pos] != '\n')
+      ++pos;
+    if (!at_end())
+      advance();
+  }
+  /// CGAL's `skip_comment_OFF`: white space and whole `#` lines.
+  void skip_comments() {
+    for (;;) {
+      skip_spaces();
+      if (at_end() || text[pos] != '#')
+        return;
+      skip_to_next_line();
+    }
+  }
+  /// the rest of the line (without '\n'), like `std::getline`.
+  std::string get_line() {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos)
+      end = text.size();
+    std::string result = text.substr(pos, end - pos);
+    pos = end;
+    if (!at_end())
+      advance();
+    return result;
+  }
+  /// the next white-space delimited word, or "" at the end of the text.
+  std::string next_word() {
+    skip_spaces();
+    const std::size_t begin = pos;
+    while (!at_end() && !is_space(text[pos]))
+      advance();
+    return text.substr(begin, pos - begin);
+  }
+  std::string where() const { return "line " + std::to_string(line); }
+};
+
+/// "1 vertex", "2 vertices", "3 vertex copies", "4 faces": the counts of the report's lines.
+inline std::string plural(std::size_t n, const std::string &word) {
+  if (n == 1)
+    return "1 " + word;
+  if (word.size() >= 6 && word.compare(word.size() - 6, 6, "vertex") == 0)
+    return std::to_string(n) + " " + word.substr(0, word.size() - 2) + "ices";
+  if (word.size() >= 4 && word.compare(word.size() - 4, 4, "copy") == 0)
+    return std::to_string(n) + " " + word.substr(0, word.size() - 1) + "ies";
+  return std::to_string(n) + " " + word + "s";
+}
+
+} // namespace internal
+} // namespace msseg
+
+#endif // MSSEG_INTERNAL_TEXT_CURSOR_H

@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// polygon_soup_to_triangle_mesh_with_repair on soups built so that every repair step has one
+// known thing to do: the counts, the action lines, the face map and the output point map.
+#define BOOST_TEST_MODULE polygon_soup_to_triangle_mesh_with_repair
+#include <boost/test/unit_test.hpp>
+
+#include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Polygons = std::vector<std::vector<std::size_t>>;
+
+// a unit square split into two triangles, plus an apex over it: corners 0-3, apex 4.
+const std::vector<Point> square_and_apex = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0),
+                                            Point(0, 1, 0), Point(0.5, 0.5, 1)};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_every_step) {
+  std::vector<Point> points = square_and_apex;
+  points.push_back(Point(1, 0, 0)); // 5: a copy of vertex 1, merged (step 1)
+  points.push_back(Point(7, 7, 7)); // 6: used by no face (step 5)
+  const Polygons polygons = {
+      {0, 1, 4},    // kept: triangle 0
+      {1, 2, 4},    // kept: triangle 1
+      {2, 3, 4},    // kept: triangle 2
+      {3, 0, 4},    // kept: triangle 3
+      {0, 3, 2, 5}, // the base as a quad through the copy of 1: triangles 4 and 5 (step 3)
+      {4, 1, 0},    // triangle 0 reversed: a duplicate, labelled like its twin (step 4)
+      {5, 1, 2},    // collapses to (1 2) once 5 merges into 1: dropped (step 2)
+  };
+  Mesh mesh;
+  const msseg::Mesh_repair_report report =
+      msseg::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
+  BOOST_CHECK_EQUAL(report.input_vertices, 7u);
+  BOOST_CHECK_EQUAL(report.input_faces, 7u);
+  BOOST_CHECK_EQUAL(report.merged_duplicate_vertices, 1u);
+  BOOST_CHECK_EQUAL(report.dropped_degenerate_faces, 1u);
+  BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
+  BOOST_CHECK_EQUAL(report.triangles_from_polygons, 2u);
+  BOOST_CHECK_EQUAL(report.removed_duplicate_faces, 1u);
+  BOOST_CHECK_EQUAL(report.removed_isolated_vertices, 1u);
+  BOOST_CHECK_EQUAL(report.reversed_faces, 0u); // the quad (0 3 2 1) faces down, as it should
+  BOOST_CHECK_EQUAL(report.zero_area_faces, 0u);
+  BOOST_CHECK_EQUAL(num_faces(mesh), 6u);
+  BOOST_CHECK_EQUAL(num_vertices(mesh), 5u);
+  BOOST_CHECK(CGAL::is_closed(mesh));
+  // the dropped (1 2) maps to the lowest triangle sharing edge 1-2: triangle 1
+  BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 1, 2, 3, 4, 0, 1}));
+  BOOST_CHECK(report.actions ==
+              std::vector<std::string>(
+                  {"merged 1 vertex with the coordinates of an earlier vertex",
+                   "dropped 1 degenerate face (fewer than 3 distinct vertices, or a vertex met "
+                   "twice), each labelled like a neighbouring face",
+                   "triangulated 1 non-triangle face into 2 triangles",
+                   "removed 1 duplicate face (same vertices as an earlier face), each labelled "
+                   "like its twin",
+                   "removed 1 vertex used by no face"}));
+}
+
+BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_vertex_point_map) {
+  // The points go to the map given as `vertex_point_map`, not to the mesh's own.
+  const Polygons polygons = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}, {0, 3, 2}, {0, 2, 1}};
+  Mesh mesh;
+  std::map<Mesh::Vertex_index, Point> store;
+  boost::associative_property_map<std::map<Mesh::Vertex_index, Point>> vpm(store);
+  const msseg::Mesh_repair_report report = msseg::polygon_soup_to_triangle_mesh_with_repair(
+      square_and_apex, polygons, mesh, CGAL::parameters::vertex_point_map(vpm));
+  BOOST_CHECK(report.empty());
+  BOOST_REQUIRE_EQUAL(store.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) // no repair renumbers vertices: vertex i is point i
+    BOOST_CHECK(store.at(Mesh::Vertex_index(static_cast<Mesh::size_type>(i))) ==
+                square_and_apex[i]);
+}
+
+BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_errors) {
+  Mesh mesh;
+  auto message = [&](const std::vector<Point> &points, const Polygons &polygons) {
+    try {
+      msseg::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
+    } catch (const msseg::Input_error &e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  BOOST_CHECK_EQUAL(message({}, {{0, 1, 2}}), "no vertices");
+  BOOST_CHECK_EQUAL(message(square_and_apex, {}), "no faces");
+  BOOST_CHECK_EQUAL(message(square_and_apex, {{0, 1, 5}}),
+                    "face 0 has vertex index 5, out of range (5 vertices)");
+  BOOST_CHECK_EQUAL(message(square_and_apex, {{0, 1, 1}, {2, 2}}),
+                    "every face is degenerate (2 faces with fewer than 3 distinct vertices)");
+  BOOST_CHECK_EQUAL(message({Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)}, {{0, 1, 2}}),
+                    "every face has zero area (1 face with collinear vertices)");
+}
