@@ -29,7 +29,8 @@ struct Loaded_mesh {
   std::vector<std::size_t> input_face_to_face;
   /// one line per repair applied while loading; empty when the file loaded as it is.
   std::vector<std::string> repairs;
-  /// the repairs counted one by one (`repairs` is `report.actions`).
+  /// the repairs counted one by one (`repairs` is `report.actions`, `input_face_to_face` is
+  /// `report.input_face_to_face`).
   msseg::Mesh_repair_report report;
 };
 
