@@ -120,7 +120,8 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_directory) {
   Mesh mesh;
   BOOST_CHECK_EXCEPTION(
       msseg::read_triangle_mesh_with_repair((dir.path / "folder.off").string(), mesh),
-      msseg::Input_error, [](const msseg::Input_error& e) { return contains(e.what(), "it is a directory"); });
+      msseg::Input_error,
+      [](const msseg::Input_error &e) { return contains(e.what(), "it is a directory"); });
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {

@@ -46,8 +46,8 @@ struct Loaded {
 
 Loaded load(const std::string& name) {
   Loaded l;
-  l.report =
-      msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name, l.mesh);
+  l.report = msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name,
+                                                   l.mesh);
   l.map = l.report.input_face_to_face;
   BOOST_TEST_MESSAGE(name << ": " << l.report.summary());
   BOOST_CHECK_EQUAL(l.report.input_faces, meshes.at(name).faces);

@@ -81,7 +81,7 @@ void segment_file(const std::string& path, Summary& summary) {
   Surface_mesh mesh;
   msseg::Mesh_repair_report report;
   BOOST_REQUIRE_NO_THROW(report = msseg::read_triangle_mesh_with_repair(path, mesh));
-  const std::vector<std::size_t>& input_face_to_face = report.input_face_to_face;
+  const std::vector<std::size_t> &input_face_to_face = report.input_face_to_face;
   BOOST_TEST(input_face_to_face.size() == report.input_faces, name);
   BOOST_TEST(CGAL::is_valid_polygon_mesh(mesh), name);
   BOOST_TEST(CGAL::is_triangle_mesh(mesh), name);

@@ -8,7 +8,6 @@
 #ifndef MSSEG_INTERNAL_CHECK_OFF_BYTES_H
 #define MSSEG_INTERNAL_CHECK_OFF_BYTES_H
 
-#include <msseg/input_error.h>
 #include <msseg/internal/text_cursor.h>
 
 #include <array>
@@ -21,17 +20,13 @@
 namespace msseg {
 namespace internal {
 
-[[noreturn]] inline void fail_OFF(const std::string &what) {
-  throw Input_error("not a valid OFF file: " + what);
-}
-
 /// reads the header keyword at `in` (after comments), refusing homogeneous, n-dimensional
 /// and binary OFF; returns the keyword, sets `keyword_begin` to its offset and leaves `in` at
 /// the first count.
 inline std::string read_OFF_keyword(Text_cursor &in, std::size_t &keyword_begin) {
   in.skip_comments();
   if (in.at_end())
-    fail_OFF("no 'OFF' header");
+    fail_file("OFF", "no 'OFF' header");
   keyword_begin = in.pos;
   in.advance();
   while (!in.at_end() && std::isalnum(static_cast<unsigned char>(in.text[in.pos])))
@@ -45,14 +40,14 @@ inline std::string read_OFF_keyword(Text_cursor &in, std::size_t &keyword_begin)
   if (k < keyword.size() && keyword[k] == 'N')
     ++k;
   if (k < keyword.size() && (keyword[k] == '4' || keyword[k] == 'n'))
-    fail_OFF("'" + keyword + "' (homogeneous or n-dimensional OFF) is not supported");
+    fail_file("OFF", "'" + keyword + "' (homogeneous or n-dimensional OFF) is not supported");
   if (keyword.substr(k) != "OFF")
-    fail_OFF("no 'OFF' header (first word is '" + keyword.substr(0, 20) + "')");
+    fail_file("OFF", "no 'OFF' header (first word is '" + keyword.substr(0, 20) + "')");
   if (!in.at_end())
     in.advance(); // CGAL consumes the character after the keyword
   in.skip_comments();
   if (!in.at_end() && !std::isdigit(static_cast<unsigned char>(in.text[in.pos])))
-    fail_OFF("binary OFF and headers without counts are not supported");
+    fail_file("OFF", "binary OFF and headers without counts are not supported");
   return keyword;
 }
 
@@ -62,16 +57,18 @@ inline std::array<std::size_t, 2> read_OFF_counts(Text_cursor &in) {
   std::size_t counts[3] = {0, 0, 0};
   for (std::size_t &count : counts)
     if (!parse_count(in.next_word(), count) || count > 2147483647u)
-      fail_OFF("the header needs three counts (vertices, faces, edges) as non-negative integers, " +
-               in.where());
+      fail_file(
+          "OFF",
+          "the header needs three counts (vertices, faces, edges) as non-negative integers, " +
+              in.where());
   const std::size_t nv = counts[0], nf = counts[1];
   // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 2 ("0\n"). This bounds
   // what CGAL allocates from the header (it resizes to these counts before reading).
   const std::size_t remaining = in.text.size() - in.pos;
   if (6 * nv + 2 * nf > remaining + 1)
-    fail_OFF("the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-             " faces, more than the remaining " + std::to_string(remaining) +
-             " bytes can hold (truncated file?)");
+    fail_file("OFF", "the header announces " + std::to_string(nv) + " vertices and " +
+                         std::to_string(nf) + " faces, more than the remaining " +
+                         std::to_string(remaining) + " bytes can hold (truncated file?)");
   return {{nv, nf}};
 }
 
@@ -82,8 +79,8 @@ inline std::vector<std::string> next_OFF_line(Text_cursor &in, std::size_t k, st
                                               const std::string &items, std::string &where) {
   in.skip_comments();
   if (in.at_end())
-    fail_OFF("the file ends after " + std::to_string(k) + " of " + std::to_string(n) + " " + items +
-             " (truncated file?)");
+    fail_file("OFF", "the file ends after " + std::to_string(k) + " of " + std::to_string(n) + " " +
+                         items + " (truncated file?)");
   where = in.where();
   std::string line = in.get_line();
   return split_words(line.substr(0, line.find('#')));
@@ -98,14 +95,14 @@ inline void check_OFF_vertex_lines(Text_cursor &in, std::size_t nv) {
     for (std::size_t c = 0; c < 3; ++c) {
       double value = 0;
       if (c >= words.size())
-        fail_OFF(label + " has fewer than 3 coordinates");
+        fail_file("OFF", label + " has fewer than 3 coordinates");
       switch (classify_number(words[c], value)) {
       case Number_kind::nan:
-        fail_OFF(label + " has a NaN coordinate");
+        fail_file("OFF", label + " has a NaN coordinate");
       case Number_kind::infinite:
-        fail_OFF(label + " has an infinite coordinate ('" + words[c].substr(0, 30) + "')");
+        fail_file("OFF", label + " has an infinite coordinate ('" + words[c].substr(0, 30) + "')");
       case Number_kind::not_a_number:
-        fail_OFF(label + ": '" + words[c].substr(0, 30) + "' is not a number");
+        fail_file("OFF", label + ": '" + words[c].substr(0, 30) + "' is not a number");
       case Number_kind::number:
         break;
       }
@@ -126,18 +123,19 @@ inline void check_OFF_face_lines(Text_cursor &in, std::size_t nf, std::size_t nv
     };
     double size = 0;
     if (!integer(0, size))
-      fail_OFF(label + " does not start with a vertex count");
+      fail_file("OFF", label + " does not start with a vertex count");
     for (std::size_t j = 1; j <= static_cast<std::size_t>(size); ++j) {
       double index = 0;
       if (j >= words.size())
-        fail_OFF(label + " announces " + std::to_string(static_cast<std::size_t>(size)) +
-                 " vertices but lists " + std::to_string(words.size() - 1));
+        fail_file("OFF", label + " announces " + std::to_string(static_cast<std::size_t>(size)) +
+                             " vertices but lists " + std::to_string(words.size() - 1));
       if (!integer(j, index))
-        fail_OFF(label + ": vertex index '" + words[j].substr(0, 30) +
-                 "' is not a non-negative integer");
+        fail_file("OFF", label + ": vertex index '" + words[j].substr(0, 30) +
+                             "' is not a non-negative integer");
       if (index >= static_cast<double>(nv))
-        fail_OFF(label + " has vertex index " + std::to_string(static_cast<std::size_t>(index)) +
-                 ", out of range (" + std::to_string(nv) + " vertices)");
+        fail_file("OFF", label + " has vertex index " +
+                             std::to_string(static_cast<std::size_t>(index)) + ", out of range (" +
+                             std::to_string(nv) + " vertices)");
     }
   }
 }

@@ -8,7 +8,6 @@
 #ifndef MSSEG_INTERNAL_CHECK_PLY_BYTES_H
 #define MSSEG_INTERNAL_CHECK_PLY_BYTES_H
 
-#include <msseg/input_error.h>
 #include <msseg/internal/text_cursor.h>
 
 #include <algorithm>
@@ -21,10 +20,6 @@
 
 namespace msseg {
 namespace internal {
-
-[[noreturn]] inline void fail_PLY(const std::string &what) {
-  throw Input_error("not a valid PLY file: " + what);
-}
 
 /// a property of a PLY element, as declared in the header.
 struct Ply_property {
@@ -80,16 +75,16 @@ inline Ply_property parse_PLY_property(const std::vector<std::string> &words,
     property.type = words[3];
     property.name = words[4];
     if (ply_type_size(property.size_type) == 0 || ply_is_float(property.size_type))
-      fail_PLY("list length type '" + property.size_type.substr(0, 30) +
-               "' is not an integer type, " + where);
+      fail_file("PLY", "list length type '" + property.size_type.substr(0, 30) +
+                           "' is not an integer type, " + where);
   } else if (words.size() >= 3 && words[1] != "list") {
     property.type = words[1];
     property.name = words[2];
   } else {
-    fail_PLY("bad property declaration, " + where);
+    fail_file("PLY", "bad property declaration, " + where);
   }
   if (ply_type_size(property.type) == 0)
-    fail_PLY("unsupported property type '" + property.type.substr(0, 30) + "', " + where);
+    fail_file("PLY", "unsupported property type '" + property.type.substr(0, 30) + "', " + where);
   return property;
 }
 
@@ -98,7 +93,7 @@ inline Ply_property parse_PLY_property(const std::vector<std::string> &words,
 inline void check_PLY_elements(const std::vector<Ply_element> &elements) {
   for (const Ply_element &element : elements) {
     if (element.count > 0 && element.properties.empty())
-      fail_PLY("element '" + element.name.substr(0, 30) + "' has no properties");
+      fail_file("PLY", "element '" + element.name.substr(0, 30) + "' has no properties");
     if (element.name != "vertex" && element.name != "vertices")
       continue;
     for (const char *axis : {"x", "y", "z"}) {
@@ -106,7 +101,8 @@ inline void check_PLY_elements(const std::vector<Ply_element> &elements) {
                              [&](const Ply_property &p) { return p.name == axis; });
       // CGAL dereferences a null pointer when a coordinate is not a float or a double.
       if (it == element.properties.end() || !it->size_type.empty() || !ply_is_float(it->type))
-        fail_PLY(std::string("the vertex element needs a float or double property '") + axis + "'");
+        fail_file("PLY", std::string("the vertex element needs a float or double property '") +
+                             axis + "'");
     }
   }
 }
@@ -115,33 +111,33 @@ inline void check_PLY_elements(const std::vector<Ply_element> &elements) {
 inline Ply_header read_PLY_header(const std::string &bytes) {
   Text_cursor in(bytes);
   if (in.get_line().substr(0, 3) != "ply")
-    fail_PLY("the first line is not 'ply'");
+    fail_file("PLY", "the first line is not 'ply'");
   const std::vector<std::string> format = split_words(in.get_line());
   if (format.size() < 3 || format[0] != "format")
-    fail_PLY("line 2 is not 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
+    fail_file("PLY", "line 2 is not 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
   Ply_header header;
   header.ascii = format[1] == "ascii";
   header.big_endian = format[1] == "binary_big_endian";
   if (!header.ascii && !header.big_endian && format[1] != "binary_little_endian")
-    fail_PLY("unknown format '" + format[1].substr(0, 30) + "'");
+    fail_file("PLY", "unknown format '" + format[1].substr(0, 30) + "'");
   for (;;) {
     if (in.at_end())
-      fail_PLY("no 'end_header' line");
+      fail_file("PLY", "no 'end_header' line");
     const std::string where = in.where();
     const std::vector<std::string> words = split_words(in.get_line());
     if (words.empty())
-      fail_PLY("empty header " + where); // CGAL's reader stops there
+      fail_file("PLY", "empty header " + where); // CGAL's reader stops there
     if (words[0] == "end_header")
       break;
     if (words[0] == "element") {
       Ply_element element;
       if (words.size() < 3 || !parse_count(words[2], element.count))
-        fail_PLY("bad element declaration, " + where);
+        fail_file("PLY", "bad element declaration, " + where);
       element.name = words[1];
       header.elements.push_back(element);
     } else if (words[0] == "property") {
       if (header.elements.empty())
-        fail_PLY("'property' before any 'element', " + where);
+        fail_file("PLY", "'property' before any 'element', " + where);
       header.elements.back().properties.push_back(parse_PLY_property(words, where));
     }
     // comment, obj_info and unknown keywords are skipped, as CGAL does.
@@ -160,11 +156,11 @@ inline double check_PLY_ascii_value(const std::string &word, const std::string &
   const Number_kind kind = classify_number(word, value);
   if (ply_is_float(type)) {
     if (kind == Number_kind::nan)
-      fail_PLY(what + " is NaN");
+      fail_file("PLY", what + " is NaN");
     if (kind == Number_kind::infinite)
-      fail_PLY(what + " is infinite");
+      fail_file("PLY", what + " is infinite");
     if (kind != Number_kind::number)
-      fail_PLY(what + ": '" + word.substr(0, 30) + "' is not a number, " + data.where());
+      fail_file("PLY", what + ": '" + word.substr(0, 30) + "' is not a number, " + data.where());
     return value;
   }
   // integers must be plain digits within the type's range (CGAL reads them with >>)
@@ -176,7 +172,8 @@ inline double check_PLY_ascii_value(const std::string &word, const std::string &
       ply_is_signed(type) ? std::pow(2.0, 8 * size - 1) - 1 : std::pow(2.0, 8 * size) - 1;
   const double min = ply_is_signed(type) ? -max - 1 : 0;
   if (!digits || kind != Number_kind::number || value < min || value > max)
-    fail_PLY(what + ": '" + word.substr(0, 30) + "' is not a " + type + ", " + data.where());
+    fail_file("PLY",
+              what + ": '" + word.substr(0, 30) + "' is not a " + type + ", " + data.where());
   return value;
 }
 
@@ -184,7 +181,7 @@ inline double check_PLY_ascii_value(const std::string &word, const std::string &
 inline std::string next_PLY_word(Text_cursor &data, const std::string &what) {
   std::string word = data.next_word();
   if (word.empty())
-    fail_PLY("the data ends inside " + what + " (truncated file?)");
+    fail_file("PLY", "the data ends inside " + what + " (truncated file?)");
   return word;
 }
 
@@ -205,8 +202,8 @@ inline void check_PLY_ascii_data(const std::string &bytes, const Ply_header &hea
         const double length =
             check_PLY_ascii_value(next_PLY_word(data, what), p.size_type, what + " length", data);
         if (length < 0 || length > static_cast<double>(bytes.size() - data.pos))
-          fail_PLY(what + " has length " + std::to_string(static_cast<long long>(length)) +
-                   ", beyond the end of the file");
+          fail_file("PLY", what + " has length " + std::to_string(static_cast<long long>(length)) +
+                               ", beyond the end of the file");
         for (std::size_t j = 0; j < static_cast<std::size_t>(length); ++j)
           check_PLY_ascii_value(next_PLY_word(data, what), p.type, what, data);
       }
@@ -237,7 +234,7 @@ inline void check_PLY_binary_data(const std::string &bytes, const Ply_header &he
         const std::string what = element.name.substr(0, 30) + " " + std::to_string(i);
         const std::size_t head = ply_type_size(p.size_type.empty() ? p.type : p.size_type);
         if (bytes.size() - pos < head)
-          fail_PLY("the data ends inside " + what + " (truncated file?)");
+          fail_file("PLY", "the data ends inside " + what + " (truncated file?)");
         if (p.size_type.empty()) {
           pos += head;
           continue;
@@ -246,8 +243,8 @@ inline void check_PLY_binary_data(const std::string &bytes, const Ply_header &he
         pos += head;
         if (length < 0 ||
             static_cast<unsigned long long>(length) > (bytes.size() - pos) / ply_type_size(p.type))
-          fail_PLY(what + " has a list of length " + std::to_string(length) +
-                   ", beyond the end of the file");
+          fail_file("PLY", what + " has a list of length " + std::to_string(length) +
+                               ", beyond the end of the file");
         pos += static_cast<std::size_t>(length) * ply_type_size(p.type);
       }
 }

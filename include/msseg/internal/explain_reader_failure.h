@@ -5,7 +5,6 @@
 #ifndef MSSEG_INTERNAL_EXPLAIN_READER_FAILURE_H
 #define MSSEG_INTERNAL_EXPLAIN_READER_FAILURE_H
 
-#include <msseg/input_error.h>
 #include <msseg/internal/text_cursor.h>
 
 #include <cstddef>
@@ -26,10 +25,9 @@ inline void throw_if_non_finite_word(const std::string &bytes, const std::string
       double value = 0;
       Number_kind kind = classify_number(word, value);
       if (kind == Number_kind::nan)
-        throw Input_error("not a valid " + format + " file: NaN coordinate, " + where);
+        fail_file(format, "NaN coordinate, " + where);
       if (kind == Number_kind::infinite)
-        throw Input_error("not a valid " + format + " file: infinite coordinate '" +
-                          word.substr(0, 30) + "', " + where);
+        fail_file(format, "infinite coordinate '" + word.substr(0, 30) + "', " + where);
     }
   }
 }
@@ -69,9 +67,8 @@ inline void throw_if_OBJ_index_out_of_range(const std::string &bytes) {
       const bool in_range = i > 0 ? static_cast<std::size_t>(i) <= vertices
                                   : i < 0 && static_cast<std::size_t>(-i) <= vertices_so_far;
       if (!in_range)
-        throw Input_error("not a valid OBJ file: face " + std::to_string(face) + " (" + where +
-                          ") has vertex index " + index + ", out of range (" +
-                          plural(vertices, "vertex") + ")");
+        fail_file("OBJ", "face " + std::to_string(face) + " (" + where + ") has vertex index " +
+                             index + ", out of range (" + plural(vertices, "vertex") + ")");
     }
     ++face;
   }

@@ -52,6 +52,13 @@ struct Triangle_hash {
   }
 };
 
+/// adds the line `before + plural(n, noun) + after` to `report.actions` when `n > 0`.
+inline void add_action(Mesh_repair_report &report, std::size_t n, const std::string &before,
+                       const std::string &noun, const std::string &after) {
+  if (n > 0)
+    report.actions.push_back(before + plural(n, noun) + after);
+}
+
 /// the triangles of every polygon: polygon i became `triangles[first[i] .. first[i + 1])`.
 struct Polygon_triangles {
   std::vector<Triangle> triangles;
@@ -100,9 +107,8 @@ void merge_duplicate_vertices(std::vector<Point> &points, Polygons &polygons,
                               Mesh_repair_report &report) {
   report.merged_duplicate_vertices =
       CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup(points, polygons);
-  if (report.merged_duplicate_vertices > 0)
-    report.actions.push_back("merged " + plural(report.merged_duplicate_vertices, "vertex") +
-                             " with the coordinates of an earlier vertex");
+  add_action(report, report.merged_duplicate_vertices, "merged ", "vertex",
+             " with the coordinates of an earlier vertex");
 }
 
 /// step 2: removes consecutive repeated vertices from each polygon, and returns, ascending,
@@ -127,11 +133,9 @@ std::vector<std::size_t> drop_degenerate_polygons(std::vector<Point> &points, Po
   if (dropped.size() == polygons.size())
     throw Input_error("every face is degenerate (" + plural(dropped.size(), "face") +
                       " with fewer than 3 distinct vertices)");
-  if (!dropped.empty())
-    report.actions.push_back(
-        "dropped " + plural(dropped.size(), "degenerate face") +
-        " (fewer than 3 distinct vertices, or a vertex met twice), each labelled like a "
-        "neighbouring face");
+  add_action(report, dropped.size(), "dropped ", "degenerate face",
+             " (fewer than 3 distinct vertices, or a vertex met twice), each labelled like a "
+             "neighbouring face");
   return dropped;
 }
 
@@ -223,9 +227,8 @@ inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles 
       if (p == pieces.first[i])
         report.input_face_to_face[i] = inserted.first->second;
     }
-  if (report.removed_duplicate_faces > 0)
-    report.actions.push_back("removed " + plural(report.removed_duplicate_faces, "duplicate face") +
-                             " (same vertices as an earlier face), each labelled like its twin");
+  add_action(report, report.removed_duplicate_faces, "removed ", "duplicate face",
+             " (same vertices as an earlier face), each labelled like its twin");
   return triangles;
 }
 
@@ -265,9 +268,7 @@ void remove_isolated_vertices(std::vector<Point> &points, std::vector<Triangle> 
                               Mesh_repair_report &report) {
   report.removed_isolated_vertices =
       CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(points, triangles);
-  if (report.removed_isolated_vertices > 0)
-    report.actions.push_back("removed " + plural(report.removed_isolated_vertices, "vertex") +
-                             " used by no face");
+  add_action(report, report.removed_isolated_vertices, "removed ", "vertex", " used by no face");
 }
 
 /// counts what `orient_polygon_soup()` does.
@@ -295,12 +296,10 @@ void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &tri
   namespace PMP = CGAL::Polygon_mesh_processing;
   Orientation_counter counter(report);
   PMP::orient_polygon_soup(points, triangles, CGAL::parameters::visitor(counter));
-  if (report.reversed_faces > 0)
-    report.actions.push_back("reversed " + plural(report.reversed_faces, "face") +
-                             " to orient each component consistently");
-  if (report.non_manifold_edges > 0)
-    report.actions.push_back("cut " + plural(report.non_manifold_edges, "non-manifold edge") +
-                             " (3 or more faces) apart");
+  add_action(report, report.reversed_faces, "reversed ", "face",
+             " to orient each component consistently");
+  add_action(report, report.non_manifold_edges, "cut ", "non-manifold edge",
+             " (3 or more faces) apart");
   if (report.non_manifold_vertices > 0)
     report.actions.push_back("split " +
                              plural(report.non_manifold_vertices, "non-manifold vertex") +
@@ -322,9 +321,7 @@ void count_zero_area_triangles(const std::vector<Point> &points,
   if (report.zero_area_faces == triangles.size())
     throw Input_error("every face has zero area (" + plural(triangles.size(), "face") +
                       " with collinear vertices)");
-  if (report.zero_area_faces > 0)
-    report.actions.push_back("kept " + plural(report.zero_area_faces, "zero-area face") +
-                             " (collinear vertices)");
+  add_action(report, report.zero_area_faces, "kept ", "zero-area face", " (collinear vertices)");
 }
 
 } // namespace internal

@@ -5,6 +5,8 @@
 #ifndef MSSEG_INTERNAL_TEXT_CURSOR_H
 #define MSSEG_INTERNAL_TEXT_CURSOR_H
 
+#include <msseg/input_error.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -15,6 +17,11 @@
 
 namespace msseg {
 namespace internal {
+
+/// throws the one-line `Input_error` "not a valid `format` file: `what`".
+[[noreturn]] inline void fail_file(const std::string &format, const std::string &what) {
+  throw Input_error("not a valid " + format + " file: " + what);
+}
 
 enum class Number_kind { number, nan, infinite, not_a_number };
 
