@@ -60,7 +60,9 @@ constexpr double max_input_coordinate = 1e50;
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`,
+///                           held outside `mesh` (clearing a `Surface_mesh` removes its
+///                           property maps)}
 ///     \cgalParamType{a model of `WritablePropertyMap` with
 ///                    `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}

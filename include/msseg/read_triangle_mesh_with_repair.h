@@ -89,9 +89,19 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
 /// optional leading dot) from `in`, repairs it and builds the triangle mesh `mesh`; see the
 /// path overload. Messages do not name a file.
 ///
+/// \tparam PolygonMesh as for the path overload.
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
+///
+/// \param in the bytes of the file, read to the end.
+/// \param format the file format.
+/// \param mesh the output mesh.
+/// \param np an optional sequence of named parameters among the ones listed below.
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`,
+///                           held outside `mesh` (clearing a `Surface_mesh` removes its
+///                           property maps)}
 ///     \cgalParamType{a model of `WritablePropertyMap` with
 ///                    `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
@@ -142,7 +152,9 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{a property map associating points to the vertices of `mesh`;
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`,
+///                           held outside `mesh` (clearing a `Surface_mesh` removes its
+///                           property maps);
 ///                           its value type is the point type the file is read into}
 ///     \cgalParamType{a model of `WritablePropertyMap` with
 ///                    `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type}

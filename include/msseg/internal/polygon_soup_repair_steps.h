@@ -2,10 +2,11 @@
 //
 // The steps of `polygon_soup_to_triangle_mesh_with_repair()`, one function each, in the order
 // it runs them. Each counts what it did in the report and adds its line to `report.actions`.
-// CGAL's `repair_polygon_soup()` steps that drop or merge polygons (`remove_invalid_polygons_
-// in_polygon_soup`, `split_pinched_polygons_in_polygon_soup`, `merge_duplicate_polygons_in_
-// polygon_soup`) erase polygons or append new ones at the end, and return only a count: after
-// them nothing says which input polygon became which triangle, so steps 2 and 4 are our own.
+// Steps 1, 5 and part of 2 call the functions CGAL's `repair_polygon_soup()` is made of. Its
+// other functions cannot keep the face map: `remove_invalid_polygons_in_polygon_soup()` and
+// `merge_duplicate_polygons_in_polygon_soup()` erase polygons (shifting the rest) and
+// `split_pinched_polygons_in_polygon_soup()` appends pieces at the end, each returning only a
+// count, so nothing says which input polygon became which triangle. Steps 2 and 4 are msseg's.
 #ifndef MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
 #define MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
 
