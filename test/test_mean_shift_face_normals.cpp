@@ -247,7 +247,8 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_rejected) {
 
 BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
   // A plane of 20 x 20 cells whose middle vertex is raised by one cell: its 6 faces tilt by
-  // 45 degrees, 0.77 from the plane's normal, farther than h_n = 0.3, so mean shift alone
+  // 45 or 55 degrees, at least 0.77 from the plane's normal, farther than h_n = 0.3, so mean
+  // shift alone
   // leaves them modes of their own. Together they cover less than 0.011 of the plane's area
   // 1, so with regions below 0.05 pruned, all six take the plane's normal: one mode is left.
   // (Tiny spatial modes at the plane's corners, whose normal is the plane's already, may be
