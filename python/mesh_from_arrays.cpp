@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_from_arrays.h"
 
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <pybind11/stl.h>
 
@@ -9,9 +9,9 @@ namespace msseg_python {
 
 Loaded_mesh mesh_from_soup(Soup soup) {
   Loaded_mesh loaded;
-  msseg::polygon_soup_to_triangle_mesh_with_repair(std::move(soup.points), std::move(soup.polygons),
-                                                   loaded.mesh, loaded.input_face_to_face,
-                                                   loaded.report);
+  loaded.report = msseg::polygon_soup_to_triangle_mesh_with_repair(
+      std::move(soup.points), std::move(soup.polygons), loaded.mesh);
+  loaded.input_face_to_face = loaded.report.input_face_to_face;
   loaded.repairs = loaded.report.actions;
   return loaded;
 }

@@ -83,7 +83,7 @@ Mesh_repair_report polygon_soup_to_triangle_mesh_with_repair(
   internal::check_polygon_soup(points, polygons, max_input_coordinate);
   internal::merge_duplicate_vertices(points, polygons, report); // 1
   const std::vector<std::size_t> dropped =
-      internal::drop_degenerate_polygons(points, polygons, report); // 2
+      internal::drop_degenerate_polygons(polygons, report); // 2
   const internal::Polygon_triangles pieces =
       internal::triangulate_polygons(points, polygons, dropped, report); // 3
   std::vector<internal::Triangle> triangles =

@@ -115,14 +115,16 @@ void merge_duplicate_vertices(std::vector<Point> &points, Polygons &polygons,
 /// step 2: removes consecutive repeated vertices from each polygon, and returns, ascending,
 /// the polygons then left with fewer than 3 vertices or meeting a vertex twice (pinched),
 /// which are dropped. Throws `Input_error` when every polygon is.
-template <class Point>
-std::vector<std::size_t> drop_degenerate_polygons(std::vector<Point> &points, Polygons &polygons,
-                                                  Mesh_repair_report &report) {
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
-  // repair_polygon_soup's own step (CGAL-internal in 5.5): in place, polygons stay where they
-  // are. After step 1, equal coordinates mean equal indices.
-  CGAL::Polygon_mesh_processing::internal::simplify_polygons_in_polygon_soup<Kernel>(points,
-                                                                                     polygons);
+inline std::vector<std::size_t> drop_degenerate_polygons(Polygons &polygons,
+                                                         Mesh_repair_report &report) {
+  // Our own loop: CGAL 5.5 does this inside repair_polygon_soup() only, with no public call.
+  for (std::vector<std::size_t> &polygon : polygons)
+    for (std::size_t k = 0; polygon.size() > 1 && k < polygon.size();) {
+      if (polygon[k] == polygon[(k + 1) % polygon.size()])
+        polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(k));
+      else
+        ++k;
+    }
   std::vector<std::size_t> dropped;
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     std::vector<std::size_t> sorted(polygons[i]);
