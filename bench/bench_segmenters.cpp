@@ -38,7 +38,7 @@ struct Stage_times {
   msseg::Segmentation_statistics stats;
 };
 
-Stage_times run_ours(const Mesh& mesh, std::size_t charts, int threads) {
+Stage_times run_ours(const Mesh &mesh, std::size_t charts, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Stage_times t;
   Mesh copy = mesh;
@@ -56,7 +56,7 @@ Stage_times run_ours(const Mesh& mesh, std::size_t charts, int threads) {
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   if (argc < 2) {
     std::cerr << "usage: bench_segmenters MESH [--charts N] [--loop-subdivide K] [--no-vsa] "
                  "[--no-sdf] [--header]\n";
@@ -84,11 +84,12 @@ int main(int argc, char** argv) {
                  "Lloyd its | stop |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
                  "---|---|---|\n";
   msseg_tool::Loaded_mesh loaded = msseg_tool::load_mesh(argv[1]);
-  Mesh& mesh = loaded.mesh;
+  Mesh &mesh = loaded.mesh;
   std::string name = argv[1];
   name = name.substr(name.find_last_of('/') + 1);
   if (subdivide > 0) {
-    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(subdivide));
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh,
+                                                 CGAL::parameters::number_of_iterations(subdivide));
     name += " (Loop x" + std::to_string(subdivide) + ")";
   }
 
@@ -107,17 +108,18 @@ int main(int argc, char** argv) {
 
   const std::size_t faces = num_faces(mesh);
   char row[1024];
-  std::snprintf(row, sizeof row,
-                "| %s | %zu | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2f | %s | %s | %s | %s | %.0f | "
-                "%.1f | %.0f | %zu | %s |",
-                name.c_str(), faces, two.mean_shift, one.mean_shift, one.mean_shift / two.mean_shift,
-                two.growth, ours, 1e6 * ours / double(faces),
-                vsa ? std::to_string(vsa_seconds).substr(0, 5).c_str() : "-",
-                vsa ? std::to_string(ours / vsa_seconds).substr(0, 5).c_str() : "-",
-                sdf ? std::to_string(sdf_seconds).substr(0, 5).c_str() : "-",
-                sdf ? std::to_string(ours / sdf_seconds).substr(0, 5).c_str() : "-", peak,
-                two.stats.mean_shift_iterations, two.stats.neighbours_per_face, two.stats.iterations,
-                msseg::to_string(two.stats.stop_reason));
+  std::snprintf(
+      row, sizeof row,
+      "| %s | %zu | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2f | %s | %s | %s | %s | %.0f | "
+      "%.1f | %.0f | %zu | %s |",
+      name.c_str(), faces, two.mean_shift, one.mean_shift, one.mean_shift / two.mean_shift,
+      two.growth, ours, 1e6 * ours / double(faces),
+      vsa ? std::to_string(vsa_seconds).substr(0, 5).c_str() : "-",
+      vsa ? std::to_string(ours / vsa_seconds).substr(0, 5).c_str() : "-",
+      sdf ? std::to_string(sdf_seconds).substr(0, 5).c_str() : "-",
+      sdf ? std::to_string(ours / sdf_seconds).substr(0, 5).c_str() : "-", peak,
+      two.stats.mean_shift_iterations, two.stats.neighbours_per_face, two.stats.iterations,
+      msseg::to_string(two.stats.stop_reason));
   std::cout << row << std::endl;
   return 0;
 }

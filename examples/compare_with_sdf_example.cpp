@@ -10,8 +10,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/mesh_segmentation.h>
 
-#include <msseg/segment_mesh.h>
 #include <msseg/metrics/segmentation_metrics.h>
+#include <msseg/segment_mesh.h>
 
 #include <iostream>
 
@@ -19,7 +19,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Face = Mesh::Face_index;
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   const std::string path = argc > 1 ? argv[1] : MSSEG_CGAL_DATA_DIR "/meshes/camel.off";
   const std::size_t charts = argc > 2 ? std::stoul(argv[2]) : 10;
   const std::size_t clusters = argc > 3 ? std::stoul(argv[3]) : 5;
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
   std::cout << path << ", " << num_faces(mesh) << " faces\n"
             << "msseg: " << our_count << " charts in " << our_seconds << " s\n"
             << "SDF:   " << sdf_count << " segments in " << sdf_seconds << " s\n"
-            << "msseg against SDF: HD " << m.hamming.distance << " (Rm " << m.hamming.rm
-            << ", Rf " << m.hamming.rf << "), 1 - RI " << 1 - m.rand_index << ", GCE "
-            << m.consistency.gce << ", LCE " << m.consistency.lce << "\n";
+            << "msseg against SDF: HD " << m.hamming.distance << " (Rm " << m.hamming.rm << ", Rf "
+            << m.hamming.rf << "), 1 - RI " << 1 - m.rand_index << ", GCE " << m.consistency.gce
+            << ", LCE " << m.consistency.lce << "\n";
 }
 //! [compare]

@@ -15,7 +15,7 @@
 using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   const std::string path = argc > 1 ? argv[1] : MSSEG_CGAL_DATA_DIR "/meshes/fandisk.off";
   const std::size_t wanted = argc > 2 ? std::stoul(argv[2]) : 20;
   Mesh mesh;
@@ -25,10 +25,10 @@ int main(int argc, char** argv) {
   }
   auto chart = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:chart").first;
   msseg::Segmentation_statistics stats;
-  const std::size_t count = msseg::segment_mesh(
-      mesh, wanted, chart,
-      msseg::parameters::chart_cost(msseg::Crease_chart_cost(),
-                                    msseg::parameters::statistics(&stats)));
+  const std::size_t count =
+      msseg::segment_mesh(mesh, wanted, chart,
+                          msseg::parameters::chart_cost(msseg::Crease_chart_cost(),
+                                                        msseg::parameters::statistics(&stats)));
   std::vector<std::size_t> size(count, 0);
   for (auto f : faces(mesh))
     ++size[chart[f]];

@@ -164,11 +164,11 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
   d["stop_reason"] = msseg::to_string(stats.stop_reason);
   d["removed_seeds"] = stats.removed_seeds;
   d["growth_seconds"] = stats.growth_seconds;
-  d["parameters"] =
-      py::dict("charts"_a = request.charts, "distance"_a = msseg_tool::chart_distance_name(request.distance),
-               "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
-               "seed"_a = request.seed, "threads"_a = request.threads,
-               "max_iterations"_a = request.max_iterations);
+  d["parameters"] = py::dict(
+      "charts"_a = request.charts, "distance"_a = msseg_tool::chart_distance_name(request.distance),
+      "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
+      "seed"_a = request.seed, "threads"_a = request.threads,
+      "max_iterations"_a = request.max_iterations);
   return py::make_tuple(result, d);
 }
 

@@ -18,15 +18,15 @@ namespace msseg_tool {
 /// returns one colour per chart. Charts are coloured greedily in id order from a palette of
 /// well-separated colours, each chart avoiding the colours of its already-coloured neighbours;
 /// `face_chart` is indexed by face index.
-inline std::vector<CGAL::IO::Color> chart_colors(const Mesh& mesh,
-                                                 const std::vector<std::size_t>& face_chart,
+inline std::vector<CGAL::IO::Color> chart_colors(const Mesh &mesh,
+                                                 const std::vector<std::size_t> &face_chart,
                                                  std::size_t number_of_charts) {
   // Kelly's colours of maximum contrast, without the ones that shade to near black.
   static const unsigned char palette[][3] = {
-      {255, 179, 0},  {128, 62, 117}, {255, 104, 0},  {166, 189, 215}, {193, 0, 32},
+      {255, 179, 0},  {128, 62, 117},  {255, 104, 0}, {166, 189, 215}, {193, 0, 32},
       {206, 162, 98}, {129, 112, 102}, {0, 125, 52},  {246, 118, 142}, {0, 83, 138},
-      {255, 122, 92}, {83, 55, 122},  {255, 142, 0},  {179, 40, 81},   {244, 200, 0},
-      {127, 24, 13},  {147, 170, 0},  {241, 58, 19}};
+      {255, 122, 92}, {83, 55, 122},   {255, 142, 0}, {179, 40, 81},   {244, 200, 0},
+      {127, 24, 13},  {147, 170, 0},   {241, 58, 19}};
   const std::size_t palette_size = sizeof(palette) / sizeof(palette[0]);
 
   std::vector<std::set<std::size_t>> neighbours(number_of_charts);

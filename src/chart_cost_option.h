@@ -21,7 +21,7 @@ enum class Chart_distance { feature, crease, mcgim, automatic };
 
 /// `feature`, `crease`, `mcgim` or `auto`; throws `Usage_error` naming the choices
 /// (`allow_mcgim` false leaves out `mcgim`, which compare and benchmark run as ours-mcgim).
-inline Chart_distance parse_chart_distance(const std::string& name, bool allow_mcgim = true) {
+inline Chart_distance parse_chart_distance(const std::string &name, bool allow_mcgim = true) {
   if (name == "feature")
     return Chart_distance::feature;
   if (name == "crease")
@@ -37,24 +37,32 @@ inline Chart_distance parse_chart_distance(const std::string& name, bool allow_m
 }
 
 /// the `--distance` name of `d`.
-inline const char* chart_distance_name(Chart_distance d) {
+inline const char *chart_distance_name(Chart_distance d) {
   switch (d) {
-  case Chart_distance::crease: return "crease";
-  case Chart_distance::mcgim: return "mcgim";
-  case Chart_distance::automatic: return "auto";
-  default: return "feature";
+  case Chart_distance::crease:
+    return "crease";
+  case Chart_distance::mcgim:
+    return "mcgim";
+  case Chart_distance::automatic:
+    return "auto";
+  default:
+    return "feature";
   }
 }
 
 /// returns `run(np')`, with `np'` = `np` plus `chart_cost` set to the model of `d`.
 template <class NamedParameters, class Run>
-auto run_with_chart_cost(Chart_distance d, const NamedParameters& np, Run run) {
+auto run_with_chart_cost(Chart_distance d, const NamedParameters &np, Run run) {
   namespace mp = msseg::parameters;
   switch (d) {
-  case Chart_distance::crease: return run(mp::chart_cost(msseg::Crease_chart_cost(), np));
-  case Chart_distance::mcgim: return run(mp::chart_cost(msseg::Mcgim_chart_cost(), np));
-  case Chart_distance::automatic: return run(mp::chart_cost(msseg::Automatic_chart_cost(), np));
-  default: return run(mp::chart_cost(msseg::Feature_sensitive_chart_cost(), np));
+  case Chart_distance::crease:
+    return run(mp::chart_cost(msseg::Crease_chart_cost(), np));
+  case Chart_distance::mcgim:
+    return run(mp::chart_cost(msseg::Mcgim_chart_cost(), np));
+  case Chart_distance::automatic:
+    return run(mp::chart_cost(msseg::Automatic_chart_cost(), np));
+  default:
+    return run(mp::chart_cost(msseg::Feature_sensitive_chart_cost(), np));
   }
 }
 

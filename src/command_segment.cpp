@@ -140,8 +140,7 @@ std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<s
           g.use_mean_shift,
           mp::maximum_growth_iterations(
               g.max_iterations,
-              mp::statistics(&stats,
-                             CGAL::parameters::random_seed(g.seed).callback(callback)))));
+              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(callback)))));
   const Chart_distance distance = parse_chart_distance(g.distance);
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     return with_bandwidths(o.bandwidths, np, [&](const auto &params) {

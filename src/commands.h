@@ -12,12 +12,12 @@ namespace msseg_tool {
 
 using Arguments = std::vector<std::string>; // the arguments after the subcommand's name
 
-int run_segment(const Arguments& args);
-int run_smooth(const Arguments& args);
-int run_evaluate(const Arguments& args);
-int run_render(const Arguments& args);
-int run_compare(const Arguments& args);
-int run_benchmark(const Arguments& args);
+int run_segment(const Arguments &args);
+int run_smooth(const Arguments &args);
+int run_evaluate(const Arguments &args);
+int run_render(const Arguments &args);
+int run_compare(const Arguments &args);
+int run_benchmark(const Arguments &args);
 
 } // namespace msseg_tool
 

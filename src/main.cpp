@@ -9,32 +9,33 @@
 namespace {
 
 struct Subcommand {
-  const char* name;
-  int (*run)(const msseg_tool::Arguments&);
-  const char* summary;
+  const char *name;
+  int (*run)(const msseg_tool::Arguments &);
+  const char *summary;
 };
 
 const Subcommand subcommands[] = {
     {"segment", msseg_tool::run_segment, "cut a mesh into charts (mean shift + region growing)"},
-    {"smooth", msseg_tool::run_smooth, "smooth a mesh by fitting it to mean-shift filtered normals"},
+    {"smooth", msseg_tool::run_smooth,
+     "smooth a mesh by fitting it to mean-shift filtered normals"},
     {"evaluate", msseg_tool::run_evaluate, "score a segmentation against references (PSB metrics)"},
     {"render", msseg_tool::run_render, "draw a segmentation to a PNG image"},
     {"compare", msseg_tool::run_compare, "run several segmenters on one mesh, side by side"},
     {"benchmark", msseg_tool::run_benchmark, "score segmenters over a Princeton benchmark folder"},
 };
 
-void print_usage(std::ostream& out) {
+void print_usage(std::ostream &out) {
   out << "usage: msseg SUBCOMMAND [OPTIONS]\n\n"
          "Feature-sensitive mesh segmentation with mean shift (Yamauchi et al., SMI 2005).\n\n"
          "subcommands:\n";
-  for (const Subcommand& s : subcommands)
+  for (const Subcommand &s : subcommands)
     out << "  " << s.name << std::string(10 - std::strlen(s.name), ' ') << s.summary << "\n";
   out << "\nRun 'msseg SUBCOMMAND --help' for the options of one subcommand.\n";
 }
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   if (argc < 2) {
     print_usage(std::cerr);
     return msseg_tool::exit_usage;
@@ -44,15 +45,15 @@ int main(int argc, char** argv) {
     print_usage(std::cout);
     return msseg_tool::exit_ok;
   }
-  for (const Subcommand& s : subcommands) {
+  for (const Subcommand &s : subcommands) {
     if (name != s.name)
       continue;
     try {
       return s.run(msseg_tool::Arguments(argv + 2, argv + argc));
-    } catch (const msseg_tool::Usage_error& e) {
+    } catch (const msseg_tool::Usage_error &e) {
       std::cerr << "msseg " << name << ": error: " << e.what() << "\n";
       return msseg_tool::exit_usage;
-    } catch (const std::exception& e) {
+    } catch (const std::exception &e) {
       std::cerr << "msseg " << name << ": error: " << e.what() << "\n";
       return msseg_tool::exit_failure;
     }

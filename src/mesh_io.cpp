@@ -10,11 +10,11 @@
 
 namespace msseg_tool {
 
-Loaded_mesh load_mesh(const std::string& path) {
+Loaded_mesh load_mesh(const std::string &path) {
   Loaded_mesh loaded;
   try {
     loaded.report = msseg::read_triangle_mesh_with_repair(path, loaded.mesh);
-  } catch (const msseg::Input_error& e) {
+  } catch (const msseg::Input_error &e) {
     throw Usage_error(e.what()); // bad input is the user's to fix: exit 2
   }
   loaded.input_face_to_face = loaded.report.input_face_to_face;
@@ -22,7 +22,7 @@ Loaded_mesh load_mesh(const std::string& path) {
   return loaded;
 }
 
-void check_output_path(const std::string& input, const std::string& output) {
+void check_output_path(const std::string &input, const std::string &output) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(output, ec) && fs::equivalent(input, output, ec))

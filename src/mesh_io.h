@@ -8,9 +8,9 @@
 
 #include <msseg/read_triangle_mesh_with_repair.h>
 
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstddef>
 #include <string>
@@ -36,16 +36,16 @@ struct Loaded_mesh {
 
 /// reads `path` (OFF, OBJ, PLY or STL) with `msseg::read_triangle_mesh_with_repair()`;
 /// throws `Usage_error` with its one-line message on failure (see doc/robustness.md).
-Loaded_mesh load_mesh(const std::string& path);
+Loaded_mesh load_mesh(const std::string &path);
 
 /// throws `Usage_error` when `output` would overwrite `input`, is a directory, or cannot be
 /// written (missing or read-only folder); neither file is modified.
-void check_output_path(const std::string& input, const std::string& output);
+void check_output_path(const std::string &input, const std::string &output);
 
 /// the labels of the input file's faces, in the input file's order.
 template <class FaceLabel>
-std::vector<FaceLabel> labels_of_input_faces(const Loaded_mesh& loaded,
-                                             const std::vector<FaceLabel>& face_labels) {
+std::vector<FaceLabel> labels_of_input_faces(const Loaded_mesh &loaded,
+                                             const std::vector<FaceLabel> &face_labels) {
   std::vector<FaceLabel> labels;
   labels.reserve(loaded.input_face_to_face.size());
   for (std::size_t f : loaded.input_face_to_face)

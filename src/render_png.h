@@ -30,8 +30,8 @@ struct View {
 /// given as three numbers, e.g. `front,iso,1,0.5,0`. Every view draws `up` upwards, except
 /// views along `up`, which draw the world axis across it (z for y up) pointing away from the eye.
 /// Throws `Usage_error` on a bad list.
-std::vector<View> parse_views(const std::string& list,
-                              const std::array<double, 3>& up = {{0, 1, 0}});
+std::vector<View> parse_views(const std::string &list,
+                              const std::array<double, 3> &up = {{0, 1, 0}});
 
 struct Render_options {
   int width = 800;  ///< of the whole image, in pixels; the views share it in equal columns
@@ -56,29 +56,29 @@ struct Rgb_image {
 /// renders `mesh` with `face_color[f]` on face `f` (indexed by face index); lines separate faces
 /// of different `face_group` values (pass an empty vector for no chart lines).
 /// \pre `mesh` is a triangle mesh without garbage. Throws `std::runtime_error` if OSMesa fails.
-Rgb_image render_mesh(const Mesh& mesh, const std::vector<CGAL::IO::Color>& face_color,
-                      const std::vector<std::size_t>& face_group, const Render_options& options);
+Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
+                      const std::vector<std::size_t> &face_group, const Render_options &options);
 
 /// colours `face_chart[f]` in [0, number_of_charts - 1] (for each face index `f`) with
 /// `chart_colors()` and renders it with lines on chart boundaries.
-Rgb_image render_segmentation(const Mesh& mesh, const std::vector<std::size_t>& face_chart,
-                              std::size_t number_of_charts, const Render_options& options);
+Rgb_image render_segmentation(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
+                              std::size_t number_of_charts, const Render_options &options);
 
 /// places images of equal height next to each other, left to right.
-Rgb_image side_by_side(const std::vector<Rgb_image>& images);
+Rgb_image side_by_side(const std::vector<Rgb_image> &images);
 
 /// writes `image` to `png_path`; throws `std::runtime_error` on failure.
-void write_png(const Rgb_image& image, const std::string& png_path);
+void write_png(const Rgb_image &image, const std::string &png_path);
 
 /// renders a segmentation as `render_segmentation()` does and writes it to `png_path`; this is
 /// what `msseg segment --png` calls.
-void render_segmentation_png(const Mesh& mesh, const std::vector<std::size_t>& face_chart,
-                             std::size_t number_of_charts, const std::string& png_path,
-                             const Render_options& options = Render_options());
+void render_segmentation_png(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
+                             std::size_t number_of_charts, const std::string &png_path,
+                             const Render_options &options = Render_options());
 
 /// renders `mesh` in the single colour `color` (silhouette lines only) and writes it to `png_path`.
-void render_mesh_png(const Mesh& mesh, const CGAL::IO::Color& color, const std::string& png_path,
-                     const Render_options& options = Render_options());
+void render_mesh_png(const Mesh &mesh, const CGAL::IO::Color &color, const std::string &png_path,
+                     const Render_options &options = Render_options());
 
 } // namespace msseg_tool
 

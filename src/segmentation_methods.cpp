@@ -21,19 +21,20 @@ namespace {
 
 using face_descriptor = Mesh::Face_index;
 
-std::vector<std::size_t> run_ours(const Mesh& mesh, const std::string& name,
-                                  const Method_settings& settings) {
+std::vector<std::size_t> run_ours(const Mesh &mesh, const std::string &name,
+                                  const Method_settings &settings) {
   std::vector<std::size_t> labels(num_faces(mesh), 0);
   auto map = boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh));
   const Chart_distance distance = name == "ours-mcgim" ? Chart_distance::mcgim : settings.distance;
-  run_with_chart_cost(distance, msseg::parameters::use_mean_shift(name != "ours-no-ms"),
-                      [&](const auto& np) { return msseg::segment_mesh(mesh, settings.charts, map, np); });
+  run_with_chart_cost(
+      distance, msseg::parameters::use_mean_shift(name != "ours-no-ms"),
+      [&](const auto &np) { return msseg::segment_mesh(mesh, settings.charts, map, np); });
   return labels;
 }
 
 // As Yamauchi et al. compare with it (section 4): L21 metric, hierarchical seeding with
 // relaxations, Lloyd iterations, then region teleportation and more iterations.
-std::vector<std::size_t> run_vsa(const Mesh& mesh, std::size_t charts) {
+std::vector<std::size_t> run_vsa(const Mesh &mesh, std::size_t charts) {
   using Vertex_point_map = boost::property_map<Mesh, CGAL::vertex_point_t>::const_type;
   using L21_metric = CGAL::Surface_mesh_approximation::L21_metric_plane_proxy<Mesh>;
   using Approximation = CGAL::Variational_shape_approximation<Mesh, Vertex_point_map, L21_metric>;
@@ -53,19 +54,18 @@ std::vector<std::size_t> run_vsa(const Mesh& mesh, std::size_t charts) {
   return labels;
 }
 
-std::vector<std::size_t> run_sdf(const Mesh& mesh, std::size_t clusters) {
+std::vector<std::size_t> run_sdf(const Mesh &mesh, std::size_t clusters) {
   std::vector<double> sdf(num_faces(mesh), 0);
   std::vector<std::size_t> labels(num_faces(mesh), 0);
   const auto index = get(CGAL::face_index, mesh);
   auto sdf_map = boost::make_iterator_property_map(sdf.begin(), index);
   CGAL::sdf_values(mesh, sdf_map);
-  CGAL::segmentation_from_sdf_values(mesh, sdf_map,
-                                     boost::make_iterator_property_map(labels.begin(), index),
-                                     clusters);
+  CGAL::segmentation_from_sdf_values(
+      mesh, sdf_map, boost::make_iterator_property_map(labels.begin(), index), clusters);
   return labels;
 }
 
-std::vector<std::size_t> run_sharp(const Mesh& mesh, double angle) {
+std::vector<std::size_t> run_sharp(const Mesh &mesh, double angle) {
   Mesh copy = mesh; // the detection stores its edge marks in the mesh's property maps
   auto is_sharp = copy.add_property_map<Mesh::Edge_index, bool>("e:msseg_sharp", false).first;
   std::vector<std::size_t> labels(num_faces(copy), 0);
@@ -77,7 +77,7 @@ std::vector<std::size_t> run_sharp(const Mesh& mesh, double angle) {
 
 } // namespace
 
-const std::vector<std::string>& method_names() {
+const std::vector<std::string> &method_names() {
   static const std::vector<std::string> names = {"ours", "ours-no-ms", "ours-mcgim",
                                                  "vsa",  "sdf",        "sharp"};
   return names;
@@ -94,14 +94,14 @@ std::string method_descriptions() {
          "  sharp       CGAL Polygon_mesh_processing::sharp_edges_segmentation\n";
 }
 
-std::vector<std::string> parse_methods(const std::string& list) {
+std::vector<std::string> parse_methods(const std::string &list) {
   std::vector<std::string> methods;
   std::istringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
     if (name.empty())
       continue;
-    const auto& known = method_names();
+    const auto &known = method_names();
     if (std::find(known.begin(), known.end(), name) == known.end())
       throw Usage_error("--methods: unknown method '" + name + "' (known: ours, ours-no-ms, " +
                         "ours-mcgim, vsa, sdf, sharp)");
@@ -113,7 +113,8 @@ std::vector<std::string> parse_methods(const std::string& list) {
   return methods;
 }
 
-Method_result run_method(const std::string& name, const Mesh& mesh, const Method_settings& settings) {
+Method_result run_method(const std::string &name, const Mesh &mesh,
+                         const Method_settings &settings) {
   CGAL::Real_timer timer;
   timer.start();
   Method_result result;

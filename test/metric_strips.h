@@ -21,7 +21,7 @@ using face_descriptor = Mesh::Face_index;
 /// a strip in the plane z = 0 between y = 0 and y = 1, cut at the given x into columns of two
 /// triangles each: column c gives faces 2c = (b_c, b_c+1, t_c) and 2c+1 = (b_c+1, t_c+1, t_c),
 /// so consecutive faces share an edge and the faces form a path.
-inline shapes::Soup strip(const std::vector<double>& xs) {
+inline shapes::Soup strip(const std::vector<double> &xs) {
   shapes::Soup soup;
   for (double x : xs) {
     soup.points.emplace_back(x, 0., 0.);
@@ -36,11 +36,13 @@ inline shapes::Soup strip(const std::vector<double>& xs) {
 }
 
 /// the six equal-area faces of the example.
-inline Mesh six_faces() { return shapes::to_mesh<Mesh>(strip({0, 1, 2, 3})); }
+inline Mesh six_faces() {
+  return shapes::to_mesh<Mesh>(strip({0, 1, 2, 3}));
+}
 
 /// a face property map holding `labels`, the k-th for the k-th face.
-inline Mesh::Property_map<face_descriptor, int> labels(Mesh& mesh, const std::vector<int>& values,
-                                                const std::string& name) {
+inline Mesh::Property_map<face_descriptor, int> labels(Mesh &mesh, const std::vector<int> &values,
+                                                       const std::string &name) {
   auto map = mesh.add_property_map<face_descriptor, int>(name, 0).first;
   BOOST_REQUIRE_EQUAL(values.size(), num_faces(mesh));
   std::size_t k = 0;

@@ -22,8 +22,8 @@ using shapes::Surface_mesh;
 
 /// runs `segment_mesh` on a Surface_mesh and returns one chart id per face, in face order.
 template <class NamedParameters>
-std::vector<std::size_t> segment(const Surface_mesh& mesh, std::size_t n, const NamedParameters& np,
-                                 std::size_t* count = nullptr) {
+std::vector<std::size_t> segment(const Surface_mesh &mesh, std::size_t n, const NamedParameters &np,
+                                 std::size_t *count = nullptr) {
   std::vector<std::size_t> chart(num_faces(mesh));
   auto map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh));
   const std::size_t c = msseg::segment_mesh(mesh, n, map, np);
@@ -34,8 +34,8 @@ std::vector<std::size_t> segment(const Surface_mesh& mesh, std::size_t n, const 
 
 /// the share of the area matched when charts and true faces are paired one-to-one, greedily
 /// by largest overlap.
-inline double matched_area(const Surface_mesh& mesh, const std::vector<std::size_t>& chart,
-                           const std::vector<int>& truth) {
+inline double matched_area(const Surface_mesh &mesh, const std::vector<std::size_t> &chart,
+                           const std::vector<int> &truth) {
   std::map<std::pair<std::size_t, int>, double> overlap;
   double total = 0;
   for (auto f : faces(mesh)) {
@@ -44,13 +44,13 @@ inline double matched_area(const Surface_mesh& mesh, const std::vector<std::size
     total += a;
   }
   std::vector<std::pair<double, std::pair<std::size_t, int>>> pairs;
-  for (const auto& o : overlap)
+  for (const auto &o : overlap)
     pairs.push_back({o.second, o.first});
   std::sort(pairs.rbegin(), pairs.rend());
   std::set<std::size_t> used_chart;
   std::set<int> used_truth;
   double matched = 0;
-  for (const auto& p : pairs)
+  for (const auto &p : pairs)
     if (!used_chart.count(p.second.first) && !used_truth.count(p.second.second)) {
       used_chart.insert(p.second.first);
       used_truth.insert(p.second.second);
@@ -60,8 +60,8 @@ inline double matched_area(const Surface_mesh& mesh, const std::vector<std::size
 }
 
 /// true when every chart id in [0, count) is used and each chart is edge-connected.
-inline bool charts_are_contiguous_and_connected(const Surface_mesh& mesh,
-                                                const std::vector<std::size_t>& chart,
+inline bool charts_are_contiguous_and_connected(const Surface_mesh &mesh,
+                                                const std::vector<std::size_t> &chart,
                                                 std::size_t count) {
   std::vector<std::size_t> parts(count, 0);
   std::vector<bool> seen(chart.size(), false);

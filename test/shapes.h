@@ -11,9 +11,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
-#include <functional>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -38,7 +38,7 @@ struct Soup {
 /// deduplicates points by an exact integer key.
 struct Point_index {
   std::map<std::tuple<long, long, long>, std::size_t> index;
-  std::size_t operator()(Soup& soup, long a, long b, long c, const Point& p) {
+  std::size_t operator()(Soup &soup, long a, long b, long c, const Point &p) {
     auto it = index.emplace(std::make_tuple(a, b, c), soup.points.size());
     if (it.second)
       soup.points.push_back(p);
@@ -81,7 +81,7 @@ inline Soup subdivided_octahedron(int n) {
 
 /// the surface of a union of unit voxels, each exposed square cut into k x k cells of two
 /// triangles. Planar face ids come from a flood fill over coplanar adjacent squares.
-inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
+inline Soup voxel_solid(const std::set<std::array<int, 3>> &voxels, int k) {
   Soup soup;
   Point_index index;
   struct Square {
@@ -89,7 +89,7 @@ inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
     int axis, side;
   };
   std::vector<Square> squares;
-  for (const auto& v : voxels)
+  for (const auto &v : voxels)
     for (int axis = 0; axis < 3; ++axis)
       for (int side : {-1, 1}) {
         std::array<int, 3> w = v;
@@ -102,13 +102,15 @@ inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
   std::vector<int> parent(squares.size());
   for (std::size_t i = 0; i < squares.size(); ++i) {
     parent[i] = int(i);
-    const Square& q = squares[i];
+    const Square &q = squares[i];
     const int u = (q.axis + 1) % 3, w = (q.axis + 2) % 3;
     square_at[{q.axis, q.side, q.v[q.axis], q.v[u], q.v[w]}] = int(i);
   }
-  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  std::function<int(int)> find = [&](int i) {
+    return parent[i] == i ? i : parent[i] = find(parent[i]);
+  };
   for (std::size_t i = 0; i < squares.size(); ++i) {
-    const Square& q = squares[i];
+    const Square &q = squares[i];
     const int u = (q.axis + 1) % 3, w = (q.axis + 2) % 3;
     for (auto d : {std::make_pair(1, 0), std::make_pair(0, 1)}) {
       auto it = square_at.find({q.axis, q.side, q.v[q.axis], q.v[u] + d.first, q.v[w] + d.second});
@@ -118,7 +120,7 @@ inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
   }
   std::map<int, int> face_of_root;
   for (std::size_t i = 0; i < squares.size(); ++i) {
-    const Square& q = squares[i];
+    const Square &q = squares[i];
     const int face_id = face_of_root.emplace(find(int(i)), int(face_of_root.size())).first->second;
     const int u = (q.axis + 1) % 3, w = (q.axis + 2) % 3;
     const int plane = q.v[q.axis] + (q.side > 0 ? 1 : 0);
@@ -127,11 +129,13 @@ inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
       c[q.axis] = long(plane) * k;
       c[u] = long(q.v[u]) * k + a;
       c[w] = long(q.v[w]) * k + b;
-      return index(soup, c[0], c[1], c[2], Point(double(c[0]) / k, double(c[1]) / k, double(c[2]) / k));
+      return index(soup, c[0], c[1], c[2],
+                   Point(double(c[0]) / k, double(c[1]) / k, double(c[2]) / k));
     };
     for (int a = 0; a < k; ++a)
       for (int b = 0; b < k; ++b) {
-        std::size_t p00 = vid(a, b), p10 = vid(a + 1, b), p11 = vid(a + 1, b + 1), p01 = vid(a, b + 1);
+        std::size_t p00 = vid(a, b), p10 = vid(a + 1, b), p11 = vid(a + 1, b + 1),
+                    p01 = vid(a, b + 1);
         // (u, w, axis) is right-handed, so u x w points along +axis.
         if (q.side > 0) {
           soup.triangles.push_back({p00, p10, p11});
@@ -147,10 +151,14 @@ inline Soup voxel_solid(const std::set<std::array<int, 3>>& voxels, int k) {
   return soup;
 }
 
-inline Soup cube(int k) { return voxel_solid({{0, 0, 0}}, k); }
+inline Soup cube(int k) {
+  return voxel_solid({{0, 0, 0}}, k);
+}
 
 /// an L-shaped prism of 3 voxels (8 planar faces).
-inline Soup l_block(int k) { return voxel_solid({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, k); }
+inline Soup l_block(int k) {
+  return voxel_solid({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, k);
+}
 
 /// a staircase of three steps (12 planar faces... counted by the flood fill).
 inline Soup steps(int k) {
@@ -174,20 +182,20 @@ inline Soup plane(int n) {
   return soup;
 }
 
-inline double mean_edge_length(const Soup& soup) {
+inline double mean_edge_length(const Soup &soup) {
   double sum = 0;
-  for (const auto& t : soup.triangles)
+  for (const auto &t : soup.triangles)
     for (int e = 0; e < 3; ++e)
       sum += std::sqrt(CGAL::squared_distance(soup.points[t[e]], soup.points[t[(e + 1) % 3]]));
   return sum / (3.0 * soup.triangles.size());
 }
 
 /// moves every vertex by a random vector of length up to `amplitude` times the mean edge.
-inline void add_noise(Soup& soup, double amplitude, unsigned seed) {
+inline void add_noise(Soup &soup, double amplitude, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1., 1.);
   const double scale = amplitude * mean_edge_length(soup);
-  for (Point& p : soup.points) {
+  for (Point &p : soup.points) {
     Vector d;
     do
       d = Vector(unit(rng), unit(rng), unit(rng));
@@ -196,8 +204,7 @@ inline void add_noise(Soup& soup, double amplitude, unsigned seed) {
   }
 }
 
-template <class Mesh>
-Mesh to_mesh(const Soup& soup) {
+template <class Mesh> Mesh to_mesh(const Soup &soup) {
   Mesh mesh;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup.points, soup.triangles, mesh);
   return mesh;

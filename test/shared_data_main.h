@@ -24,11 +24,13 @@
 namespace msseg_test {
 
 /// the shared data folder, with a trailing '/'.
-inline std::string shared_data_dir() { return std::string(MSSEG_SHARED_DATA_DIR) + "/"; }
+inline std::string shared_data_dir() {
+  return std::string(MSSEG_SHARED_DATA_DIR) + "/";
+}
 
 } // namespace msseg_test
 
-int main(int argc, char* argv[]) {
+int main(int argc, char *argv[]) {
   std::error_code ec;
   if (!std::filesystem::is_directory(MSSEG_SHARED_DATA_DIR, ec)) {
     std::cout << "skipped: the shared data folder '" << MSSEG_SHARED_DATA_DIR

@@ -26,14 +26,14 @@ Soup noisy_octahedron(double noise) {
   return soup;
 }
 
-template <class G>
-std::vector<std::size_t> charts_of(const G& growth, const Surface_mesh& mesh) {
+template <class G> std::vector<std::size_t> charts_of(const G &growth, const Surface_mesh &mesh) {
   std::vector<std::size_t> chart(num_faces(mesh));
-  growth.write_charts(boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)));
+  growth.write_charts(
+      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)));
   return chart;
 }
 
-Point centroid(const Surface_mesh& mesh, Surface_mesh::Face_index f) {
+Point centroid(const Surface_mesh &mesh, Surface_mesh::Face_index f) {
   auto h = mesh.halfedge(f);
   return CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
                         mesh.point(mesh.target(mesh.next(h))));
@@ -41,7 +41,7 @@ Point centroid(const Surface_mesh& mesh, Surface_mesh::Face_index f) {
 
 /// each face's eq. 5 depth: the shortest centroid path, inside its chart, to a face of the
 /// chart's boundary (beside another chart or the mesh border). Written apart from the library.
-std::vector<double> chart_depths(const Surface_mesh& mesh, const std::vector<std::size_t>& chart) {
+std::vector<double> chart_depths(const Surface_mesh &mesh, const std::vector<std::size_t> &chart) {
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   std::vector<double> depth(num_faces(mesh), std::numeric_limits<double>::infinity());
@@ -65,7 +65,8 @@ std::vector<double> chart_depths(const Surface_mesh& mesh, const std::vector<std
       if (is_border(opposite(h, mesh), mesh))
         continue;
       const auto g = face(opposite(h, mesh), mesh);
-      const double through = d + std::sqrt(CGAL::squared_distance(centroid(mesh, f), centroid(mesh, g)));
+      const double through =
+          d + std::sqrt(CGAL::squared_distance(centroid(mesh, f), centroid(mesh, g)));
       if (chart[g] == chart[f] && through < depth[g]) {
         depth[g] = through;
         queue.emplace(through, g);
@@ -80,7 +81,7 @@ std::vector<double> chart_depths(const Surface_mesh& mesh, const std::vector<std
 BOOST_AUTO_TEST_CASE(converged_seeds_are_the_most_interior_faces_of_their_charts) {
   // Once the seeds stop moving, Phase 2 has put each on a deepest face of its own chart, and
   // the charts are those grown from them; the farthest faces of Phase 1 lie on chart borders.
-  for (const Soup& soup : {noisy_octahedron(0.2), cube(6), l_block(5)}) {
+  for (const Soup &soup : {noisy_octahedron(0.2), cube(6), l_block(5)}) {
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
     msseg::mean_shift_face_normals(mesh, normals);
@@ -103,7 +104,7 @@ BOOST_AUTO_TEST_CASE(converged_seeds_are_the_most_interior_faces_of_their_charts
 BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
   // Each iteration regrows only the charts whose seed moved. Ties go to the lower chart index,
   // so that must equal a growth from scratch, also on a clean cube, whose grid is full of ties.
-  for (const Soup& soup : {noisy_octahedron(0.3), cube(6)}) {
+  for (const Soup &soup : {noisy_octahedron(0.3), cube(6)}) {
     Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
     msseg::mean_shift_face_normals(mesh, normals);
@@ -118,8 +119,8 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
         differ += charts_of(partial, mesh) != charts_of(full, mesh);
         ++compared;
       } while (growth.step());
-      BOOST_TEST(differ == 0u, differ << " of " << compared << " iterations differ, literal "
-                                     << literal);
+      BOOST_TEST(differ == 0u,
+                 differ << " of " << compared << " iterations differ, literal " << literal);
       BOOST_TEST(compared >= 11u);
     }
   }
@@ -151,7 +152,8 @@ BOOST_AUTO_TEST_CASE(a_non_positive_epsilon_is_refused) {
   for (auto f : faces(mesh))
     put(normals, f, Vector(0, 0, 1));
   for (double epsilon : {0., -1., std::numeric_limits<double>::quiet_NaN()})
-    BOOST_CHECK_THROW(Growth(mesh, normals, mp::chart_distance_epsilon(epsilon)), std::invalid_argument);
+    BOOST_CHECK_THROW(Growth(mesh, normals, mp::chart_distance_epsilon(epsilon)),
+                      std::invalid_argument);
   Growth growth(mesh, normals);
   growth.run(5);
   BOOST_TEST(growth.number_of_charts() == 5u);

@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(cut_discrepancy_on_a_cube_face_cut) {
   const shapes::Soup soup = shapes::cube(2);
   Mesh mesh = shapes::to_mesh<Mesh>(soup);
   std::vector<int> top, bottom;
-  for (const auto& t : soup.triangles) {
+  for (const auto &t : soup.triangles) {
     double z = 0;
     for (std::size_t v : t)
       z += soup.points[v].z() / 3;

@@ -19,24 +19,23 @@ namespace {
 
 using Normal_map = Surface_mesh::Property_map<Surface_mesh::Face_index, Vector>;
 
-double angle_degrees(const Vector& a, const Vector& b) {
+double angle_degrees(const Vector &a, const Vector &b) {
   const double c = a * b / std::sqrt(a.squared_length() * b.squared_length());
   return std::acos(std::max(-1., std::min(1., c))) * 180. / CGAL_PI;
 }
 
-std::vector<Vector> filtered(const Surface_mesh& mesh, std::size_t* modes, double h_g_rel = -1,
+std::vector<Vector> filtered(const Surface_mesh &mesh, std::size_t *modes, double h_g_rel = -1,
                              double h_n = 0.3, bool literal = false) {
   Surface_mesh copy = mesh;
   Normal_map normals = copy.add_property_map<Surface_mesh::Face_index, Vector>("f:filtered").first;
   std::size_t m = 0;
   if (h_g_rel > 0)
-    m = msseg::mean_shift_face_normals(
-        copy, normals,
-        msseg::parameters::geometric_bandwidth(
-            h_g_rel, msseg::parameters::normal_bandwidth(h_n, msseg::parameters::literal(literal))));
-  else
     m = msseg::mean_shift_face_normals(copy, normals,
-                                       msseg::parameters::normal_bandwidth(h_n));
+                                       msseg::parameters::geometric_bandwidth(
+                                           h_g_rel, msseg::parameters::normal_bandwidth(
+                                                        h_n, msseg::parameters::literal(literal))));
+  else
+    m = msseg::mean_shift_face_normals(copy, normals, msseg::parameters::normal_bandwidth(h_n));
   if (modes)
     *modes = m;
   std::vector<Vector> out;
@@ -45,8 +44,8 @@ std::vector<Vector> filtered(const Surface_mesh& mesh, std::size_t* modes, doubl
   return out;
 }
 
-Vector face_normal(const Soup& soup, std::size_t t) {
-  const auto& tri = soup.triangles[t];
+Vector face_normal(const Soup &soup, std::size_t t) {
+  const auto &tri = soup.triangles[t];
   return CGAL::cross_product(soup.points[tri[1]] - soup.points[tri[0]],
                              soup.points[tri[2]] - soup.points[tri[0]]);
 }
@@ -64,7 +63,7 @@ BOOST_AUTO_TEST_CASE(noisy_plane_filters_to_the_plane_normal) {
   std::size_t modes = 0;
   const std::vector<Vector> n = filtered(mesh, &modes, 0.15, 0.5);
   double worst = 0;
-  for (const Vector& v : n)
+  for (const Vector &v : n)
     worst = std::max(worst, angle_degrees(v, Vector(0, 0, 1)));
   BOOST_TEST_MESSAGE("noisy plane: worst filtered angle " << worst << " deg, modes " << modes);
   BOOST_TEST(worst < 1.0);
@@ -118,9 +117,9 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_has_eight_dominant_modes) {
   // Group faces by filtered normal: the eight true normals must carry >= 99% of the area.
   double matched = 0, total = 0;
   for (std::size_t t = 0; t < n_f.size(); ++t) {
-    const auto& tri = soup.triangles[t];
-    const double area = std::sqrt(CGAL::squared_area(soup.points[tri[0]], soup.points[tri[1]],
-                                                      soup.points[tri[2]]));
+    const auto &tri = soup.triangles[t];
+    const double area = std::sqrt(
+        CGAL::squared_area(soup.points[tri[0]], soup.points[tri[1]], soup.points[tri[2]]));
     total += area;
     if (angle_degrees(n_f[t], face_normal(clean, t)) < 3.0)
       matched += area;
@@ -174,9 +173,9 @@ BOOST_AUTO_TEST_CASE(result_does_not_depend_on_position_or_units) {
                     {1e-20, Vector(0, 0, 0)},
                     {1e20, Vector(0, 0, 0)},
                     {1e-3, Vector(1e4, 1e4, -1e4)}};
-  for (const auto& placement : placements) {
+  for (const auto &placement : placements) {
     Soup moved = soup;
-    for (Point& p : moved.points)
+    for (Point &p : moved.points)
       p = Point(p.x() * placement.scale, p.y() * placement.scale, p.z() * placement.scale) +
           placement.shift;
     std::size_t modes = 0;
@@ -185,8 +184,8 @@ BOOST_AUTO_TEST_CASE(result_does_not_depend_on_position_or_units) {
     for (std::size_t t = 0; t < n_f.size(); ++t)
       worst = std::max(worst, angle_degrees(n_f[t], reference[t]));
     BOOST_TEST_MESSAGE("scale " << placement.scale << ", shift " << placement.shift << ": modes "
-                                << modes << " (unit mesh " << reference_modes
-                                << "), worst angle " << worst << " deg");
+                                << modes << " (unit mesh " << reference_modes << "), worst angle "
+                                << worst << " deg");
     BOOST_TEST(modes == reference_modes);
     BOOST_TEST(worst < 0.01);
   }
@@ -218,20 +217,20 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_rejected) {
   const Surface_mesh mesh = to_mesh<Surface_mesh>(subdivided_octahedron(2));
   Surface_mesh copy = mesh;
   Normal_map normals = copy.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
-  auto message_has = [](const char* word) {
-    return [word](const std::invalid_argument& e) {
+  auto message_has = [](const char *word) {
+    return [word](const std::invalid_argument &e) {
       return std::string(e.what()).find(word) != std::string::npos;
     };
   };
-  BOOST_CHECK_EXCEPTION(msseg::mean_shift_face_normals(copy, normals,
-                                                       msseg::parameters::geometric_bandwidth(0.)),
-                        std::invalid_argument, message_has("h_g"));
-  BOOST_CHECK_EXCEPTION(msseg::mean_shift_face_normals(copy, normals,
-                                                       msseg::parameters::geometric_bandwidth(-1.)),
-                        std::invalid_argument, message_has("h_g"));
   BOOST_CHECK_EXCEPTION(
-      msseg::mean_shift_face_normals(copy, normals, msseg::parameters::normal_bandwidth(std::nan(""))),
-      std::invalid_argument, message_has("h_n"));
+      msseg::mean_shift_face_normals(copy, normals, msseg::parameters::geometric_bandwidth(0.)),
+      std::invalid_argument, message_has("h_g"));
+  BOOST_CHECK_EXCEPTION(
+      msseg::mean_shift_face_normals(copy, normals, msseg::parameters::geometric_bandwidth(-1.)),
+      std::invalid_argument, message_has("h_g"));
+  BOOST_CHECK_EXCEPTION(msseg::mean_shift_face_normals(
+                            copy, normals, msseg::parameters::normal_bandwidth(std::nan(""))),
+                        std::invalid_argument, message_has("h_n"));
   Surface_mesh empty;
   Normal_map empty_normals = empty.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
   BOOST_CHECK_EXCEPTION(msseg::mean_shift_face_normals(empty, empty_normals), std::invalid_argument,

@@ -21,20 +21,20 @@ using namespace metric_strips;
 
 namespace {
 
-std::filesystem::path temporary_file(const std::string& name, const std::string& contents) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("msseg_test_read_face_labels_" + name);
+std::filesystem::path temporary_file(const std::string &name, const std::string &contents) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("msseg_test_read_face_labels_" + name);
   std::ofstream(path, std::ios::binary) << contents;
   return path;
 }
 
 /// the message of the `Input_error` that reading `contents` as a .seg of `faces` faces throws.
-std::string seg_error(const std::string& name, const std::string& contents, std::size_t faces) {
+std::string seg_error(const std::string &name, const std::string &contents, std::size_t faces) {
   const auto path = temporary_file(name, contents);
   std::string message;
   try {
     msseg::read_face_labels(path.string(), faces);
-  } catch (const msseg::Input_error& e) {
+  } catch (const msseg::Input_error &e) {
     message = e.what();
   }
   std::filesystem::remove(path);

@@ -41,11 +41,11 @@ struct Temp_dir {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
-  static int& counter() {
+  static int &counter() {
     static int c = 0;
     return c;
   }
-  std::string write(const std::string& name, const std::string& contents) const {
+  std::string write(const std::string &name, const std::string &contents) const {
     const fs::path file = path / name;
     std::ofstream(file, std::ios::binary) << contents;
     return file.string();
@@ -58,7 +58,7 @@ struct Loaded {
   msseg::Mesh_repair_report report;
 };
 
-Loaded load(const std::string& name, const std::string& contents) {
+Loaded load(const std::string &name, const std::string &contents) {
   Temp_dir dir;
   Loaded l;
   l.report = msseg::read_triangle_mesh_with_repair(dir.write(name, contents), l.mesh);
@@ -67,16 +67,16 @@ Loaded load(const std::string& name, const std::string& contents) {
 }
 
 /// the message `read_triangle_mesh_with_repair` throws for `contents`, or "" if none.
-std::string error_of(const std::string& name, const std::string& contents) {
+std::string error_of(const std::string &name, const std::string &contents) {
   try {
     load(name, contents);
-  } catch (const msseg::Input_error& e) {
+  } catch (const msseg::Input_error &e) {
     return e.what();
   }
   return "";
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool contains(const std::string &text, const std::string &part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -89,10 +89,10 @@ bool contains(const std::string& text, const std::string& part) {
   } while (false)
 
 /// the corner coordinates of mesh face `f`, as a set.
-std::set<std::vector<double>> corners(const Mesh& mesh, std::size_t f) {
+std::set<std::vector<double>> corners(const Mesh &mesh, std::size_t f) {
   std::set<std::vector<double>> result;
   for (Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(Mesh::Face_index(f)), mesh)) {
-    const Point& p = mesh.point(v);
+    const Point &p = mesh.point(v);
     result.insert({p.x(), p.y(), p.z()});
   }
   return result;
@@ -109,8 +109,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_missing_file) {
   try {
     msseg::read_triangle_mesh_with_repair("/nonexistent/msseg/mesh.off", mesh);
     BOOST_FAIL("no error");
-  } catch (const msseg::Input_error& e) {
-    BOOST_CHECK_EQUAL(std::string(e.what()), "cannot read '/nonexistent/msseg/mesh.off': no such file");
+  } catch (const msseg::Input_error &e) {
+    BOOST_CHECK_EQUAL(std::string(e.what()),
+                      "cannot read '/nonexistent/msseg/mesh.off': no such file");
   }
 }
 
@@ -127,30 +128,43 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_directory) {
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {
   CHECK_ERROR("empty.off", "", "empty file");
   CHECK_ERROR("empty.obj", "", "empty file");
-  CHECK_ERROR("garbage.off", std::string("\x01\x89PNG\r\n\x1a\n\xff\xfe garbage", 20), "no 'OFF' header");
-  CHECK_ERROR("garbage.ply", "\x7f" "ELF\x02\x01", "the first line is not 'ply'");
+  CHECK_ERROR("garbage.off", std::string("\x01\x89PNG\r\n\x1a\n\xff\xfe garbage", 20),
+              "no 'OFF' header");
+  CHECK_ERROR("garbage.ply",
+              "\x7f"
+              "ELF\x02\x01",
+              "the first line is not 'ply'");
   CHECK_ERROR("garbage.obj", "this is not a mesh\n", "not a valid OBJ file");
   CHECK_ERROR("mesh.xyz", tetrahedron, "unsupported format '.xyz'");
   CHECK_ERROR("noextension", tetrahedron, "no extension");
   // Truncated: counts announce more than the bytes can hold, or the lines stop early.
   CHECK_ERROR("huge.off", "OFF\n1000000 2000000 0\n0 0 0\n", "more than the remaining");
-  CHECK_ERROR("truncated.off", tetrahedron.substr(0, tetrahedron.size() - 16), "ends after 2 of 4 faces");
-  CHECK_ERROR("truncated_vertices.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n",
+  CHECK_ERROR("truncated.off", tetrahedron.substr(0, tetrahedron.size() - 16),
+              "ends after 2 of 4 faces");
+  CHECK_ERROR("truncated_vertices.off",
+              "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n",
               "ends after 3 of 4 vertices");
-  CHECK_ERROR("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "vertex 1 (line 4) has a NaN coordinate");
+  CHECK_ERROR("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+              "vertex 1 (line 4) has a NaN coordinate");
   CHECK_ERROR("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 -inf 0\n3 0 1 2\n", "infinite coordinate");
-  CHECK_ERROR("overflow.off", "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n", "infinite coordinate");
+  CHECK_ERROR("overflow.off", "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n",
+              "infinite coordinate");
   CHECK_ERROR("huge_coordinate.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n",
               "vertex 1 has coordinate 1e+300, beyond the supported magnitude 1e+50");
   CHECK_ERROR("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 NaN 0\nf 1 2 3\n", "NaN coordinate, line 3");
-  CHECK_ERROR("inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", "infinite coordinate '1e999', line 2");
+  CHECK_ERROR("inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n",
+              "infinite coordinate '1e999', line 2");
   CHECK_ERROR("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
               "face 0 (line 6) has vertex index 3, out of range (3 vertices)");
-  CHECK_ERROR("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "is not a non-negative integer");
-  CHECK_ERROR("bad_size.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n", "does not start with a vertex count");
-  CHECK_ERROR("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "announces 4 vertices but lists 3");
+  CHECK_ERROR("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
+              "is not a non-negative integer");
+  CHECK_ERROR("bad_size.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n",
+              "does not start with a vertex count");
+  CHECK_ERROR("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n",
+              "announces 4 vertices but lists 3");
   // CGAL's OBJ reader lets index n+1 through (off by one); the check after reading does not.
-  CHECK_ERROR("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "face 0 has vertex index 3, out of range (3 vertices)");
+  CHECK_ERROR("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+              "face 0 has vertex index 3, out of range (3 vertices)");
   // CGAL checks negative (relative) OBJ indices itself, without saying which.
   CHECK_ERROR("negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n", "not a valid OBJ file");
   CHECK_ERROR("no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces");
@@ -160,27 +174,35 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {
   CHECK_ERROR("collinear.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n",
               "every face has zero area (1 face with collinear vertices)");
   CHECK_ERROR("binary.off", "OFF BINARY\n", "binary OFF");
-  CHECK_ERROR("homogeneous.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", "homogeneous");
+  CHECK_ERROR("homogeneous.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n",
+              "homogeneous");
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_ply_errors) {
-  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   BOOST_CHECK(error_of("ok.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").empty());
   CHECK_ERROR("nan.ply", header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "vertex 1 y is NaN");
-  CHECK_ERROR("truncated.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "the data ends inside face 0");
-  CHECK_ERROR("range.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", "face 0 has vertex index 5, out of range");
-  CHECK_ERROR("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", "'property' before any 'element'");
-  CHECK_ERROR("no_x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty int x\nend_header\n1\n",
+  CHECK_ERROR("truncated.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n",
+              "the data ends inside face 0");
+  CHECK_ERROR("range.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
+              "face 0 has vertex index 5, out of range");
+  CHECK_ERROR("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n",
+              "'property' before any 'element'");
+  CHECK_ERROR("no_x.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty int x\nend_header\n1\n",
               "needs a float or double property 'x'");
-  CHECK_ERROR("empty_element.ply", "ply\nformat ascii 1.0\nelement vertex 999999999999\nend_header\n",
+  CHECK_ERROR("empty_element.ply",
+              "ply\nformat ascii 1.0\nelement vertex 999999999999\nend_header\n",
               "has no properties");
   // A binary list of 2^31-1 entries would make CGAL allocate 8 GiB.
   std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
                        "property float y\nproperty float z\nelement face 1\n"
                        "property list int int vertex_indices\nend_header\n";
   binary += std::string("\xff\xff\xff\x7f", 4);
-  CHECK_ERROR("huge_list.ply", binary, "has a list of length 2147483647, beyond the end of the file");
+  CHECK_ERROR("huge_list.ply", binary,
+              "has a list of length 2147483647, beyond the end of the file");
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_single_triangle) {
@@ -201,7 +223,8 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_clean_mesh_is_identity) {
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_isolated_vertices) {
-  Loaded l = load("isolated.off", "OFF\n6 4 0\n" + tetrahedron_vertices + "5 5 5\n6 6 6\n" + tetrahedron_faces);
+  Loaded l = load("isolated.off",
+                  "OFF\n6 4 0\n" + tetrahedron_vertices + "5 5 5\n6 6 6\n" + tetrahedron_faces);
   BOOST_CHECK_EQUAL(num_vertices(l.mesh), 4u);
   BOOST_CHECK_EQUAL(l.report.removed_isolated_vertices, 2u);
   BOOST_CHECK(l.report.actions == std::vector<std::string>({"removed 2 vertices used by no face"}));
@@ -210,27 +233,30 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_isolated_vertices) {
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_quads) {
   // A unit cube of 6 quads, with a triangle in the middle of the list.
-  const std::string cube = "OFF\n8 7 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                           "4 0 3 2 1\n4 4 5 6 7\n3 0 1 5\n3 0 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  const std::string cube =
+      "OFF\n8 7 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n3 0 1 5\n3 0 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
   Loaded l = load("cube.off", cube);
   BOOST_CHECK_EQUAL(num_faces(l.mesh), 12u);
   BOOST_CHECK_EQUAL(l.report.triangulated_faces, 5u);
   BOOST_CHECK_EQUAL(l.report.triangles_from_polygons, 10u);
-  BOOST_CHECK(l.report.actions == std::vector<std::string>({"triangulated 5 non-triangle faces into 10 triangles"}));
+  BOOST_CHECK(l.report.actions ==
+              std::vector<std::string>({"triangulated 5 non-triangle faces into 10 triangles"}));
   BOOST_CHECK(l.map == std::vector<std::size_t>({0, 2, 4, 5, 6, 8, 10}));
   BOOST_CHECK(CGAL::is_closed(l.mesh));
   BOOST_CHECK_EQUAL(l.report.reversed_faces, 0u);
   // each quad's first triangle lies in the quad's plane
   for (std::size_t f : {0, 1}) {
     double z = f == 0 ? 0 : 1;
-    for (const std::vector<double>& c : corners(l.mesh, l.map[f]))
+    for (const std::vector<double> &c : corners(l.mesh, l.map[f]))
       BOOST_CHECK_EQUAL(c[2], z);
   }
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_non_convex_polygon) {
   // an L-shaped hexagon: a fan from vertex 0 would leave the polygon; CGAL's CDT does not.
-  Loaded l = load("ell.off", "OFF\n6 1 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n6 0 1 2 3 4 5\n");
+  Loaded l =
+      load("ell.off", "OFF\n6 1 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n6 0 1 2 3 4 5\n");
   BOOST_CHECK_EQUAL(num_faces(l.mesh), 4u);
   double area = 0;
   for (Mesh::Face_index f : l.mesh.faces())
@@ -247,8 +273,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_duplicates_map_to_twin) {
   BOOST_CHECK_EQUAL(l.report.removed_duplicate_faces, 3u);
   BOOST_CHECK(l.map == std::vector<std::size_t>({0, 1, 0, 0, 1, 2, 3}));
   BOOST_CHECK(l.report.actions ==
-              std::vector<std::string>({"removed 3 duplicate faces (same vertices as an earlier face), each "
-                                        "labelled like its twin"}));
+              std::vector<std::string>(
+                  {"removed 3 duplicate faces (same vertices as an earlier face), each "
+                   "labelled like its twin"}));
   BOOST_CHECK(CGAL::is_closed(l.mesh));
 }
 
@@ -256,8 +283,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_degenerate_faces_map_to_neig
   // 0: (0,0,1) shares edge 0-1 with t0 and t1 -> the lowest, 0; 1: t0; 2: (2 2 2) shares
   // vertex 2 with t0, t2, t3 -> 0; 3: t1; 4: a 2-gon on vertex 4, used by no kept face -> 0;
   // 5: t2; 6: pinched (3 0 3 1) shares edge 3-0 with t1, t3 and 3-1 with t1, t2 -> 1; 7: t3.
-  const std::string soup = "OFF\n5 8 0\n" + tetrahedron_vertices + "9 9 9\n" +
-                           "3 0 0 1\n3 0 2 1\n3 2 2 2\n3 0 1 3\n2 4 4\n3 1 2 3\n4 3 0 3 1\n3 0 3 2\n";
+  const std::string soup =
+      "OFF\n5 8 0\n" + tetrahedron_vertices + "9 9 9\n" +
+      "3 0 0 1\n3 0 2 1\n3 2 2 2\n3 0 1 3\n2 4 4\n3 1 2 3\n4 3 0 3 1\n3 0 3 2\n";
   Loaded l = load("degenerate.off", soup);
   BOOST_CHECK_EQUAL(num_faces(l.mesh), 4u);
   BOOST_CHECK_EQUAL(l.report.dropped_degenerate_faces, 4u);
@@ -270,8 +298,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_degenerate_faces_map_to_neig
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_map_follows_geometry) {
   // Duplicates, a quad, a degenerate face and a merged vertex together; every kept input
   // triangle must map to a mesh face with its own corners.
-  const std::string soup = "OFF\n7 8 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n1 0 0\n2 2 2\n"
-                           "3 0 1 4\n4 0 3 2 1\n3 5 2 4\n3 1 4 0\n3 2 3 4\n3 6 6 6\n3 3 0 4\n3 2 3 4\n";
+  const std::string soup =
+      "OFF\n7 8 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n1 0 0\n2 2 2\n"
+      "3 0 1 4\n4 0 3 2 1\n3 5 2 4\n3 1 4 0\n3 2 3 4\n3 6 6 6\n3 3 0 4\n3 2 3 4\n";
   Loaded l = load("mixed.off", soup);
   BOOST_CHECK_EQUAL(l.report.merged_duplicate_vertices, 1u);
   BOOST_CHECK_EQUAL(l.report.removed_duplicate_faces, 2u);
@@ -280,8 +309,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_map_follows_geometry) {
   BOOST_CHECK_EQUAL(num_faces(l.mesh), 6u);
   BOOST_CHECK(CGAL::is_closed(l.mesh));
   const std::vector<std::set<std::vector<double>>> expected = {
-      {{0, 0, 0}, {1, 0, 0}, {0.5, 0.5, 1}}, {}, {{1, 0, 0}, {1, 1, 0}, {0.5, 0.5, 1}},
-      {{0, 0, 0}, {1, 0, 0}, {0.5, 0.5, 1}}, {{1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}, {},
+      {{0, 0, 0}, {1, 0, 0}, {0.5, 0.5, 1}}, {},
+      {{1, 0, 0}, {1, 1, 0}, {0.5, 0.5, 1}}, {{0, 0, 0}, {1, 0, 0}, {0.5, 0.5, 1}},
+      {{1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}, {},
       {{0, 1, 0}, {0, 0, 0}, {0.5, 0.5, 1}}, {{1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}};
   BOOST_REQUIRE_EQUAL(l.map.size(), 8u);
   for (std::size_t k = 0; k < expected.size(); ++k)
@@ -330,16 +360,18 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_crlf_and_variants) {
   BOOST_CHECK(obj.report.empty());
   // colours and comments are ignored
   Loaded coff = load("colors.off", "COFF\n# comment\n4 4 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
-                                   "0 1 0 0 0 255 255\n0 0 1 9 9 9 255\n" + tetrahedron_faces);
+                                   "0 1 0 0 0 255 255\n0 0 1 9 9 9 255\n" +
+                                       tetrahedron_faces);
   BOOST_CHECK_EQUAL(num_faces(coff.mesh), 4u);
   BOOST_CHECK(coff.report.empty());
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
   Mesh mesh;
-  std::istringstream ply("ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
-                         "property double z\nelement face 2\nproperty list uchar int vertex_indices\n"
-                         "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 0 1\n");
+  std::istringstream ply(
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 2\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 0 1\n");
   msseg::Mesh_repair_report report = msseg::read_triangle_mesh_with_repair(ply, "PLY", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 2u);
   BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 0}));
@@ -351,10 +383,10 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
                     "property float y\nproperty float z\nelement face 1\n"
                     "property list uchar int vertex_indices\nend_header\n";
   const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  bin.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  bin.append(reinterpret_cast<const char *>(xyz), sizeof xyz);
   bin += '\x03';
   const std::int32_t ids[3] = {0, 1, 2};
-  bin.append(reinterpret_cast<const char*>(ids), sizeof ids);
+  bin.append(reinterpret_cast<const char *>(ids), sizeof ids);
   std::istringstream binary(bin);
   report = msseg::read_triangle_mesh_with_repair(binary, ".ply", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 1u);

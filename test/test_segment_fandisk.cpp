@@ -9,8 +9,8 @@
 #include <msseg/Automatic_chart_cost.h>
 #include <msseg/Crease_chart_cost.h>
 
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <fstream>
 
@@ -20,7 +20,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
-double dihedral_degrees(const Surface_mesh& mesh, Surface_mesh::Halfedge_index h) {
+double dihedral_degrees(const Surface_mesh &mesh, Surface_mesh::Halfedge_index h) {
   const auto a = PMP::compute_face_normal(face(h, mesh), mesh);
   const auto b = PMP::compute_face_normal(face(opposite(h, mesh), mesh), mesh);
   return std::acos(std::max(-1., std::min(1., a * b))) * 180. / CGAL_PI;
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
         copy, normals, mp::chart_cost(msseg::Automatic_chart_cost()));
     BOOST_TEST(growing.cost().uses_crease_cost());
   }
-  const auto check_cost = [&](const auto& cost, bool crease) {
+  const auto check_cost = [&](const auto &cost, bool crease) {
     std::size_t count = 0;
     const auto chart = checks::segment(mesh, big, mp::chart_cost(cost), &count);
     // Share of the chart boundary (by length) lying on crease edges.
@@ -87,9 +87,8 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
     }
     const double matched = checks::matched_area(mesh, chart, patch);
     BOOST_TEST_MESSAGE("fandisk, " << big << " crease patches, distance "
-                                   << (crease ? "crease" : "feature")
-                                   << ": boundary on creases " << on_crease / boundary
-                                   << ", matched area " << matched);
+                                   << (crease ? "crease" : "feature") << ": boundary on creases "
+                                   << on_crease / boundary << ", matched area " << matched);
     BOOST_TEST(count == big);
     BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
     // Measured: feature 0.75 / 0.65, crease 0.96 / 0.91 (boundary on creases / matched area).

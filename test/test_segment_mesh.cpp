@@ -32,8 +32,8 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
     double noise, ours;
     std::optional<double> raw_below, literal_below;
   };
-  for (Expect e : {Expect{0.1, 0.995, {}, {}}, Expect{0.3, 0.995, 0.9, {}},
-                   Expect{0.5, 0.985, 0.7, 0.6}}) {
+  for (Expect e :
+       {Expect{0.1, 0.995, {}, {}}, Expect{0.3, 0.995, 0.9, {}}, Expect{0.5, 0.985, 0.7, 0.6}}) {
     const Soup soup = noisy_octahedron(e.noise);
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto params = mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5));
@@ -61,20 +61,17 @@ BOOST_AUTO_TEST_CASE(blocks_give_one_chart_per_planar_face) {
   // Noise in mean edge lengths. Clean shapes must come out exact; with noise, a few faces
   // along creases whose noisy normal leans across may land on the other side.
   struct Case {
-    const char* name;
+    const char *name;
     Soup soup;
     double noise, bound;
   };
-  std::vector<Case> cases = {{"clean cube", cube(8), 0., 1.},
-                             {"noisy cube", cube(8), 0.2, 0.99},
-                             {"very noisy cube", cube(8), 0.5, 0.99},
-                             {"clean L-block", l_block(6), 0., 1.},
-                             {"noisy L-block", l_block(6), 0.2, 1.},
-                             {"very noisy L-block", l_block(6), 0.5, 0.975},
-                             {"clean steps", steps(6), 0., 1.},
-                             {"noisy steps", steps(6), 0.2, 1.},
-                             {"very noisy steps", steps(6), 0.5, 0.99}};
-  for (Case& c : cases) {
+  std::vector<Case> cases = {
+      {"clean cube", cube(8), 0., 1.},          {"noisy cube", cube(8), 0.2, 0.99},
+      {"very noisy cube", cube(8), 0.5, 0.99},  {"clean L-block", l_block(6), 0., 1.},
+      {"noisy L-block", l_block(6), 0.2, 1.},   {"very noisy L-block", l_block(6), 0.5, 0.975},
+      {"clean steps", steps(6), 0., 1.},        {"noisy steps", steps(6), 0.2, 1.},
+      {"very noisy steps", steps(6), 0.5, 0.99}};
+  for (Case &c : cases) {
     const int planar = *std::max_element(c.soup.true_face.begin(), c.soup.true_face.end()) + 1;
     if (c.noise > 0)
       add_noise(c.soup, c.noise, 17);
@@ -123,11 +120,12 @@ BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_give_identical_charts) {
 BOOST_AUTO_TEST_CASE(disconnected_open_and_extreme_chart_counts) {
   // Two separate cubes: even with N_c = 1, each component gets a chart.
   Soup a = cube(3), b = cube(3);
-  for (auto& p : b.points)
+  for (auto &p : b.points)
     p = p + Vector(3, 0, 0);
   Soup both = a;
   for (auto t : b.triangles)
-    both.triangles.push_back({t[0] + a.points.size(), t[1] + a.points.size(), t[2] + a.points.size()});
+    both.triangles.push_back(
+        {t[0] + a.points.size(), t[1] + a.points.size(), t[2] + a.points.size()});
   both.points.insert(both.points.end(), b.points.begin(), b.points.end());
   const Surface_mesh two = to_mesh<Surface_mesh>(both);
   std::size_t count = 0;

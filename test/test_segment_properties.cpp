@@ -42,15 +42,16 @@ namespace {
 /// a random face-connected set of `count` voxels whose surface is a manifold (no two voxels
 /// meet along an edge or at a vertex only), cut into k x k cells per square. Draws again until
 /// the surface is a polygon mesh; after 100 tries, a single cube.
-Soup random_voxel_solid(std::mt19937& rng, int count, int k) {
+Soup random_voxel_solid(std::mt19937 &rng, int count, int k) {
   const std::array<std::array<int, 3>, 6> steps = {
       {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
   for (int attempt = 0; attempt < 100; ++attempt) {
     std::vector<std::array<int, 3>> list{{0, 0, 0}};
     std::set<std::array<int, 3>> voxels(list.begin(), list.end());
     while (int(voxels.size()) < count) {
-      std::array<int, 3> v = list[std::uniform_int_distribution<std::size_t>(0, list.size() - 1)(rng)];
-      const auto& d = steps[std::uniform_int_distribution<int>(0, 5)(rng)];
+      std::array<int, 3> v =
+          list[std::uniform_int_distribution<std::size_t>(0, list.size() - 1)(rng)];
+      const auto &d = steps[std::uniform_int_distribution<int>(0, 5)(rng)];
       for (int c = 0; c < 3; ++c)
         v[c] += d[c];
       if (voxels.insert(v).second)
@@ -71,7 +72,7 @@ struct Case {
   unsigned seed = 0;
 };
 
-std::string describe(const Case& c) {
+std::string describe(const Case &c) {
   std::ostringstream s;
   s << c.name << " (" << c.soup.triangles.size() << " faces, N_c " << c.charts << ", h_g "
     << (c.hg > 0 ? std::to_string(c.hg) : "default") << ", h_n "
@@ -82,7 +83,9 @@ std::string describe(const Case& c) {
 /// the generated cases, the same on every run.
 std::vector<Case> generated_cases() {
   std::mt19937 rng(20050613);
-  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
   auto integer = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
   std::vector<Case> cases;
   for (int i = 0; i < 36; ++i) {
@@ -109,8 +112,9 @@ std::vector<Case> generated_cases() {
     const std::size_t faces = c.soup.triangles.size();
     // N_c from 1 to a bit more than the faces, biased to small values.
     const int pick = integer(0, 9);
-    c.charts = pick == 0 ? faces + std::size_t(integer(0, 5))
-                         : std::size_t(1 + integer(0, std::min<int>(int(faces), pick < 6 ? 8 : 40) - 1));
+    c.charts = pick == 0
+                   ? faces + std::size_t(integer(0, 5))
+                   : std::size_t(1 + integer(0, std::min<int>(int(faces), pick < 6 ? 8 : 40) - 1));
     if (integer(0, 3) > 0)
       c.hg = std::exp(uniform(std::log(0.01), std::log(0.5)));
     if (integer(0, 3) > 0)
@@ -127,8 +131,7 @@ struct Result {
   msseg::Segmentation_statistics stats;
 };
 
-template <class NP>
-Result run_surface_mesh(const Surface_mesh& mesh, std::size_t n, const NP& np) {
+template <class NP> Result run_surface_mesh(const Surface_mesh &mesh, std::size_t n, const NP &np) {
   Result r;
   r.chart.assign(num_faces(mesh), std::size_t(-1));
   auto map = boost::make_iterator_property_map(r.chart.begin(), get(CGAL::face_index, mesh));
@@ -136,8 +139,7 @@ Result run_surface_mesh(const Surface_mesh& mesh, std::size_t n, const NP& np) {
   return r;
 }
 
-template <class NP>
-Result run_polyhedron(const Polyhedron& mesh, std::size_t n, const NP& np) {
+template <class NP> Result run_polyhedron(const Polyhedron &mesh, std::size_t n, const NP &np) {
   Result r;
   std::map<Polyhedron::Facet_const_handle, std::size_t> store;
   r.count = msseg::segment_mesh(mesh, n, boost::make_assoc_property_map(store),
@@ -151,7 +153,7 @@ Result run_polyhedron(const Polyhedron& mesh, std::size_t n, const NP& np) {
 
 /// the number of charts segment_mesh aims at: N_c raised to the number of connected
 /// components, lowered to the number of faces.
-std::size_t expected_target(const Surface_mesh& mesh, std::size_t n) {
+std::size_t expected_target(const Surface_mesh &mesh, std::size_t n) {
   std::vector<std::size_t> component(num_faces(mesh));
   const std::size_t components = PMP::connected_components(
       mesh, boost::make_iterator_property_map(component.begin(), get(CGAL::face_index, mesh)));
@@ -160,17 +162,19 @@ std::size_t expected_target(const Surface_mesh& mesh, std::size_t n) {
 
 /// stopped for a reason, and no later than the iteration limit allows: seeding takes at most
 /// target - 1 iterations, then at most `limit` more.
-void check_termination(const msseg::Segmentation_statistics& stats, std::size_t target,
-                       std::size_t limit, const std::string& what) {
+void check_termination(const msseg::Segmentation_statistics &stats, std::size_t target,
+                       std::size_t limit, const std::string &what) {
   BOOST_TEST((stats.stop_reason != msseg::Stop_reason::not_run), what);
   BOOST_TEST(stats.iterations >= 1u, what);
-  BOOST_TEST(stats.iterations <= target - 1 + limit,
-             what << ": " << stats.iterations << " iterations, stop " << msseg::to_string(stats.stop_reason));
+  BOOST_TEST(stats.iterations <= target - 1 + limit, what << ": " << stats.iterations
+                                                          << " iterations, stop "
+                                                          << msseg::to_string(stats.stop_reason));
   if (stats.stop_reason == msseg::Stop_reason::iteration_limit)
     BOOST_TEST(stats.iterations >= limit, what);
 }
 
-bool same_statistics(const msseg::Segmentation_statistics& a, const msseg::Segmentation_statistics& b) {
+bool same_statistics(const msseg::Segmentation_statistics &a,
+                     const msseg::Segmentation_statistics &b) {
   return a.modes == b.modes && a.degenerate_faces == b.degenerate_faces &&
          a.pruned_faces == b.pruned_faces && a.charts == b.charts && a.iterations == b.iterations &&
          a.stop_reason == b.stop_reason && a.removed_seeds == b.removed_seeds &&
@@ -178,8 +182,8 @@ bool same_statistics(const msseg::Segmentation_statistics& a, const msseg::Segme
 }
 
 template <class NP>
-void check_case(const Case& c, const Surface_mesh& sm, const Polyhedron& poly, const NP& np,
-                const std::string& mode) {
+void check_case(const Case &c, const Surface_mesh &sm, const Polyhedron &poly, const NP &np,
+                const std::string &mode) {
   const std::string what = describe(c) + ", " + mode;
   const Result first = run_surface_mesh(sm, c.charts, np);
   // every face labelled, ids contiguous, charts edge-connected
@@ -192,7 +196,8 @@ void check_case(const Case& c, const Surface_mesh& sm, const Polyhedron& poly, c
   const std::size_t target = expected_target(sm, c.charts);
   BOOST_TEST(first.count <= target, what);
   BOOST_TEST(first.stats.charts == first.count, what);
-  check_termination(first.stats, target, msseg::Chart_growing_defaults::maximum_growth_iterations, what);
+  check_termination(first.stats, target, msseg::Chart_growing_defaults::maximum_growth_iterations,
+                    what);
 
   // deterministic: the same mesh again, and a mesh rebuilt from the same soup
   const Result again = run_surface_mesh(sm, c.charts, np);
@@ -200,7 +205,8 @@ void check_case(const Case& c, const Surface_mesh& sm, const Polyhedron& poly, c
   BOOST_TEST(again.count == first.count, what);
   BOOST_TEST(same_statistics(again.stats, first.stats), what << ": statistics differ");
   const Surface_mesh rebuilt = to_mesh<Surface_mesh>(c.soup);
-  BOOST_TEST(run_surface_mesh(rebuilt, c.charts, np).chart == first.chart, what << ": rebuilt mesh differs");
+  BOOST_TEST(run_surface_mesh(rebuilt, c.charts, np).chart == first.chart,
+             what << ": rebuilt mesh differs");
 
   // Surface_mesh and Polyhedron_3 agree
   const Result other = run_polyhedron(poly, c.charts, np);
@@ -210,8 +216,8 @@ void check_case(const Case& c, const Surface_mesh& sm, const Polyhedron& poly, c
 }
 
 template <class NP>
-void check_case_with_bandwidths(const Case& c, const Surface_mesh& sm, const Polyhedron& poly,
-                                const NP& np, const std::string& mode) {
+void check_case_with_bandwidths(const Case &c, const Surface_mesh &sm, const Polyhedron &poly,
+                                const NP &np, const std::string &mode) {
   if (c.hg > 0 && c.hn > 0)
     check_case(c, sm, poly, mp::geometric_bandwidth(c.hg, mp::normal_bandwidth(c.hn, np)), mode);
   else if (c.hg > 0)
@@ -225,7 +231,7 @@ void check_case_with_bandwidths(const Case& c, const Surface_mesh& sm, const Pol
 /// the unit sphere: a subdivided octahedron with every vertex projected onto it.
 Soup sphere(int n) {
   Soup soup = subdivided_octahedron(n);
-  for (Point& p : soup.points) {
+  for (Point &p : soup.points) {
     const Vector v = p - CGAL::ORIGIN;
     p = CGAL::ORIGIN + v / std::sqrt(v.squared_length());
   }
@@ -235,7 +241,7 @@ Soup sphere(int n) {
 /// a flat disc: the plane grid, centred, with each square ring mapped to a circle.
 Soup disc(int n) {
   Soup soup = plane(n);
-  for (Point& p : soup.points) {
+  for (Point &p : soup.points) {
     const double x = 2 * p.x() - 1, y = 2 * p.y() - 1;
     const double r = std::max(std::abs(x), std::abs(y)), len = std::sqrt(x * x + y * y);
     p = len > 0 ? Point(x * r / len, y * r / len, 0.) : Point(0., 0., 0.);
@@ -249,7 +255,7 @@ BOOST_AUTO_TEST_CASE(random_meshes_keep_the_invariants) {
   const std::vector<Case> cases = generated_cases();
   std::size_t faces = 0;
   std::map<std::string, std::size_t> stops;
-  for (const Case& c : cases) {
+  for (const Case &c : cases) {
     const Surface_mesh sm = to_mesh<Surface_mesh>(c.soup);
     const Polyhedron poly = to_mesh<Polyhedron>(c.soup);
     BOOST_TEST_REQUIRE(num_faces(sm) == c.soup.triangles.size(), describe(c));
@@ -263,9 +269,10 @@ BOOST_AUTO_TEST_CASE(random_meshes_keep_the_invariants) {
     ++stops[msseg::to_string(stats.stop_reason)];
   }
   std::ostringstream s;
-  for (const auto& st : stops)
+  for (const auto &st : stops)
     s << " " << st.first << " " << st.second;
-  BOOST_TEST_MESSAGE(cases.size() << " meshes, " << faces << " faces in all; stop reasons:" << s.str());
+  BOOST_TEST_MESSAGE(cases.size() << " meshes, " << faces
+                                  << " faces in all; stop reasons:" << s.str());
 }
 
 BOOST_AUTO_TEST_CASE(random_voxel_solids_are_manifold_and_varied) {
@@ -288,16 +295,18 @@ BOOST_AUTO_TEST_CASE(sphere_and_flat_disc_terminate_within_the_limit) {
   // (sphere), so seeds have nowhere to settle. Each run must stop for a reason, no later
   // than the limit allows.
   struct Shape {
-    const char* name;
+    const char *name;
     Soup soup;
   };
-  std::vector<Shape> shapes_list = {{"sphere", sphere(12)}, {"noisy sphere", sphere(12)},
-                                    {"disc", disc(24)},     {"noisy disc", disc(24)},
+  std::vector<Shape> shapes_list = {{"sphere", sphere(12)},
+                                    {"noisy sphere", sphere(12)},
+                                    {"disc", disc(24)},
+                                    {"noisy disc", disc(24)},
                                     {"square plane", plane(20)}};
   add_noise(shapes_list[1].soup, 0.2, 11);
   add_noise(shapes_list[3].soup, 0.2, 12);
   std::map<std::string, std::size_t> stops;
-  for (const Shape& s : shapes_list) {
+  for (const Shape &s : shapes_list) {
     const Surface_mesh mesh = to_mesh<Surface_mesh>(s.soup);
     for (std::size_t n : {2u, 3u, 5u, 8u, 13u, 30u})
       for (std::size_t limit : {1u, 4u, 100u})
@@ -310,11 +319,13 @@ BOOST_AUTO_TEST_CASE(sphere_and_flat_disc_terminate_within_the_limit) {
             std::size_t count = 0;
             const auto chart = checks::segment(
                 mesh, n,
-                mp::statistics(&stats, mp::maximum_growth_iterations(limit,
-                                           mp::literal(literal, CGAL::parameters::random_seed(seed)))),
+                mp::statistics(
+                    &stats, mp::maximum_growth_iterations(
+                                limit, mp::literal(literal, CGAL::parameters::random_seed(seed)))),
                 &count);
             what << ": " << count << " charts, " << stats.iterations << " iterations ("
-                 << msseg::to_string(stats.stop_reason) << "), " << stats.removed_seeds << " removed seeds";
+                 << msseg::to_string(stats.stop_reason) << "), " << stats.removed_seeds
+                 << " removed seeds";
             // Seeds removed near the limit are replaced when the iterations stop.
             BOOST_TEST(count == n, what.str());
             BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count), what.str());
@@ -322,6 +333,6 @@ BOOST_AUTO_TEST_CASE(sphere_and_flat_disc_terminate_within_the_limit) {
             ++stops[std::string(s.name) + " " + msseg::to_string(stats.stop_reason)];
           }
   }
-  for (const auto& st : stops)
+  for (const auto &st : stops)
     BOOST_TEST_MESSAGE(st.first << ": " << st.second << " runs");
 }

@@ -29,13 +29,13 @@ struct Expected {
 
 // the counts of the README's table
 const std::map<std::string, Expected> meshes = {
-    {"fandisk.obj", {12946, 6475}},     {"fandisk_noisy0.1.off", {12946, 6475}},
-    {"block.off", {4272, 2132}},        {"casting.off", {10224, 5096}},
-    {"crank.off", {100028, 49986}},     {"rocker-arm.off", {20088, 10044}},
-    {"mannequin.off", {23402, 11703}},  {"cow.obj", {5804, 2903}},
-    {"camel.off", {19536, 9770}},       {"camelhead.off", {22704, 11381}},
-    {"elephant.obj", {12064, 6034}},    {"decimated-knight.off", {1000, 502}},
-    {"bunny.off", {6966, 3485}},        {"stanford-bunny.obj", {69451, 35947}},
+    {"fandisk.obj", {12946, 6475}},    {"fandisk_noisy0.1.off", {12946, 6475}},
+    {"block.off", {4272, 2132}},       {"casting.off", {10224, 5096}},
+    {"crank.off", {100028, 49986}},    {"rocker-arm.off", {20088, 10044}},
+    {"mannequin.off", {23402, 11703}}, {"cow.obj", {5804, 2903}},
+    {"camel.off", {19536, 9770}},      {"camelhead.off", {22704, 11381}},
+    {"elephant.obj", {12064, 6034}},   {"decimated-knight.off", {1000, 502}},
+    {"bunny.off", {6966, 3485}},       {"stanford-bunny.obj", {69451, 35947}},
     {"igea.off", {268686, 134345}}};
 
 struct Loaded {
@@ -44,7 +44,7 @@ struct Loaded {
   msseg::Mesh_repair_report report;
 };
 
-Loaded load(const std::string& name) {
+Loaded load(const std::string &name) {
   Loaded l;
   l.report = msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name,
                                                    l.mesh);
@@ -59,7 +59,7 @@ Loaded load(const std::string& name) {
   return l;
 }
 
-bool identity(const std::vector<std::size_t>& map) {
+bool identity(const std::vector<std::size_t> &map) {
   for (std::size_t i = 0; i < map.size(); ++i)
     if (map[i] != i)
       return false;
@@ -70,16 +70,17 @@ bool identity(const std::vector<std::size_t>& map) {
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_every_file_is_listed) {
   std::set<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(msseg_test::shared_data_dir() + "meshes"))
+  for (const auto &entry :
+       std::filesystem::directory_iterator(msseg_test::shared_data_dir() + "meshes"))
     files.insert(entry.path().filename().string());
   std::set<std::string> listed;
-  for (const auto& m : meshes)
+  for (const auto &m : meshes)
     listed.insert(m.first);
   BOOST_CHECK(files == listed);
 }
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_clean_meshes_load_as_they_are) {
-  for (const auto& m : meshes) {
+  for (const auto &m : meshes) {
     if (m.first == "crank.off" || m.first == "cow.obj" || m.first == "stanford-bunny.obj")
       continue;
     BOOST_TEST_CONTEXT(m.first) {
@@ -120,7 +121,8 @@ BOOST_AUTO_TEST_CASE(shared_load_real_meshes_crank_duplicates) {
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_cow_pinched_vertex) {
   Loaded l = load("cow.obj");
-  BOOST_CHECK(l.report.actions == std::vector<std::string>({"split 1 non-manifold vertex, adding 1 vertex copy"}));
+  BOOST_CHECK(l.report.actions ==
+              std::vector<std::string>({"split 1 non-manifold vertex, adding 1 vertex copy"}));
   BOOST_CHECK_EQUAL(num_vertices(l.mesh), 2904u);
   BOOST_CHECK_EQUAL(num_faces(l.mesh), 5804u);
   BOOST_CHECK(identity(l.map));
@@ -129,7 +131,8 @@ BOOST_AUTO_TEST_CASE(shared_load_real_meshes_cow_pinched_vertex) {
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_stanford_bunny_unreferenced_vertices) {
   Loaded l = load("stanford-bunny.obj");
-  BOOST_CHECK(l.report.actions == std::vector<std::string>({"removed 1113 vertices used by no face"}));
+  BOOST_CHECK(l.report.actions ==
+              std::vector<std::string>({"removed 1113 vertices used by no face"}));
   BOOST_CHECK_EQUAL(num_vertices(l.mesh), 35947u - 1113u);
   BOOST_CHECK(identity(l.map));
   BOOST_CHECK(!CGAL::is_closed(l.mesh));

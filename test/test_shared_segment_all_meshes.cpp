@@ -50,9 +50,9 @@ constexpr std::size_t max_faces = std::size_t(-1);
 constexpr std::size_t cross_check_faces = 12000;
 #endif
 
-std::vector<std::string> files_in(const std::string& folder, bool off_only) {
+std::vector<std::string> files_in(const std::string &folder, bool off_only) {
   std::vector<std::string> files;
-  for (const auto& entry : fs::directory_iterator(folder))
+  for (const auto &entry : fs::directory_iterator(folder))
     if (entry.is_regular_file() && (!off_only || entry.path().extension() == ".off"))
       files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
@@ -66,15 +66,15 @@ struct Summary {
   std::vector<std::string> repairs;
 };
 
-std::vector<std::size_t> run(const Surface_mesh& mesh, msseg::Segmentation_statistics& stats,
-                             std::size_t& count) {
+std::vector<std::size_t> run(const Surface_mesh &mesh, msseg::Segmentation_statistics &stats,
+                             std::size_t &count) {
   std::vector<std::size_t> chart(num_faces(mesh), std::size_t(-1));
   auto map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh));
   count = msseg::segment_mesh(mesh, charts_wanted, map, mp::statistics(&stats));
   return chart;
 }
 
-void segment_file(const std::string& path, Summary& summary) {
+void segment_file(const std::string &path, Summary &summary) {
   const std::string name = fs::path(path).filename().string();
   CGAL::Real_timer timer;
   timer.start();
@@ -96,7 +96,8 @@ void segment_file(const std::string& path, Summary& summary) {
   std::vector<std::size_t> component(num_faces(mesh));
   const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(
       mesh, boost::make_iterator_property_map(component.begin(), get(CGAL::face_index, mesh)));
-  const std::size_t target = std::min<std::size_t>(std::max(charts_wanted, components), num_faces(mesh));
+  const std::size_t target =
+      std::min<std::size_t>(std::max(charts_wanted, components), num_faces(mesh));
 
   msseg::Segmentation_statistics stats;
   std::size_t count = 0;
@@ -105,10 +106,13 @@ void segment_file(const std::string& path, Summary& summary) {
   BOOST_TEST(count <= target, name << ": " << count << " charts, expected " << target);
   // Seeds removed near the iteration limit are replaced when the iterations stop.
   BOOST_TEST(count == target, name << ": " << count << " charts, expected " << target);
-  BOOST_TEST(std::all_of(chart.begin(), chart.end(), [&](std::size_t l) { return l < count; }), name);
+  BOOST_TEST(std::all_of(chart.begin(), chart.end(), [&](std::size_t l) { return l < count; }),
+             name);
   BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count), name);
   BOOST_TEST((stats.stop_reason != msseg::Stop_reason::not_run), name);
-  BOOST_TEST(stats.iterations <= target - 1 + msseg::Chart_growing_defaults::maximum_growth_iterations, name);
+  BOOST_TEST(stats.iterations <=
+                 target - 1 + msseg::Chart_growing_defaults::maximum_growth_iterations,
+             name);
   // one label per face of the file
   for (std::size_t f : input_face_to_face)
     BOOST_TEST_REQUIRE(f < chart.size(), name);
@@ -122,7 +126,9 @@ void segment_file(const std::string& path, Summary& summary) {
     const msseg::Mesh_repair_report poly_report = msseg::read_triangle_mesh_with_repair(path, poly);
     BOOST_TEST(poly_report.input_face_to_face == input_face_to_face, name);
     std::map<Polyhedron::Facet_const_handle, std::size_t> store;
-    BOOST_TEST(msseg::segment_mesh(poly, charts_wanted, boost::make_assoc_property_map(store)) == count, name);
+    BOOST_TEST(msseg::segment_mesh(poly, charts_wanted, boost::make_assoc_property_map(store)) ==
+                   count,
+               name);
     std::vector<std::size_t> poly_chart;
     for (auto f : faces(poly))
       poly_chart.push_back(store[f]);
@@ -140,14 +146,14 @@ void segment_file(const std::string& path, Summary& summary) {
   BOOST_TEST_MESSAGE(line.str());
 }
 
-void report(const std::string& what, const Summary& s) {
+void report(const std::string &what, const Summary &s) {
   std::ostringstream line;
   line << std::fixed << std::setprecision(1) << what << ": " << s.meshes << " meshes segmented ("
        << s.skipped << " skipped), " << s.faces << " faces, " << s.seconds << " s; stop reasons:";
-  for (const auto& st : s.stops)
+  for (const auto &st : s.stops)
     line << " " << st.first << " " << st.second;
   BOOST_TEST_MESSAGE(line.str());
-  for (const std::string& r : s.repairs)
+  for (const std::string &r : s.repairs)
     BOOST_TEST_MESSAGE("repaired " << r);
 }
 
@@ -157,7 +163,7 @@ BOOST_AUTO_TEST_CASE(shared_segment_every_mesh_with_20_charts) {
   Summary summary;
   const std::vector<std::string> files = files_in(msseg_test::shared_data_dir() + "meshes", false);
   BOOST_TEST(files.size() >= 15u);
-  for (const std::string& path : files) {
+  for (const std::string &path : files) {
     segment_file(path, summary);
   }
   report("meshes/", summary);
@@ -168,7 +174,7 @@ BOOST_AUTO_TEST_CASE(shared_segment_every_psb_mesh_with_20_charts) {
   Summary summary;
   const std::vector<std::string> files = files_in(msseg_test::shared_data_dir() + "psb/off", true);
   BOOST_TEST(files.size() == 76u);
-  for (const std::string& path : files) {
+  for (const std::string &path : files) {
     segment_file(path, summary);
   }
   report("psb/off/", summary);

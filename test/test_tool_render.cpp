@@ -37,12 +37,12 @@ struct Image {
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;
   std::array<int, 3> at(int x, int y) const {
-    const unsigned char* p = &rgb[3 * (std::size_t(y) * width + x)];
+    const unsigned char *p = &rgb[3 * (std::size_t(y) * width + x)];
     return {{p[0], p[1], p[2]}};
   }
 };
 
-Image read_png(const fs::path& path) {
+Image read_png(const fs::path &path) {
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
@@ -67,33 +67,33 @@ struct Cube_files {
     fs::create_directories(dir);
     std::ofstream out(off);
     out << "OFF\n8 12 0\n";
-    for (const auto& p : cube_points)
+    for (const auto &p : cube_points)
       out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    for (const auto& f : cube_faces)
+    for (const auto &f : cube_faces)
       out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
     write_seg(seg, side_labels);
   }
   ~Cube_files() { fs::remove_all(dir); }
 
-  static void write_seg(const fs::path& path, const std::vector<std::size_t>& labels) {
+  static void write_seg(const fs::path &path, const std::vector<std::size_t> &labels) {
     std::ofstream out(path);
     for (std::size_t l : labels)
       out << l << '\n';
   }
-  static void write_text(const fs::path& path, const std::string& text) {
+  static void write_text(const fs::path &path, const std::string &text) {
     std::ofstream(path) << text;
   }
 };
 
 /// runs `msseg render ARGS`, stderr to `err` if given; returns the exit status.
-int run_render(const std::string& args, const fs::path& err = "/dev/null") {
+int run_render(const std::string &args, const fs::path &err = "/dev/null") {
   const std::string command = std::string("\"") + MSSEG_TOOL_PATH + "\" render " + args +
                               " >/dev/null 2>\"" + err.string() + "\"";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string quoted(const fs::path& p) {
+std::string quoted(const fs::path &p) {
   return "\"" + p.string() + "\"";
 }
 
@@ -101,15 +101,15 @@ std::string quoted(const fs::path& p) {
 std::vector<CGAL::IO::Color> side_colors() {
   msseg_tool::Mesh mesh;
   std::vector<msseg_tool::Mesh::Vertex_index> v;
-  for (const auto& p : cube_points)
+  for (const auto &p : cube_points)
     v.push_back(mesh.add_vertex(msseg_tool::Point(p[0], p[1], p[2])));
-  for (const auto& f : cube_faces)
+  for (const auto &f : cube_faces)
     mesh.add_face(v[f[0]], v[f[1]], v[f[2]]);
   return msseg_tool::chart_colors(mesh, side_labels, 6);
 }
 
 /// true when `pixel` is `color` scaled by some Lambert factor in [0.25, 1] (within rounding).
-bool is_shade_of(const std::array<int, 3>& pixel, const CGAL::IO::Color& color) {
+bool is_shade_of(const std::array<int, 3> &pixel, const CGAL::IO::Color &color) {
   const double c[3] = {double(color.red()), double(color.green()), double(color.blue())};
   const double k = (pixel[0] * c[0] + pixel[1] * c[1] + pixel[2] * c[2]) /
                    (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
@@ -121,12 +121,12 @@ bool is_shade_of(const std::array<int, 3>& pixel, const CGAL::IO::Color& color) 
   return true;
 }
 
-bool is_background(const std::array<int, 3>& p) {
+bool is_background(const std::array<int, 3> &p) {
   return p[0] == 255 && p[1] == 255 && p[2] == 255;
 }
 
 /// the share of pixels in columns [x0, x1) that are a shade of `color`.
-double share_of_color(const Image& image, int x0, int x1, const CGAL::IO::Color& color) {
+double share_of_color(const Image &image, int x0, int x1, const CGAL::IO::Color &color) {
   std::size_t n = 0;
   for (int y = 0; y < image.height; ++y)
     for (int x = x0; x < x1; ++x)
@@ -135,7 +135,7 @@ double share_of_color(const Image& image, int x0, int x1, const CGAL::IO::Color&
 }
 
 /// pixels of `lined` clearly darker than in `plain` (no channel brighter, 60 levels darker in sum).
-std::size_t darker_pixels(const Image& lined, const Image& plain, int x0, int x1) {
+std::size_t darker_pixels(const Image &lined, const Image &plain, int x0, int x1) {
   std::size_t n = 0;
   for (int y = 0; y < lined.height; ++y)
     for (int x = x0; x < x1; ++x) {
@@ -146,7 +146,7 @@ std::size_t darker_pixels(const Image& lined, const Image& plain, int x0, int x1
   return n;
 }
 
-std::size_t line_count(const fs::path& path) {
+std::size_t line_count(const fs::path &path) {
   std::ifstream in(path);
   std::size_t n = 0;
   for (std::string line; std::getline(in, line);)
@@ -165,12 +165,12 @@ BOOST_AUTO_TEST_CASE(render_cube_size_background_and_chart_colours) {
   const Image image = read_png(png);
   BOOST_TEST(image.width == 400);
   BOOST_TEST(image.height == 200);
-  for (const auto& [x, y] : {std::pair{0, 0}, {399, 0}, {0, 199}, {399, 199}, {199, 100}})
+  for (const auto &[x, y] : {std::pair{0, 0}, {399, 0}, {0, 199}, {399, 199}, {199, 100}})
     BOOST_TEST(is_background(image.at(x, y)), "pixel " << x << "," << y << " is not background");
 
   const std::vector<CGAL::IO::Color> colors = side_colors();
   // Front view (left half): only the +z side, filling its middle.
-  for (const auto& [x, y] : {std::pair{70, 70}, {130, 70}, {70, 130}, {130, 130}})
+  for (const auto &[x, y] : {std::pair{70, 70}, {130, 70}, {70, 130}, {130, 130}})
     BOOST_TEST(is_shade_of(image.at(x, y), colors[plus_z]), "pixel " << x << "," << y);
   BOOST_TEST(share_of_color(image, 0, 200, colors[plus_z]) > 0.25);
   // Iso view (right half, from (1,1,1)): the +x, +y and +z sides and none of the others.
@@ -255,7 +255,7 @@ BOOST_AUTO_TEST_CASE(render_rejects_bad_labels_with_exit_2_and_one_line) {
       "0\n0\n1\n1\n2\n2.5\n3\n3\n4\n4\n5\n5\n",  // not an integer
       "0\n0\n1\n1\n2\n\n2\n3\n3\n4\n4\n5\n5\n",  // blank line inside
       ""};                                       // empty
-  for (const std::string& text : bad_segs) {
+  for (const std::string &text : bad_segs) {
     Cube_files::write_text(bad, text);
     BOOST_TEST(run_render(quoted(files.off) + " " + quoted(bad) + " -o " + quoted(png), err) == 2,
                "seg: " << text);
@@ -271,7 +271,7 @@ BOOST_AUTO_TEST_CASE(render_usage_errors_exit_2) {
   Cube_files files;
   const fs::path png = files.dir / "out.png", err = files.dir / "err.txt";
   const std::string in = quoted(files.off) + " " + quoted(files.seg);
-  for (const std::string& args :
+  for (const std::string &args :
        {in, in + " -o " + quoted(png) + " --size 100", in + " -o " + quoted(png) + " --size 0x10",
         in + " -o " + quoted(png) + " --views sideways", in + " -o " + quoted(png) + " --views 1,2",
         in + " -o " + quoted(png) + " --bogus", in + " -o " + quoted(png) + " --up 0,0",
@@ -294,7 +294,7 @@ BOOST_AUTO_TEST_CASE(render_help_documents_options) {
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
-  for (const char* option :
+  for (const char *option :
        {"--output", "--views", "(=iso,iso-back)", "--size", "(=800x400)", "--up", "(=0,1,0)",
         "--line-width", "--no-boundaries", "--no-silhouette", "--color"})
     BOOST_TEST(text.str().find(option) != std::string::npos, "missing " << option);

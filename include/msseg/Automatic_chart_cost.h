@@ -18,11 +18,10 @@ namespace msseg {
 /// above 40 degrees; more than half of them makes it pick the crease rule (`doc/manual.md`).
 class Automatic_chart_cost {
 public:
-  template <class ForEachEdge>
-  void prepare(ForEachEdge for_each_edge) {
+  template <class ForEachEdge> void prepare(ForEachEdge for_each_edge) {
     const double gentle = std::cos(10. * CGAL_PI / 180.), sharp = std::cos(40. * CGAL_PI / 180.);
     double turning = 0, sharp_turning = 0;
-    for_each_edge([&](const Chart_cost_edge& e) {
+    for_each_edge([&](const Chart_cost_edge &e) {
       const double c = e.from_normal.dot(e.to_normal);
       if (c < gentle) {
         turning += 1;
@@ -32,7 +31,7 @@ public:
     });
     crease_ = turning > 0 && sharp_turning / turning > 0.5;
   }
-  double operator()(const Chart_cost_edge& e) const {
+  double operator()(const Chart_cost_edge &e) const {
     return crease_ ? Crease_chart_cost()(e) : Feature_sensitive_chart_cost()(e);
   }
   /// whether `prepare()` picked the crease rule.

@@ -46,8 +46,7 @@ struct Chart_growing_defaults {
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam Cost a model of `ChartCost`
-template <class FaceGraph, class Cost = Feature_sensitive_chart_cost>
-class Chart_growing {
+template <class FaceGraph, class Cost = Feature_sensitive_chart_cost> class Chart_growing {
 public:
   using face_descriptor = typename boost::graph_traits<FaceGraph>::face_descriptor;
 
@@ -57,8 +56,8 @@ public:
   /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a normal is not
   ///         finite, or `chart_distance_epsilon` is not a positive number
   template <class FaceNormalMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Chart_growing(const FaceGraph& g, const FaceNormalMap& normals,
-                const NamedParameters& np = CGAL::parameters::default_values())
+  Chart_growing(const FaceGraph &g, const FaceNormalMap &normals,
+                const NamedParameters &np = CGAL::parameters::default_values())
       : data_(internal::collect_face_data(g, np)), graph_(internal::build_face_graph(g, np)),
         growth_(make_growth(g, normals, np)), interiors_(graph_, data_.centroid) {
     using CGAL::parameters::choose_parameter;
@@ -84,9 +83,9 @@ public:
     target_ = std::min(std::max(number_of_charts, components_), data_.size());
     // Relative to the mean chart, so that coarse meshes and small N_c are treated alike.
     const double total = std::accumulate(data_.area.begin(), data_.area.end(), 0.);
-    minimum_chart_area_ = user_minimum_area_ >= 0
-                              ? user_minimum_area_
-                              : Chart_growing_defaults::minimum_chart_share * total / double(target_);
+    minimum_chart_area_ = user_minimum_area_ >= 0 ? user_minimum_area_
+                                                  : Chart_growing_defaults::minimum_chart_share *
+                                                        total / double(target_);
     CGAL::Random random(random_seed_);
     seeds_.assign(1, std::uint32_t(random.get_int(0, int(data_.size()))));
     banned_.assign(data_.size(), false);
@@ -108,7 +107,7 @@ public:
   /// adds the farthest face (largest Phase 1 distance; unreached faces first) as a new seed;
   /// returns false when no face can take one.
   bool add_farthest_seed() {
-    const std::vector<internal::Chart_label>& label = growth_.labels();
+    const std::vector<internal::Chart_label> &label = growth_.labels();
     std::uint32_t best = internal::no_index;
     for (std::uint32_t f = 0; f < data_.size(); ++f) {
       if (banned_[f] || label[f].distance == 0)
@@ -125,7 +124,7 @@ public:
   /// removes the seeds of charts whose area is below the minimum chart area and bans their
   /// faces from new seeds; returns how many were removed. Keeps one seed per component.
   std::size_t remove_seeds_that_cannot_grow() {
-    const std::vector<internal::Chart_label>& label = growth_.labels();
+    const std::vector<internal::Chart_label> &label = growth_.labels();
     std::vector<double> area(seeds_.size(), 0.);
     for (std::size_t f = 0; f < data_.size(); ++f)
       if (label[f].chart != internal::no_index)
@@ -159,7 +158,8 @@ public:
   /// Phase 2: moves every seed to the most interior face of its chart; returns whether any
   /// seed moved.
   bool recenter_seeds() {
-    std::vector<std::uint32_t> best = interiors_.most_interior_faces(graph_, growth_.labels(), seeds_);
+    std::vector<std::uint32_t> best =
+        interiors_.most_interior_faces(graph_, growth_.labels(), seeds_);
     const bool moved = best != seeds_;
     seeds_ = std::move(best);
     return moved;
@@ -204,7 +204,7 @@ public:
   /// runs `initialize(number_of_charts)` then `step()` until it stops; returns the reason.
   /// `visitor(*this)` is called after every iteration; returning false stops early (limit).
   Stop_reason run(std::size_t number_of_charts,
-                  const std::function<bool(const Chart_growing&)>& visitor = {}) {
+                  const std::function<bool(const Chart_growing &)> &visitor = {}) {
     initialize(number_of_charts);
     while (step()) {
       if (visitor && !visitor(*this)) {
@@ -217,13 +217,12 @@ public:
   }
 
   /// writes chart ids in [0, number_of_charts() - 1], numbered by their lowest face index.
-  template <class FaceChartMap>
-  std::size_t write_charts(FaceChartMap charts) const {
-    const std::vector<internal::Chart_label>& label = growth_.labels();
+  template <class FaceChartMap> std::size_t write_charts(FaceChartMap charts) const {
+    const std::vector<internal::Chart_label> &label = growth_.labels();
     std::vector<std::uint32_t> renumber(seeds_.size(), internal::no_index);
     std::uint32_t next = 0;
     for (std::size_t f = 0; f < data_.size(); ++f) {
-      std::uint32_t& r = renumber[label[f].chart];
+      std::uint32_t &r = renumber[label[f].chart];
       if (r == internal::no_index)
         r = next++;
       put(charts, faces_[f], typename boost::property_traits<FaceChartMap>::value_type(r));
@@ -243,13 +242,13 @@ public:
   std::size_t iterations() const { return iterations_; }
   std::size_t removed_seeds() const { return removed_seeds_; }
   /// the chart cost, as prepared for this mesh (see `Automatic_chart_cost`).
-  const Cost& cost() const { return growth_.cost(); }
+  const Cost &cost() const { return growth_.cost(); }
   std::size_t number_of_components() const { return components_; }
 
 private:
   template <class FaceNormalMap, class NamedParameters>
-  internal::Seeded_growth<Cost> make_growth(const FaceGraph& g, const FaceNormalMap& normals,
-                                            const NamedParameters& np) const {
+  internal::Seeded_growth<Cost> make_growth(const FaceGraph &g, const FaceNormalMap &normals,
+                                            const NamedParameters &np) const {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     const double epsilon = choose_parameter(get_parameter(np, internal_np::chart_distance_epsilon),
@@ -261,14 +260,14 @@ private:
     std::vector<internal::Vector3> normal(data_.size());
     for (auto f : faces(g)) {
       const auto n = get(normals, f);
-      normal[get(fim, f)] = internal::Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()),
-                                              CGAL::to_double(n.z()));
+      normal[get(fim, f)] =
+          internal::Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
       if (!normal[get(fim, f)].allFinite())
         throw std::invalid_argument("a face normal given to chart growth is not finite");
     }
-    return internal::Seeded_growth<Cost>(graph_, std::move(normal), data_.centroid,
-                                         choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()),
-                                         epsilon);
+    return internal::Seeded_growth<Cost>(
+        graph_, std::move(normal), data_.centroid,
+        choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon);
   }
 
   // Once all seeds were placed, every iteration counts towards the limit, seed repairs too.
@@ -281,11 +280,12 @@ private:
       if (!history_.insert(key).second)
         return Stop_reason::cycle;
     }
-    return reached_target_ && ++settled_iterations_ >= max_iterations_ ? Stop_reason::iteration_limit
-                                                                       : Stop_reason::not_run;
+    return reached_target_ && ++settled_iterations_ >= max_iterations_
+               ? Stop_reason::iteration_limit
+               : Stop_reason::not_run;
   }
 
-  bool component_would_lose_all(std::size_t k, const std::vector<bool>& drop) const {
+  bool component_would_lose_all(std::size_t k, const std::vector<bool> &drop) const {
     for (std::size_t j = 0; j < seeds_.size(); ++j)
       if (j != k && !drop[j] && component_[seeds_[j]] == component_[seeds_[k]])
         return false;

@@ -9,7 +9,7 @@ namespace msseg {
 /// `||N_i - N_j||^2`, a `ChartCost`: smooth turning (m steps of theta/m cost theta^2/m) sums
 /// to almost nothing, while creases stay costly.
 struct Crease_chart_cost {
-  double operator()(const Chart_cost_edge& e) const {
+  double operator()(const Chart_cost_edge &e) const {
     const double d = (e.from_normal - e.to_normal).norm();
     return d * d;
   }

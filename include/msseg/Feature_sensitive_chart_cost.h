@@ -9,7 +9,7 @@ namespace msseg {
 /// the paper's eq. 3, `||N_i - N_j||`, on the (filtered) normals: the default `ChartCost`.
 /// Gentle turning adds up, so a long smooth bend costs as much as a crease.
 struct Feature_sensitive_chart_cost {
-  double operator()(const Chart_cost_edge& e) const { return (e.from_normal - e.to_normal).norm(); }
+  double operator()(const Chart_cost_edge &e) const { return (e.from_normal - e.to_normal).norm(); }
 };
 
 } // namespace msseg

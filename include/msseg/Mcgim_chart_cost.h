@@ -15,8 +15,8 @@ struct Mcgim_chart_cost {
   /// the sum of the normals of the chart's settled faces.
   using Chart_state = Eigen::Vector3d;
   Chart_state empty_chart() const { return Chart_state::Zero(); }
-  void add_face(Chart_state& sum, const Eigen::Vector3d& normal) const { sum += normal; }
-  double operator()(const Chart_state& sum, const Chart_cost_edge& e) const {
+  void add_face(Chart_state &sum, const Eigen::Vector3d &normal) const { sum += normal; }
+  double operator()(const Chart_state &sum, const Chart_cost_edge &e) const {
     const double length = sum.norm();
     const Eigen::Vector3d n_r = length > 0 ? Eigen::Vector3d(sum / length) : e.from_normal;
     const double c = std::max(0., 1. - n_r.dot(e.to_normal));

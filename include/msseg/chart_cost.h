@@ -14,10 +14,10 @@ namespace msseg {
 /// the two faces of a face-graph edge, as a chart cost sees them: the chart grows from
 /// `from` into `to`. Normals are unit (the filtered normals in `segment_mesh()`).
 struct Chart_cost_edge {
-  const Eigen::Vector3d& from_normal;
-  const Eigen::Vector3d& to_normal;
-  const Eigen::Vector3d& from_centroid;
-  const Eigen::Vector3d& to_centroid;
+  const Eigen::Vector3d &from_normal;
+  const Eigen::Vector3d &to_normal;
+  const Eigen::Vector3d &from_centroid;
+  const Eigen::Vector3d &to_centroid;
 };
 
 /// \concept ChartCost
@@ -43,22 +43,21 @@ struct Chart_cost_edge {
 /// `Mcgim_chart_cost` (MCGIM's eq. 4), `Automatic_chart_cost`.
 
 /// whether `Cost` is a chart-dependent model of `ChartCost`.
-template <class Cost, class = void>
-struct is_chart_dependent_cost : std::false_type {};
+template <class Cost, class = void> struct is_chart_dependent_cost : std::false_type {};
 template <class Cost>
 struct is_chart_dependent_cost<Cost, std::void_t<typename Cost::Chart_state>> : std::true_type {};
 
 namespace internal {
-template <class Cost, class ForEachEdge, class = void>
-struct has_prepare : std::false_type {};
+template <class Cost, class ForEachEdge, class = void> struct has_prepare : std::false_type {};
 template <class Cost, class ForEachEdge>
-struct has_prepare<Cost, ForEachEdge,
-                   std::void_t<decltype(std::declval<Cost&>().prepare(
-                       std::declval<ForEachEdge>()))>> : std::true_type {};
+struct has_prepare<
+    Cost, ForEachEdge,
+    std::void_t<decltype(std::declval<Cost &>().prepare(std::declval<ForEachEdge>()))>>
+    : std::true_type {};
 
 /// calls `cost.prepare(for_each_edge)` where the model has it.
 template <class Cost, class ForEachEdge>
-void prepare_chart_cost(Cost& cost, ForEachEdge for_each_edge) {
+void prepare_chart_cost(Cost &cost, ForEachEdge for_each_edge) {
   if constexpr (has_prepare<Cost, ForEachEdge>::value)
     cost.prepare(for_each_edge);
 }

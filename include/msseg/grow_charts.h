@@ -96,33 +96,35 @@ namespace msseg {
 ///         is 0, a normal is not finite, or `chart_distance_epsilon` is not positive
 template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::size_t grow_charts(const FaceGraph& g, FaceNormalMap normals, std::size_t number_of_charts,
+std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
                         FaceChartMap charts,
-                        const NamedParameters& np = CGAL::parameters::default_values()) {
+                        const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   CGAL::Real_timer timer;
   timer.start();
   if (number_of_charts == 0)
     throw std::invalid_argument("the number of charts must be at least 1");
-  using Cost = typename CGAL::internal_np::Lookup_named_param_def<
-      internal_np::chart_cost_t, NamedParameters, Feature_sensitive_chart_cost>::type;
+  using Cost =
+      typename CGAL::internal_np::Lookup_named_param_def<internal_np::chart_cost_t, NamedParameters,
+                                                         Feature_sensitive_chart_cost>::type;
   using Growing = Chart_growing<FaceGraph, Cost>;
   Growing growing(g, normals, np);
   // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
-  std::function<bool(double)> callback =
-      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  const Stop_reason reason = growing.run(number_of_charts, [&](const Growing& c) {
+  std::function<bool(double)> callback = choose_parameter(
+      get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  const Stop_reason reason = growing.run(number_of_charts, [&](const Growing &c) {
     if (!callback)
       return true;
-    const double seeding = double(c.number_of_charts()) / double(std::max<std::size_t>(1, number_of_charts));
+    const double seeding =
+        double(c.number_of_charts()) / double(std::max<std::size_t>(1, number_of_charts));
     return callback(0.9 * std::min(1., seeding));
   });
   if (callback)
     callback(1.0);
   const std::size_t count = growing.write_charts(charts);
-  Segmentation_statistics* stats = choose_parameter(
-      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics*>(nullptr));
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
   if (stats) {
     stats->charts = count;
     stats->iterations = growing.iterations();

@@ -28,7 +28,7 @@ namespace {
 using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
-void require(bool condition, const char* what) {
+void require(bool condition, const char *what) {
   if (!condition) {
     std::fprintf(stderr, "fuzz_load_and_segment: invariant violated: %s\n", what);
     std::abort();
@@ -37,15 +37,15 @@ void require(bool condition, const char* what) {
 
 } // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+  const std::string bytes(reinterpret_cast<const char *>(data), size);
   const std::string format = bytes.compare(0, 3, "ply") == 0 ? "ply" : "off";
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   Mesh mesh;
   msseg::Mesh_repair_report report;
   try {
     report = msseg::read_triangle_mesh_with_repair(in, format, mesh);
-  } catch (const msseg::Input_error& e) {
+  } catch (const msseg::Input_error &e) {
     const std::string message = e.what();
     require(!message.empty() && message.find('\n') == std::string::npos, "one-line message");
     return 0;
@@ -94,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       for (std::size_t p : parts)
         require(p == 1, "chart ids contiguous and every chart edge-connected");
-    } catch (const std::invalid_argument&) {
+    } catch (const std::invalid_argument &) {
     }
   }
 #endif

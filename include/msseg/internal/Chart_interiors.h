@@ -28,7 +28,7 @@ namespace internal {
 /// depths depend on its own faces alone, so only charts whose faces changed are measured again.
 class Chart_interiors {
 public:
-  Chart_interiors(const Face_graph& graph, const std::vector<Eigen::Vector3d>& centroid)
+  Chart_interiors(const Face_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
       : step_(num_edges(graph)),
         depth_(num_vertices(graph), std::numeric_limits<double>::infinity()) {
     for (auto e : make_iterator_range(edges(graph)))
@@ -38,9 +38,9 @@ public:
 
   /// the most interior face of each chart of `labels`; chart k keeps `seeds[k]` unless a face
   /// is strictly deeper, so a converged seed set stays put.
-  std::vector<std::uint32_t> most_interior_faces(const Face_graph& graph,
-                                                 const std::vector<Chart_label>& labels,
-                                                 const std::vector<std::uint32_t>& seeds) {
+  std::vector<std::uint32_t> most_interior_faces(const Face_graph &graph,
+                                                 const std::vector<Chart_label> &labels,
+                                                 const std::vector<std::uint32_t> &seeds) {
     const std::vector<char> changed = changed_charts(labels, seeds.size());
     measure(graph, labels, changed);
     std::vector<std::uint32_t> best(seeds);
@@ -62,7 +62,7 @@ public:
   void invalidate() { measured_chart_.clear(); }
 
 private:
-  std::vector<char> changed_charts(const std::vector<Chart_label>& labels,
+  std::vector<char> changed_charts(const std::vector<Chart_label> &labels,
                                    std::size_t charts) const {
     const bool all = measured_chart_.size() != labels.size();
     std::vector<char> changed(charts, all);
@@ -78,8 +78,8 @@ private:
     return changed;
   }
 
-  void measure(const Face_graph& graph, const std::vector<Chart_label>& labels,
-               const std::vector<char>& changed) {
+  void measure(const Face_graph &graph, const std::vector<Chart_label> &labels,
+               const std::vector<char> &changed) {
     std::vector<std::vector<std::uint32_t>> boundary_of(changed.size());
     for (std::uint32_t f = 0; f < labels.size(); ++f) {
       const std::uint32_t k = labels[f].chart;
@@ -100,7 +100,9 @@ private:
       dijkstra_growth(
           graph, boundary_of[k], depth_, std::less<double>(),
           [this](double d, std::uint32_t, std::uint32_t, std::size_t e) { return d + step_[e]; },
-          [&labels](std::uint32_t u, std::uint32_t v) { return labels[u].chart == labels[v].chart; },
+          [&labels](std::uint32_t u, std::uint32_t v) {
+            return labels[u].chart == labels[v].chart;
+          },
           [](std::uint32_t) {});
     });
   }

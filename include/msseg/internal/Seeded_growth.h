@@ -21,14 +21,13 @@ namespace internal {
 ///
 /// Between calls, `labels()` holds the charts grown from `grown_seeds_` (empty: none yet, or
 /// chart indices changed since). `update()` then regrows only what can change.
-template <class Cost>
-class Seeded_growth {
+template <class Cost> class Seeded_growth {
 public:
-  Seeded_growth(const Face_graph& graph, std::vector<Eigen::Vector3d> normals,
+  Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,
                 std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon)
       : normal_(std::move(normals)), centroid_(std::move(centroids)), cost_(std::move(cost)),
         epsilon_(epsilon) {
-    prepare_chart_cost(cost_, [&](auto&& visit) {
+    prepare_chart_cost(cost_, [&](auto &&visit) {
       for (auto e : make_iterator_range(edges(graph)))
         visit(edge(source(e, graph), target(e, graph)));
     });
@@ -41,7 +40,7 @@ public:
   }
 
   /// grows every chart anew from `seeds` (chart k from `seeds[k]`).
-  void grow(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+  void grow(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
     label_.assign(normal_.size(), unreached_label);
     for (std::size_t k = 0; k < seeds.size(); ++k)
       label_[seeds[k]] = Chart_label{0., std::uint32_t(k)};
@@ -56,7 +55,7 @@ public:
   /// appended since the last growth, the faces of the moved charts are cleared, and a
   /// Dijkstra from the moved and new seeds and from the faces bordering the cleared ones goes
   /// only where it lowers a label. Chart-dependent costs always regrow fully.
-  void update(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+  void update(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
     if (is_chart_dependent_cost<Cost>::value || grown_seeds_.empty() ||
         seeds.size() < grown_seeds_.size()) {
       grow(graph, seeds);
@@ -69,7 +68,7 @@ public:
       any_moved = any_moved || moved[k];
     }
     if (any_moved)
-      for (Chart_label& l : label_)
+      for (Chart_label &l : label_)
         if (l.chart != no_index && moved[l.chart])
           l = unreached_label;
     std::vector<std::uint32_t> sources;
@@ -88,39 +87,40 @@ public:
   /// forgets the last growth: the next `update()` grows anew (chart indices changed).
   void invalidate() { grown_seeds_.clear(); }
 
-  const std::vector<Chart_label>& labels() const { return label_; }
-  const Cost& cost() const { return cost_; }
+  const std::vector<Chart_label> &labels() const { return label_; }
+  const Cost &cost() const { return cost_; }
 
 private:
   Chart_cost_edge edge(std::uint32_t from, std::uint32_t to) const {
     return Chart_cost_edge{normal_[from], normal_[to], centroid_[from], centroid_[to]};
   }
 
-  void relax(const Face_graph& graph, const std::vector<std::uint32_t>& sources) {
+  void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources) {
     dijkstra_growth(
         graph, sources, label_, Chart_label_less(),
-        [this](const Chart_label& l, std::uint32_t, std::uint32_t, std::size_t e) {
+        [this](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
           return Chart_label{l.distance + static_weight_[e], l.chart};
         },
         [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {});
   }
 
   // A face joins its chart's state once it is settled; costs are read at relaxation.
-  void grow_chart_dependent(const Face_graph& graph, const std::vector<std::uint32_t>& seeds) {
+  void grow_chart_dependent(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
     if constexpr (is_chart_dependent_cost<Cost>::value) {
       std::vector<typename Cost::Chart_state> chart(seeds.size(), cost_.empty_chart());
       dijkstra_growth(
           graph, seeds, label_, Chart_label_less(),
-          [&](const Chart_label& l, std::uint32_t u, std::uint32_t v, std::size_t) {
-            return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_), l.chart};
+          [&](const Chart_label &l, std::uint32_t u, std::uint32_t v, std::size_t) {
+            return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_),
+                               l.chart};
           },
           [](std::uint32_t, std::uint32_t) { return true; },
           [&](std::uint32_t u) { cost_.add_face(chart[label_[u].chart], normal_[u]); });
     }
   }
 
-  void append_faces_beside_unreached(const Face_graph& graph,
-                                     std::vector<std::uint32_t>& sources) const {
+  void append_faces_beside_unreached(const Face_graph &graph,
+                                     std::vector<std::uint32_t> &sources) const {
     for (std::uint32_t f = 0; f < label_.size(); ++f) {
       if (label_[f].chart == no_index)
         continue;

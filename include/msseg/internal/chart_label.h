@@ -22,7 +22,7 @@ constexpr Chart_label unreached_label{std::numeric_limits<double>::infinity(), n
 /// Equal distances go to the lower chart index: the charts then do not depend on the order
 /// in which faces are settled, so partial and full growth agree.
 struct Chart_label_less {
-  bool operator()(const Chart_label& a, const Chart_label& b) const {
+  bool operator()(const Chart_label &a, const Chart_label &b) const {
     return a.distance < b.distance || (a.distance == b.distance && a.chart < b.chart);
   }
 };

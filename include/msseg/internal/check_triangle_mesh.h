@@ -13,7 +13,7 @@ namespace internal {
 /// throws `std::invalid_argument` naming the problem, after `caller: ` when `caller` is given,
 /// unless `g` is a non-empty triangle mesh.
 template <class FaceGraph>
-void check_triangle_mesh(const FaceGraph& g, const char* caller = nullptr) {
+void check_triangle_mesh(const FaceGraph &g, const char *caller = nullptr) {
   const std::string prefix = caller ? std::string(caller) + ": " : std::string();
   if (faces(g).empty())
     throw std::invalid_argument(prefix + "the mesh has no faces");

@@ -31,11 +31,11 @@ namespace internal {
 /// queue saves the cache misses of an indexed heap, and it needs no shared state, so
 /// disjoint regions can grow concurrently.
 template <class Value, class Less, class Extend, class Follow, class Settle>
-void dijkstra_growth(const Face_graph& graph, const std::vector<std::uint32_t>& sources,
-                     std::vector<Value>& values, Less less, Extend extend, Follow follow,
+void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+                     std::vector<Value> &values, Less less, Extend extend, Follow follow,
                      Settle settle) {
   using Entry = std::pair<Value, std::uint32_t>;
-  const auto later = [less](const Entry& a, const Entry& b) {
+  const auto later = [less](const Entry &a, const Entry &b) {
     return less(b.first, a.first) || (!less(a.first, b.first) && b.second < a.second);
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);

@@ -18,12 +18,12 @@ namespace internal {
 
 /// The dual graph of a mesh (faces joined across interior edges) as a Boost CSR graph, built
 /// once. Rows are sorted by face index, so every FaceGraph model gives the same traversal order.
-using Face_graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
-                                                      boost::no_property, boost::no_property,
-                                                      std::uint32_t, std::uint32_t>;
+using Face_graph =
+    boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                       boost::no_property, std::uint32_t, std::uint32_t>;
 
 template <class FaceGraph, class NamedParameters>
-Face_graph build_face_graph(const FaceGraph& g, const NamedParameters& np) {
+Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
   arcs.reserve(3 * num_faces(g));
@@ -35,14 +35,13 @@ Face_graph build_face_graph(const FaceGraph& g, const NamedParameters& np) {
   }
   std::sort(arcs.begin(), arcs.end());
   arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
-  return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(),
-                    std::uint32_t(num_faces(g)));
+  return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(num_faces(g)));
 }
 
 /// labels the edge-connected components of the faces for which `same(i, j)` holds across
 /// each edge; returns the number of components. Labels follow the lowest face index.
 template <class Same>
-std::size_t label_components(const Face_graph& graph, std::vector<std::uint32_t>& label,
+std::size_t label_components(const Face_graph &graph, std::vector<std::uint32_t> &label,
                              Same same) {
   const std::size_t n = num_vertices(graph);
   const std::uint32_t none = ~std::uint32_t(0);

@@ -4,10 +4,10 @@
 
 #include <msseg/internal/check_triangle_mesh.h>
 
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/Named_function_parameters.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -38,7 +38,7 @@ struct Face_data {
 /// gathers centroids, unit normals and areas; throws on non-finite coordinates.
 /// When `np` holds a `face_normal_map`, its normals are used (normalised) instead.
 template <class FaceGraph, class NamedParameters>
-Face_data collect_face_data(const FaceGraph& g, const NamedParameters& np) {
+Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
@@ -69,7 +69,7 @@ Face_data collect_face_data(const FaceGraph& g, const NamedParameters& np) {
     Vector3 p[3];
     int k = 0;
     for (auto v : CGAL::vertices_around_face(start, g)) {
-      const auto& q = get(vpm, v);
+      const auto &q = get(vpm, v);
       p[k] = Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
       if (!p[k].allFinite())
         throw std::invalid_argument("the mesh has a vertex with a non-finite coordinate");

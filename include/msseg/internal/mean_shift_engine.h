@@ -35,7 +35,8 @@ public:
   using Kernel = CGAL::Simple_cartesian<double>;
   using Point = Kernel::Point_3;
   using Point_map = CGAL::Pointer_property_map<Point>::type;
-  using Traits = CGAL::Search_traits_adapter<std::uint32_t, Point_map, CGAL::Search_traits_3<Kernel>>;
+  using Traits =
+      CGAL::Search_traits_adapter<std::uint32_t, Point_map, CGAL::Search_traits_3<Kernel>>;
   using Splitter = CGAL::Sliding_midpoint<Traits>;
   // The points cache stores the coordinates in the tree, saving the indirection through the
   // property map at every leaf test.
@@ -44,11 +45,11 @@ public:
 
   /// `literal`: the plain mean of the samples in the joint window, as the paper reads;
   /// otherwise the alternating gradient step of the product kernel (see `step`).
-  Mean_shift_engine(const Face_data& data, double h_g, double h_n, bool literal)
+  Mean_shift_engine(const Face_data &data, double h_g, double h_n, bool literal)
       : data_(data), h_g_(h_g), h_n_(h_n), inv_g_(1. / h_g), inv_g2_(1. / (h_g * h_g)),
         inv_n2_(1. / (h_n * h_n)), literal_(literal) {
     points_.reserve(data.size());
-    for (const Vector3& c : data.centroid)
+    for (const Vector3 &c : data.centroid)
       points_.emplace_back(c.x(), c.y(), c.z());
     std::vector<std::uint32_t> samples;
     for (std::uint32_t i = 0; i < data.size(); ++i)
@@ -61,7 +62,7 @@ public:
 
   /// the samples whose centroid lies within `radius` (default h_g) of `p`, into `out`
   /// (cleared first).
-  void neighbours(const Vector3& p, std::vector<std::uint32_t>& out, double radius = -1) const {
+  void neighbours(const Vector3 &p, std::vector<std::uint32_t> &out, double radius = -1) const {
     out.clear();
     tree_->search(std::back_inserter(out), Sphere(Point(p.x(), p.y(), p.z()),
                                                   radius > 0 ? radius : h_g_, 0., tree_->traits()));
@@ -79,8 +80,8 @@ public:
   };
 
   /// copies the samples `near` into `samples`, relative to `anchor`.
-  void gather(const Vector3& anchor, const std::vector<std::uint32_t>& near,
-              Samples& samples) const {
+  void gather(const Vector3 &anchor, const std::vector<std::uint32_t> &near,
+              Samples &samples) const {
     const Eigen::Index m = Eigen::Index(near.size()), rows = (m + 15) / 16 * 16;
     if (samples.columns.rows() < rows)
       samples.columns.resize(rows, Eigen::NoChange);
@@ -88,7 +89,7 @@ public:
     samples.size = m;
     for (Eigen::Index k = 0; k < m; ++k) {
       const Vector3 c = (data_.centroid[near[k]] - anchor) * inv_g_;
-      const Vector3& n = data_.normal[near[k]];
+      const Vector3 &n = data_.normal[near[k]];
       for (int d = 0; d < 3; ++d) {
         samples.columns(k, d) = float(c[d]);
         samples.columns(k, 3 + d) = float(n[d]);
@@ -97,7 +98,7 @@ public:
   }
 
   /// the kernel density estimate (unnormalised) at `y`, in double: the reference for tests.
-  double density(const Feature& y, std::vector<std::uint32_t>& buffer) const {
+  double density(const Feature &y, std::vector<std::uint32_t> &buffer) const {
     neighbours(y.p, buffer);
     double f = 0;
     for (std::uint32_t j : buffer) {
@@ -121,25 +122,26 @@ public:
   ///
   /// The per-sample work is branch-free float array arithmetic, which Eigen vectorises; `y`
   /// and the final divisions stay in double.
-  bool step(Feature& y, Samples& samples) const {
+  bool step(Feature &y, Samples &samples) const {
     auto c = samples.columns.topRows(samples.size);
     auto kg = c.col(6), w = c.col(7);
     const Eigen::Vector3f p = ((y.p - samples.anchor) * inv_g_).cast<float>();
     // Capped: 1 / h_n^2 beyond the float range would make 0 * inf for an exact normal.
     const float in2 = float(std::min(inv_n2_, double(std::numeric_limits<float>::max())));
-    kg = (1.f - ((c.col(0) - p.x()).square() + (c.col(1) - p.y()).square() +
-                 (c.col(2) - p.z()).square()))
+    kg = (1.f -
+          ((c.col(0) - p.x()).square() + (c.col(1) - p.y()).square() + (c.col(2) - p.z()).square()))
              .max(0.f);
-    const auto kn = [&](const Vector3& q_double) {
+    const auto kn = [&](const Vector3 &q_double) {
       const Eigen::Vector3f q = q_double.cast<float>();
       return (1.f - ((c.col(3) - q.x()).square() + (c.col(4) - q.y()).square() +
-                     (c.col(5) - q.z()).square()) * in2)
+                     (c.col(5) - q.z()).square()) *
+                        in2)
           .max(0.f);
     };
     // 1 where a kernel value k = max(0, 1 - x) is positive, else 0, without a comparison:
     // Eigen 3.4 does not vectorise select(), but does min and mul. Exact, as a float x < 1
     // has 1 - x >= 2^-24 and 2^-24 * 2^100 > 1.
-    const auto inside = [](const auto& k) { return (k * 0x1p100f).min(1.f); };
+    const auto inside = [](const auto &k) { return (k * 0x1p100f).min(1.f); };
     // sum_i w_i column_i over the columns first, first + 1, first + 2 (one dot product each:
     // Eigen's matrix-vector product over the columns measured slower).
     const auto weighted_sum = [&](int first) {
@@ -171,7 +173,7 @@ public:
   double h_n() const { return h_n_; }
 
 private:
-  const Face_data& data_;
+  const Face_data &data_;
   double h_g_, h_n_, inv_g_, inv_g2_, inv_n2_;
   bool literal_;
   // Points per leaf. Stage 1 on igea, 1 thread: 10 (CGAL's default) 3.65 s, 24 3.34 s, 48 3.23 s.

@@ -6,8 +6,8 @@
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
 
-#include <boost/property_map/property_map.hpp>
 #include <boost/pending/disjoint_sets.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -22,13 +22,14 @@ namespace internal {
 /// links them, each step closer than `tolerance * h_g` in position and `tolerance * h_n` in
 /// normal. Chaining is what makes a plane one mode: the density over its centroids is flat,
 /// so their modes spread along it. Returns the mode id of every face, numbered by lowest face.
-inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature>& modes,
-                                                const std::vector<bool>& degenerate, double h_g,
+inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
+                                                const std::vector<bool> &degenerate, double h_g,
                                                 double h_n, double tolerance) {
   const std::size_t n = modes.size();
   std::vector<std::size_t> rank(n), parent(n);
   auto rank_map = boost::make_iterator_property_map(rank.begin(), boost::identity_property_map());
-  auto parent_map = boost::make_iterator_property_map(parent.begin(), boost::identity_property_map());
+  auto parent_map =
+      boost::make_iterator_property_map(parent.begin(), boost::identity_property_map());
   boost::disjoint_sets<decltype(rank_map), decltype(parent_map)> sets(rank_map, parent_map);
   for (std::size_t i = 0; i < n; ++i)
     sets.make_set(i);
@@ -36,7 +37,7 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature>& mode
   Face_data positions; // reuse the engine's k-d tree over the converged positions
   positions.centroid.reserve(n);
   positions.normal.reserve(n);
-  for (const Feature& m : modes) {
+  for (const Feature &m : modes) {
     positions.centroid.push_back(m.p);
     positions.normal.push_back(m.q);
   }
@@ -70,9 +71,9 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature>& mode
 /// degenerate faces, whose mode is `~0`) take the mode and filtered normal of an adjacent kept
 /// face, growing inwards from the kept regions one layer at a time. The largest
 /// region of each connected component is always kept. Returns the number of faces changed.
-inline std::size_t prune_small_regions(const Face_graph& graph, const Face_data& data,
-                                       std::vector<std::uint32_t>& mode,
-                                       std::vector<Vector3>& normal, double min_area) {
+inline std::size_t prune_small_regions(const Face_graph &graph, const Face_data &data,
+                                       std::vector<std::uint32_t> &mode,
+                                       std::vector<Vector3> &normal, double min_area) {
   const std::uint32_t none = ~std::uint32_t(0);
   std::vector<std::uint32_t> region;
   const std::size_t region_count = label_components(
@@ -86,7 +87,7 @@ inline std::size_t prune_small_regions(const Face_graph& graph, const Face_data&
       label_components(graph, component, [](std::uint32_t, std::uint32_t) { return true; });
   std::vector<std::uint32_t> largest(component_count, none);
   for (std::size_t f = 0; f < mode.size(); ++f) {
-    std::uint32_t& best = largest[component[f]];
+    std::uint32_t &best = largest[component[f]];
     if (mode[f] != none && (best == none || area[region[f]] > area[best]))
       best = region[f];
   }
@@ -125,7 +126,8 @@ inline std::size_t prune_small_regions(const Face_graph& graph, const Face_data&
         for (auto e2 : make_iterator_range(out_edges(f, graph)))
           votes += done[target(e2, graph)] && mode[target(e2, graph)] == mode[v];
         if (best == none || votes > best_votes ||
-            (votes == best_votes && data.normal[f].dot(normal[v]) > data.normal[f].dot(normal[best]))) {
+            (votes == best_votes &&
+             data.normal[f].dot(normal[v]) > data.normal[f].dot(normal[best]))) {
           best = v;
           best_votes = votes;
         }
@@ -148,10 +150,10 @@ inline std::size_t prune_small_regions(const Face_graph& graph, const Face_data&
 }
 
 /// renumbers mode ids to 0..k-1 by lowest face; returns k.
-inline std::size_t compact_ids(std::vector<std::uint32_t>& id) {
+inline std::size_t compact_ids(std::vector<std::uint32_t> &id) {
   std::vector<std::uint32_t> remap;
   std::uint32_t next = 0;
-  for (std::uint32_t& m : id) {
+  for (std::uint32_t &m : id) {
     if (m == ~std::uint32_t(0))
       continue;
     if (m >= remap.size())

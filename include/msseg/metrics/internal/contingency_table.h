@@ -36,17 +36,16 @@ struct Contingency_table {
 };
 
 /// indexes labels by order of first appearance, so any label values work (PSB ones are 0..n-1).
-template <class Label>
-struct Label_indexer {
+template <class Label> struct Label_indexer {
   std::unordered_map<Label, std::size_t> index;
-  std::size_t operator()(const Label& label) {
+  std::size_t operator()(const Label &label) {
     return index.emplace(label, index.size()).first->second;
   }
 };
 
 template <class FaceGraph, class SegmentationMap, class ReferenceMap, class NamedParameters>
-Contingency_table contingency_table(const FaceGraph& g, SegmentationMap segmentation,
-                                    ReferenceMap reference, const NamedParameters& np) {
+Contingency_table contingency_table(const FaceGraph &g, SegmentationMap segmentation,
+                                    ReferenceMap reference, const NamedParameters &np) {
   using Label1 = typename boost::property_traits<SegmentationMap>::value_type;
   using Label2 = typename boost::property_traits<ReferenceMap>::value_type;
   Label_indexer<Label1> rows;
@@ -68,7 +67,7 @@ Contingency_table contingency_table(const FaceGraph& g, SegmentationMap segmenta
     auto it = cell_at.emplace(key, t.cells.size()).first;
     if (it->second == t.cells.size())
       t.cells.push_back({i, j});
-    Contingency_table::Cell& c = t.cells[it->second];
+    Contingency_table::Cell &c = t.cells[it->second];
     ++c.count;
     c.area += a;
     ++t.row_count[i];
