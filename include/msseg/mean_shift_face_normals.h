@@ -4,17 +4,14 @@
 
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
-#include <msseg/internal/mean_shift_engine.h>
 #include <msseg/internal/mode_clustering.h>
+#include <msseg/internal/shift_faces_to_modes.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -222,53 +219,9 @@ mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
       get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
   const std::size_t n = data.size();
-  // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
-  // 0.4 and 0.5 on fandisk, camel, mannequin-devil and igea.
-  constexpr double cache_slack = 0.25;
-  std::vector<internal::Feature> modes(n);
-  std::vector<unsigned int> iterations(n, 0);
-  std::vector<std::size_t> visited(n, 0);
-  {
-    const internal::Mean_shift_engine engine(data, h_g, h_n, literal);
-    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
-    tbb::enumerable_thread_specific<internal::Mean_shift_engine::Samples> sample_buffers;
-    // Each face is independent, so the result does not depend on the thread count.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto &range) {
-      std::vector<std::uint32_t> &near = buffers.local();
-      internal::Mean_shift_engine::Samples &samples = sample_buffers.local();
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        internal::Feature y{data.centroid[i], data.normal[i]};
-        if (data.degenerate[i]) {
-          modes[i] = y;
-          continue;
-        }
-        // One k-d tree query serves while the point stays within the slack of where it was
-        // asked: every sample within h_g of it is then within the wider query radius.
-        const double reach = (1. + cache_slack) * h_g;
-        internal::Vector3 anchor = y.p;
-        engine.neighbours(anchor, near, reach);
-        engine.gather(anchor, near, samples);
-        unsigned int it = 0;
-        while (it < max_iterations) {
-          if ((y.p - anchor).norm() > cache_slack * h_g) {
-            anchor = y.p;
-            engine.neighbours(anchor, near, reach);
-            engine.gather(anchor, near, samples);
-          }
-          visited[i] += std::size_t(samples.size);
-          const internal::Feature before = y;
-          ++it;
-          if (!engine.step(y, samples))
-            break;
-          if ((y.p - before.p).norm() < tolerance * h_g &&
-              (y.q - before.q).norm() < tolerance * h_n)
-            break;
-        }
-        iterations[i] = it;
-        modes[i] = y;
-      }
-    });
-  }
+  const internal::Shifted_faces shifted =
+      internal::shift_faces_to_modes(data, h_g, h_n, literal, max_iterations, tolerance);
+  const std::vector<internal::Feature> &modes = shifted.modes;
 
   std::vector<std::uint32_t> mode_id =
       internal::cluster_modes(modes, data.degenerate, h_g, h_n, merge);
@@ -302,13 +255,8 @@ mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
     stats->modes = mode_count;
     stats->degenerate_faces = std::count(data.degenerate.begin(), data.degenerate.end(), true);
     stats->pruned_faces = pruned - std::min(pruned, stats->degenerate_faces);
-    double total_it = 0, total_visited = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      total_it += iterations[i];
-      total_visited += double(visited[i]);
-    }
-    stats->mean_shift_iterations = total_it / double(n);
-    stats->neighbours_per_face = total_it > 0 ? total_visited / total_it : 0;
+    stats->mean_shift_iterations = shifted.mean_iterations();
+    stats->neighbours_per_face = shifted.mean_neighbours();
     stats->mean_shift_seconds = timer.time();
   }
   return mode_count;

@@ -1,0 +1,104 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef MSSEG_INTERNAL_SHIFT_FACES_TO_MODES_H
+#define MSSEG_INTERNAL_SHIFT_FACES_TO_MODES_H
+
+#include <msseg/internal/face_data.h>
+#include <msseg/internal/mean_shift_engine.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+/// where mean shift took each face's (centroid, normal) sample, and what it cost.
+struct Shifted_faces {
+  std::vector<Feature> modes;           ///< the converged point of each face's sample
+  std::vector<unsigned int> iterations; ///< mean-shift steps per face
+  std::vector<std::size_t> visited;     ///< samples in the window, summed over the steps
+  double mean_iterations() const {
+    double total = 0;
+    for (unsigned int it : iterations)
+      total += it;
+    return total / double(iterations.size());
+  }
+  double mean_neighbours() const {
+    double total_it = 0, total_visited = 0;
+    for (std::size_t i = 0; i < iterations.size(); ++i) {
+      total_it += iterations[i];
+      total_visited += double(visited[i]);
+    }
+    return total_it > 0 ? total_visited / total_it : 0;
+  }
+};
+
+/// runs mean shift from every face's sample until its step is below `tolerance` of both
+/// bandwidths or after `max_iterations` steps; degenerate faces stay where they are.
+inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, double h_n,
+                                          bool literal, unsigned int max_iterations,
+                                          double tolerance) {
+  const std::size_t n = data.size();
+  Shifted_faces out;
+  out.modes.resize(n);
+  out.iterations.assign(n, 0);
+  out.visited.assign(n, 0);
+  std::vector<Feature> &modes = out.modes;
+  std::vector<unsigned int> &iterations = out.iterations;
+  std::vector<std::size_t> &visited = out.visited;
+  // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
+  // 0.4 and 0.5 on fandisk, camel, mannequin-devil and igea.
+  constexpr double cache_slack = 0.25;
+  {
+    const Mean_shift_engine engine(data, h_g, h_n, literal);
+    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
+    tbb::enumerable_thread_specific<Mean_shift_engine::Samples> sample_buffers;
+    // Each face is independent, so the result does not depend on the thread count.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto &range) {
+      std::vector<std::uint32_t> &near = buffers.local();
+      Mean_shift_engine::Samples &samples = sample_buffers.local();
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        Feature y{data.centroid[i], data.normal[i]};
+        if (data.degenerate[i]) {
+          modes[i] = y;
+          continue;
+        }
+        // One k-d tree query serves while the point stays within the slack of where it was
+        // asked: every sample within h_g of it is then within the wider query radius.
+        const double reach = (1. + cache_slack) * h_g;
+        Vector3 anchor = y.p;
+        engine.neighbours(anchor, near, reach);
+        engine.gather(anchor, near, samples);
+        unsigned int it = 0;
+        while (it < max_iterations) {
+          if ((y.p - anchor).norm() > cache_slack * h_g) {
+            anchor = y.p;
+            engine.neighbours(anchor, near, reach);
+            engine.gather(anchor, near, samples);
+          }
+          visited[i] += std::size_t(samples.size);
+          const Feature before = y;
+          ++it;
+          if (!engine.step(y, samples))
+            break;
+          if ((y.p - before.p).norm() < tolerance * h_g &&
+              (y.q - before.q).norm() < tolerance * h_n)
+            break;
+        }
+        iterations[i] = it;
+        modes[i] = y;
+      }
+    });
+  }
+
+  return out;
+}
+
+} // namespace internal
+} // namespace msseg
+
+#endif
