@@ -1,0 +1,231 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include "quality_families.h"
+
+#include "quality_cases.h"
+#include "quality_methods.h"
+#include "quality_scores.h"
+
+#include <msseg/smooth_mesh_with_mean_shift.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+
+namespace quality {
+
+namespace {
+
+const double polyhedron_noise[] = {0.15, 0.3, 0.5};
+const double cad_noise[] = {0.2, 0.4};
+const unsigned cad_seeds[] = {1, 2};
+// Reference patches under this share of the area do not count in N.
+const double least_counted_patch = 0.005;
+
+std::string fraction_text(double x) { return format_score(x, 2); }
+
+// Labels from `method`, or none (and a line on stderr) when it throws.
+std::optional<std::vector<std::size_t>> try_method(const std::string& method, const Mesh& mesh,
+                                                   std::size_t charts, const std::string& name) {
+  CGAL::Real_timer timer;
+  timer.start();
+  try {
+    auto labels = run_quality_method(method, mesh, charts, std::max<std::size_t>(2, charts));
+    std::cerr << "  " << name << " " << method << ": " << timer.time() << " s\n";
+    return labels;
+  } catch (const std::exception& e) {
+    std::cerr << "  " << name << " " << method << " failed: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+std::vector<std::optional<double>> matched_area_per_method(const Options& options,
+                                                           const Mesh& mesh,
+                                                           const std::vector<std::size_t>& reference,
+                                                           std::size_t charts,
+                                                           const std::string& name) {
+  std::vector<std::optional<double>> scores;
+  for (const std::string& method : options.methods) {
+    const auto labels = try_method(method, mesh, charts, name);
+    scores.push_back(labels ? std::optional<double>(matched_area(mesh, reference, *labels))
+                            : std::nullopt);
+  }
+  return scores;
+}
+
+std::vector<Flat_solid> chosen_solids(const Options& options) {
+  std::vector<Flat_solid> solids = flat_solids();
+  if (options.quick)
+    solids.resize(1); // the octahedron
+  return solids;
+}
+
+std::vector<std::string> chosen_parts(const Options& options) {
+  std::vector<std::string> parts = cad_part_names();
+  if (options.quick)
+    parts.resize(1); // fandisk
+  return parts;
+}
+
+Table polyhedra_family(const Options& options) {
+  Score_table table("Noisy polyhedra and polycubes (matched area)",
+                    "Exact labels; vertices moved uniformly in a ball of radius noise x mean "
+                    "edge (seed 1); N = the true number of planar faces.",
+                    options.methods);
+  for (double noise : polyhedron_noise) {
+    if (options.quick && noise != 0.3)
+      continue;
+    for (const Flat_solid& solid : chosen_solids(options)) {
+      Labeled_solid s = refine(solid);
+      add_vertex_noise(s.mesh, noise, 1);
+      const std::string name = solid.name + ", noise " + fraction_text(noise);
+      std::cerr << name << "\n";
+      table.add("noise " + fraction_text(noise), name, num_faces(s.mesh), s.faces_of_solid,
+                matched_area_per_method(options, s.mesh, s.face_label, s.faces_of_solid, name));
+    }
+  }
+  return table.table();
+}
+
+Table cad_family(const Options& options) {
+  Score_table table("Noisy densified CAD parts (matched area)",
+                    "CGAL's meshes remeshed to about 12,000 faces with their 25-degree sharp "
+                    "edges constrained; reference = crease patches of the clean remeshed part "
+                    "(25-degree flood fill); N = the patches of at least 0.5% of the area "
+                    "(smaller ones stay in the reference, unmatched); noise seeds 1 and 2.",
+                    options.methods);
+  for (const std::string& part : chosen_parts(options)) {
+    const Mesh clean = densified_part(options.cgal_meshes, part);
+    const std::vector<std::size_t> reference = crease_patches(clean, 25);
+    const std::size_t charts = count_labels_covering(clean, reference, least_counted_patch);
+    for (double noise : cad_noise)
+      for (unsigned seed : cad_seeds) {
+        if (options.quick && (noise != cad_noise[0] || seed != cad_seeds[0]))
+          continue;
+        Mesh noisy = clean;
+        add_vertex_noise(noisy, noise, seed);
+        const std::string name =
+            part + ", noise " + fraction_text(noise) + ", seed " + std::to_string(seed);
+        std::cerr << name << "\n";
+        table.add("noise " + fraction_text(noise), name, num_faces(noisy), charts,
+                  matched_area_per_method(options, noisy, reference, charts, name));
+      }
+  }
+  return table.table();
+}
+
+Table fandisk_family(const Options& options) {
+  Score_table table("Real noisy fandisk (matched area)",
+                    "SHARED/meshes/fandisk_noisy0.1.off against the crease patches of CGAL's "
+                    "clean fandisk.off (20-degree flood fill), which has the same faces; N = the "
+                    "patches of at least 0.5% of the area.",
+                    options.methods);
+  const std::string noisy_path = options.shared_data + "/meshes/fandisk_noisy0.1.off";
+  const std::string clean_path = options.cgal_meshes + "/fandisk.off";
+  if (!std::filesystem::exists(noisy_path) || !std::filesystem::exists(clean_path)) {
+    Table skipped = table.table();
+    skipped.note = "Skipped: missing " + noisy_path + " or " + clean_path + ".";
+    return skipped;
+  }
+  const Mesh noisy = msseg_tool::load_mesh(noisy_path).mesh;
+  const Mesh clean = msseg_tool::load_mesh(clean_path).mesh;
+  if (!same_faces(noisy, clean)) {
+    Table skipped = table.table();
+    skipped.note = "Skipped: " + noisy_path + " and " + clean_path + " have different faces.";
+    return skipped;
+  }
+  const std::vector<std::size_t> reference = crease_patches(clean, 20);
+  const std::size_t charts = count_labels_covering(clean, reference, least_counted_patch);
+  table.add("fandisk", "fandisk_noisy0.1", num_faces(noisy), charts,
+            matched_area_per_method(options, noisy, reference, charts, "fandisk_noisy0.1"));
+  return table.table();
+}
+
+// Matched area between the charts of a part and those of its 1-to-4 split, faces of the
+// split mapped to their parent triangle.
+Table resolution_family(const Options& options) {
+  Score_table table("Resolution: a clean part against its 1-to-4 split (matched area)",
+                    "Clean densified CAD parts as above, and the same surface with every "
+                    "triangle split in four at its edge midpoints; score = matched area between "
+                    "the two segmentations on the split mesh (each face takes its parent's "
+                    "chart); N = the part's crease patches as above; faces = the split mesh's.",
+                    options.methods);
+  for (const std::string& part : chosen_parts(options)) {
+    const Mesh clean = densified_part(options.cgal_meshes, part);
+    const std::size_t charts =
+        count_labels_covering(clean, crease_patches(clean, 25), least_counted_patch);
+    std::vector<std::size_t> parent;
+    const Mesh fine = split_in_four(clean, parent);
+    std::cerr << part << " (resolution)\n";
+    std::vector<std::optional<double>> scores;
+    for (const std::string& method : options.methods) {
+      const auto coarse_labels = try_method(method, clean, charts, part);
+      const auto fine_labels = try_method(method, fine, charts, part + " split");
+      if (!coarse_labels || !fine_labels) {
+        scores.push_back(std::nullopt);
+        continue;
+      }
+      std::vector<std::size_t> inherited(parent.size());
+      for (std::size_t f = 0; f < parent.size(); ++f)
+        inherited[f] = (*coarse_labels)[parent[f]];
+      scores.push_back(matched_area(fine, inherited, *fine_labels));
+    }
+    table.add("resolution", part, num_faces(fine), charts, scores);
+  }
+  return table.table();
+}
+
+Table stage1_family(const Options& options) {
+  Table table;
+  table.title = "Stage 1 at high noise (mean normal error, degrees)";
+  table.note = "Noisy polyhedra at noise 0.3 (seed 1) before and after "
+               "msseg::smooth_mesh_with_mean_shift with its defaults; the error is the mean "
+               "over faces of the angle to the true face normal; ratio = before / after.";
+  table.header = {"case", "faces", "before", "after", "ratio"};
+  double before_sum = 0, after_sum = 0;
+  for (const Flat_solid& solid : chosen_solids(options)) {
+    Labeled_solid s = refine(solid);
+    add_vertex_noise(s.mesh, 0.3, 1);
+    const double before = mean_normal_error_degrees(s.mesh, s.true_normal);
+    std::cerr << solid.name << " (stage 1)\n";
+    msseg::smooth_mesh_with_mean_shift(s.mesh);
+    const double after = mean_normal_error_degrees(s.mesh, s.true_normal);
+    before_sum += before;
+    after_sum += after;
+    table.rows.push_back({solid.name, std::to_string(num_faces(s.mesh)), format_score(before, 2),
+                          format_score(after, 2), format_score(before / after, 2)});
+  }
+  table.rows.push_back({"**mean**", "", format_score(before_sum / table.rows.size(), 2),
+                        format_score(after_sum / table.rows.size(), 2),
+                        format_score(before_sum / after_sum, 2)});
+  return table;
+}
+
+} // namespace
+
+const std::vector<std::string>& family_names() {
+  static const std::vector<std::string> names = {"polyhedra", "cad",        "fandisk",
+                                                 "psb",       "resolution", "stage1"};
+  return names;
+}
+
+Table run_family(const std::string& name, const Options& options) {
+  if (name == "polyhedra")
+    return polyhedra_family(options);
+  if (name == "cad")
+    return cad_family(options);
+  if (name == "fandisk")
+    return fandisk_family(options);
+  if (name == "psb")
+    return psb_family(options);
+  if (name == "resolution")
+    return resolution_family(options);
+  if (name == "stage1")
+    return stage1_family(options);
+  throw std::invalid_argument("--families: unknown family '" + name + "'");
+}
+
+} // namespace quality

@@ -1,0 +1,34 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The segmentations the quality benchmark scores: msseg with its defaults, with each chart
+// cost, literal and without mean shift, and CGAL's VSA and SDF.
+#ifndef MSSEG_BENCH_QUALITY_METHODS_H
+#define MSSEG_BENCH_QUALITY_METHODS_H
+
+#include "quality_shapes.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace quality {
+
+/// the method names in table order: default, feature, crease, mcgim, auto, literal,
+/// no-mean-shift, vsa, sdf.
+const std::vector<std::string>& quality_method_names();
+
+/// one line per method for --help.
+std::string quality_method_descriptions();
+
+/// splits a comma-separated list, keeps the table order; throws `std::invalid_argument`
+/// naming an unknown method.
+std::vector<std::string> parse_quality_methods(const std::string& list);
+
+/// the labels per face of `mesh` that method `name` gives for `charts` charts (SDF takes
+/// `sdf_clusters` clusters instead); throws what the method throws.
+std::vector<std::size_t> run_quality_method(const std::string& name, const Mesh& mesh,
+                                            std::size_t charts, std::size_t sdf_clusters);
+
+} // namespace quality
+
+#endif

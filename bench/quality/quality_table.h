@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The quality benchmark's tables: one per case family, written as Markdown.
+#ifndef MSSEG_BENCH_QUALITY_TABLE_H
+#define MSSEG_BENCH_QUALITY_TABLE_H
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quality {
+
+/// A titled table with a note under the title.
+struct Table {
+  std::string title;
+  std::string note;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// the table as Markdown: a level-3 heading, the note, the pipe table.
+std::string to_markdown(const Table& table);
+
+/// `value` with `digits` decimals, or "err" when there is none.
+std::string format_score(std::optional<double> value, int digits = 3);
+
+/// Scores per case and method, with a mean row per group of cases (e.g. a noise level).
+class Score_table {
+public:
+  Score_table(std::string title, std::string note, std::vector<std::string> methods);
+  /// one case: its group, name, face count, N, and a score per method (none if it failed).
+  void add(const std::string& group, const std::string& name, std::size_t faces,
+           std::size_t charts, const std::vector<std::optional<double>>& scores);
+  /// the cases, then "mean, GROUP" for every group in first-seen order.
+  Table table() const;
+
+private:
+  struct Group {
+    std::string name;
+    std::size_t cases = 0;
+    std::vector<double> sums;
+    std::vector<std::size_t> counts;
+  };
+  Table table_;
+  std::vector<Group> groups_;
+};
+
+} // namespace quality
+
+#endif
