@@ -119,12 +119,13 @@ Table cad_family(const Options& options) {
 
 Table fandisk_family(const Options& options) {
   Score_table table("Real noisy fandisk (matched area)",
-                    "SHARED/meshes/fandisk_noisy0.1.off against the crease patches of CGAL's "
-                    "clean fandisk.off (20-degree flood fill), which has the same faces; N = the "
-                    "patches of at least 0.5% of the area.",
+                    "SHARED/meshes/fandisk_noisy0.1.off against the crease patches of the clean "
+                    "SHARED/meshes/fandisk.obj (20-degree flood fill), which has the same faces "
+                    "(CGAL's fandisk.off has them in another order); N = the patches of at least "
+                    "0.5% of the area.",
                     options.methods);
   const std::string noisy_path = options.shared_data + "/meshes/fandisk_noisy0.1.off";
-  const std::string clean_path = options.cgal_meshes + "/fandisk.off";
+  const std::string clean_path = options.shared_data + "/meshes/fandisk.obj";
   if (!std::filesystem::exists(noisy_path) || !std::filesystem::exists(clean_path)) {
     Table skipped = table.table();
     skipped.note = "Skipped: missing " + noisy_path + " or " + clean_path + ".";
