@@ -20,18 +20,18 @@ namespace {
 
 namespace po = boost::program_options;
 
-std::vector<std::string> parse_families(const std::string& list) {
+std::vector<std::string> parse_families(const std::string &list) {
   std::vector<std::string> wanted, families;
   std::istringstream in(list);
   std::string name;
-  const auto& known = quality::family_names();
+  const auto &known = quality::family_names();
   while (std::getline(in, name, ','))
     if (!name.empty()) {
       if (std::find(known.begin(), known.end(), name) == known.end())
         throw std::invalid_argument("--families: unknown family '" + name + "'");
       wanted.push_back(name);
     }
-  for (const std::string& f : known)
+  for (const std::string &f : known)
     if (std::find(wanted.begin(), wanted.end(), f) != wanted.end())
       families.push_back(f);
   if (families.empty())
@@ -39,15 +39,15 @@ std::vector<std::string> parse_families(const std::string& list) {
   return families;
 }
 
-std::string all_of(const std::vector<std::string>& names) {
+std::string all_of(const std::vector<std::string> &names) {
   std::string list;
-  for (const std::string& n : names)
+  for (const std::string &n : names)
     list += (list.empty() ? "" : ",") + n;
   return list;
 }
 
-po::options_description visible_options(quality::Options& o, std::string& methods,
-                                        std::string& families, std::string& output, int& threads) {
+po::options_description visible_options(quality::Options &o, std::string &methods,
+                                        std::string &families, std::string &output, int &threads) {
   po::options_description visible("options");
   visible.add_options()("help,h", "print this help and exit")(
       "cgal-data", po::value<std::string>(&o.cgal_meshes)->default_value(o.cgal_meshes),
@@ -56,17 +56,17 @@ po::options_description visible_options(quality::Options& o, std::string& method
       "the folder with meshes/fandisk_noisy0.1.off and psb/")(
       "methods", po::value<std::string>(&methods)->default_value(methods), "comma-separated")(
       "families", po::value<std::string>(&families)->default_value(families), "comma-separated")(
-      "threads", po::value<int>(&threads)->default_value(0), "TBB threads (0: all cores)")(
-      "quick", "one case per family (a smoke run)")(
+      "threads", po::value<int>(&threads)->default_value(0),
+      "TBB threads (0: all cores)")("quick", "one case per family (a smoke run)")(
       "psb-limit", po::value<std::size_t>(&o.psb_limit)->default_value(0),
-      "run only the first K PSB models (0: all)")(
-      "output,o", po::value<std::string>(&output), "write the Markdown tables to FILE");
+      "run only the first K PSB models (0: all)")("output,o", po::value<std::string>(&output),
+                                                  "write the Markdown tables to FILE");
   return visible;
 }
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   quality::Options options;
   options.cgal_meshes = MSSEG_BENCH_CGAL_MESHES;
   options.shared_data = MSSEG_BENCH_SHARED_DATA;
@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
     po::store(po::parse_command_line(argc, argv, visible), vm);
     if (vm.count("help")) {
       std::cout << "usage: bench_quality [options]\n\nmethods:\n"
-                << quality::quality_method_descriptions() << "families: " << families
-                << "\n\n" << visible << "\n";
+                << quality::quality_method_descriptions() << "families: " << families << "\n\n"
+                << visible << "\n";
       return 0;
     }
     po::notify(vm);
@@ -92,10 +92,10 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--threads must be 0 or more");
     std::unique_ptr<tbb::global_control> limit;
     if (threads > 0)
-      limit = std::make_unique<tbb::global_control>(
-          tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    std::size_t(threads));
     std::ostringstream markdown;
-    for (const std::string& family : chosen)
+    for (const std::string &family : chosen)
       markdown << quality::to_markdown(quality::run_family(family, options));
     if (output.empty()) {
       std::cout << markdown.str();
@@ -105,10 +105,10 @@ int main(int argc, char** argv) {
         throw std::runtime_error("cannot write '" + output + "'");
     }
     return 0;
-  } catch (const po::error& e) {
+  } catch (const po::error &e) {
     std::cerr << "bench_quality: " << e.what() << " (see --help)\n";
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::cerr << "bench_quality: " << e.what() << "\n";
     return 1;
   }

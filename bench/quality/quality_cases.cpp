@@ -15,13 +15,13 @@ namespace quality {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-const std::vector<std::string>& cad_part_names() {
+const std::vector<std::string> &cad_part_names() {
   static const std::vector<std::string> names = {"fandisk", "joint",  "pinion",
                                                  "rotor",   "anchor", "part"};
   return names;
 }
 
-Mesh densified_part(const std::string& meshes_dir, const std::string& name) {
+Mesh densified_part(const std::string &meshes_dir, const std::string &name) {
   const std::string path = meshes_dir + "/" + name + ".off";
   if (!std::filesystem::exists(path))
     throw std::runtime_error("missing CAD part '" + path + "'");
@@ -31,14 +31,15 @@ Mesh densified_part(const std::string& meshes_dir, const std::string& name) {
   const double target = std::sqrt(4 * area / (std::sqrt(3.) * double(densified_faces)));
   auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
   PMP::detect_sharp_edges(mesh, 25., sharp);
-  PMP::isotropic_remeshing(faces(mesh), target, mesh,
-                           CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(sharp));
+  PMP::isotropic_remeshing(
+      faces(mesh), target, mesh,
+      CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(sharp));
   mesh.remove_property_map(sharp);
   mesh.collect_garbage();
   return mesh;
 }
 
-std::vector<std::size_t> crease_patches(const Mesh& mesh, double angle_degrees) {
+std::vector<std::size_t> crease_patches(const Mesh &mesh, double angle_degrees) {
   Mesh copy = mesh; // the edge marks are stored in the mesh
   auto sharp = copy.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
   std::vector<std::size_t> patch(num_faces(copy), 0);
@@ -48,7 +49,7 @@ std::vector<std::size_t> crease_patches(const Mesh& mesh, double angle_degrees) 
   return patch;
 }
 
-bool same_faces(const Mesh& a, const Mesh& b) {
+bool same_faces(const Mesh &a, const Mesh &b) {
   if (num_faces(a) != num_faces(b) || num_vertices(a) != num_vertices(b))
     return false;
   for (auto f : faces(a)) {

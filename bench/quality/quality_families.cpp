@@ -25,30 +25,31 @@ const unsigned cad_seeds[] = {1, 2};
 // Reference patches under this share of the area do not count in N.
 const double least_counted_patch = 0.005;
 
-std::string fraction_text(double x) { return format_score(x, 2); }
+std::string fraction_text(double x) {
+  return format_score(x, 2);
+}
 
 // Labels from `method`, or none (and a line on stderr) when it throws.
-std::optional<std::vector<std::size_t>> try_method(const std::string& method, const Mesh& mesh,
-                                                   std::size_t charts, const std::string& name) {
+std::optional<std::vector<std::size_t>> try_method(const std::string &method, const Mesh &mesh,
+                                                   std::size_t charts, const std::string &name) {
   CGAL::Real_timer timer;
   timer.start();
   try {
     auto labels = run_quality_method(method, mesh, charts, std::max<std::size_t>(2, charts));
     std::cerr << "  " << name << " " << method << ": " << timer.time() << " s\n";
     return labels;
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::cerr << "  " << name << " " << method << " failed: " << e.what() << "\n";
     return std::nullopt;
   }
 }
 
-std::vector<std::optional<double>> matched_area_per_method(const Options& options,
-                                                           const Mesh& mesh,
-                                                           const std::vector<std::size_t>& reference,
-                                                           std::size_t charts,
-                                                           const std::string& name) {
+std::vector<std::optional<double>>
+matched_area_per_method(const Options &options, const Mesh &mesh,
+                        const std::vector<std::size_t> &reference, std::size_t charts,
+                        const std::string &name) {
   std::vector<std::optional<double>> scores;
-  for (const std::string& method : options.methods) {
+  for (const std::string &method : options.methods) {
     const auto labels = try_method(method, mesh, charts, name);
     scores.push_back(labels ? std::optional<double>(matched_area(mesh, reference, *labels))
                             : std::nullopt);
@@ -56,21 +57,21 @@ std::vector<std::optional<double>> matched_area_per_method(const Options& option
   return scores;
 }
 
-std::vector<Flat_solid> chosen_solids(const Options& options) {
+std::vector<Flat_solid> chosen_solids(const Options &options) {
   std::vector<Flat_solid> solids = flat_solids();
   if (options.quick)
     solids.resize(1); // the octahedron
   return solids;
 }
 
-std::vector<std::string> chosen_parts(const Options& options) {
+std::vector<std::string> chosen_parts(const Options &options) {
   std::vector<std::string> parts = cad_part_names();
   if (options.quick)
     parts.resize(1); // fandisk
   return parts;
 }
 
-Table polyhedra_family(const Options& options) {
+Table polyhedra_family(const Options &options) {
   Score_table table("Noisy polyhedra and polycubes (matched area)",
                     "Exact labels; vertices moved uniformly in a ball of radius noise x mean "
                     "edge (seed 1); N = the true number of planar faces.",
@@ -78,7 +79,7 @@ Table polyhedra_family(const Options& options) {
   for (double noise : polyhedron_noise) {
     if (options.quick && noise != 0.3)
       continue;
-    for (const Flat_solid& solid : chosen_solids(options)) {
+    for (const Flat_solid &solid : chosen_solids(options)) {
       Labeled_solid s = refine(solid);
       add_vertex_noise(s.mesh, noise, 1);
       const std::string name = solid.name + ", noise " + fraction_text(noise);
@@ -90,34 +91,47 @@ Table polyhedra_family(const Options& options) {
   return table.table();
 }
 
-Table cad_family(const Options& options) {
+// A clean densified part, its crease patches and N.
+struct Cad_part {
+  Mesh clean;
+  std::vector<std::size_t> reference;
+  std::size_t charts = 0;
+};
+
+Cad_part prepare_part(const Options &options, const std::string &name) {
+  Cad_part part;
+  part.clean = densified_part(options.cgal_meshes, name);
+  part.reference = crease_patches(part.clean, 25);
+  part.charts = count_labels_covering(part.clean, part.reference, least_counted_patch);
+  return part;
+}
+
+Table cad_family(const Options &options) {
   Score_table table("Noisy densified CAD parts (matched area)",
                     "CGAL's meshes remeshed to about 12,000 faces with their 25-degree sharp "
                     "edges constrained; reference = crease patches of the clean remeshed part "
                     "(25-degree flood fill); N = the patches of at least 0.5% of the area "
                     "(smaller ones stay in the reference, unmatched); noise seeds 1 and 2.",
                     options.methods);
-  for (const std::string& part : chosen_parts(options)) {
-    const Mesh clean = densified_part(options.cgal_meshes, part);
-    const std::vector<std::size_t> reference = crease_patches(clean, 25);
-    const std::size_t charts = count_labels_covering(clean, reference, least_counted_patch);
+  for (const std::string &name : chosen_parts(options)) {
+    const Cad_part part = prepare_part(options, name);
     for (double noise : cad_noise)
       for (unsigned seed : cad_seeds) {
         if (options.quick && (noise != cad_noise[0] || seed != cad_seeds[0]))
           continue;
-        Mesh noisy = clean;
+        Mesh noisy = part.clean;
         add_vertex_noise(noisy, noise, seed);
-        const std::string name =
-            part + ", noise " + fraction_text(noise) + ", seed " + std::to_string(seed);
-        std::cerr << name << "\n";
-        table.add("noise " + fraction_text(noise), name, num_faces(noisy), charts,
-                  matched_area_per_method(options, noisy, reference, charts, name));
+        const std::string case_name =
+            name + ", noise " + fraction_text(noise) + ", seed " + std::to_string(seed);
+        std::cerr << case_name << "\n";
+        table.add("noise " + fraction_text(noise), case_name, num_faces(noisy), part.charts,
+                  matched_area_per_method(options, noisy, part.reference, part.charts, case_name));
       }
   }
   return table.table();
 }
 
-Table fandisk_family(const Options& options) {
+Table fandisk_family(const Options &options) {
   Score_table table("Real noisy fandisk (matched area)",
                     "SHARED/meshes/fandisk_noisy0.1.off against the crease patches of the clean "
                     "SHARED/meshes/fandisk.obj (20-degree flood fill), which has the same faces "
@@ -126,16 +140,19 @@ Table fandisk_family(const Options& options) {
                     options.methods);
   const std::string noisy_path = options.shared_data + "/meshes/fandisk_noisy0.1.off";
   const std::string clean_path = options.shared_data + "/meshes/fandisk.obj";
-  if (!std::filesystem::exists(noisy_path) || !std::filesystem::exists(clean_path)) {
-    Table skipped = table.table();
-    skipped.note = "Skipped: missing " + noisy_path + " or " + clean_path + ".";
-    return skipped;
+  std::string skip;
+  if (!std::filesystem::exists(noisy_path) || !std::filesystem::exists(clean_path))
+    skip = "missing " + noisy_path + " or " + clean_path;
+  Mesh noisy, clean;
+  if (skip.empty()) {
+    noisy = msseg_tool::load_mesh(noisy_path).mesh;
+    clean = msseg_tool::load_mesh(clean_path).mesh;
+    if (!same_faces(noisy, clean))
+      skip = noisy_path + " and " + clean_path + " have different faces";
   }
-  const Mesh noisy = msseg_tool::load_mesh(noisy_path).mesh;
-  const Mesh clean = msseg_tool::load_mesh(clean_path).mesh;
-  if (!same_faces(noisy, clean)) {
+  if (!skip.empty()) {
     Table skipped = table.table();
-    skipped.note = "Skipped: " + noisy_path + " and " + clean_path + " have different faces.";
+    skipped.note = "Skipped: " + skip + ".";
     return skipped;
   }
   const std::vector<std::size_t> reference = crease_patches(clean, 20);
@@ -147,24 +164,22 @@ Table fandisk_family(const Options& options) {
 
 // Matched area between the charts of a part and those of its 1-to-4 split, faces of the
 // split mapped to their parent triangle.
-Table resolution_family(const Options& options) {
+Table resolution_family(const Options &options) {
   Score_table table("Resolution: a clean part against its 1-to-4 split (matched area)",
                     "Clean densified CAD parts as above, and the same surface with every "
                     "triangle split in four at its edge midpoints; score = matched area between "
                     "the two segmentations on the split mesh (each face takes its parent's "
                     "chart); N = the part's crease patches as above; faces = the split mesh's.",
                     options.methods);
-  for (const std::string& part : chosen_parts(options)) {
-    const Mesh clean = densified_part(options.cgal_meshes, part);
-    const std::size_t charts =
-        count_labels_covering(clean, crease_patches(clean, 25), least_counted_patch);
+  for (const std::string &name : chosen_parts(options)) {
+    const Cad_part part = prepare_part(options, name);
     std::vector<std::size_t> parent;
-    const Mesh fine = split_in_four(clean, parent);
-    std::cerr << part << " (resolution)\n";
+    const Mesh fine = split_in_four(part.clean, parent);
+    std::cerr << name << " (resolution)\n";
     std::vector<std::optional<double>> scores;
-    for (const std::string& method : options.methods) {
-      const auto coarse_labels = try_method(method, clean, charts, part);
-      const auto fine_labels = try_method(method, fine, charts, part + " split");
+    for (const std::string &method : options.methods) {
+      const auto coarse_labels = try_method(method, part.clean, part.charts, name);
+      const auto fine_labels = try_method(method, fine, part.charts, name + " split");
       if (!coarse_labels || !fine_labels) {
         scores.push_back(std::nullopt);
         continue;
@@ -174,12 +189,12 @@ Table resolution_family(const Options& options) {
         inherited[f] = (*coarse_labels)[parent[f]];
       scores.push_back(matched_area(fine, inherited, *fine_labels));
     }
-    table.add("resolution", part, num_faces(fine), charts, scores);
+    table.add("resolution", name, num_faces(fine), part.charts, scores);
   }
   return table.table();
 }
 
-Table stage1_family(const Options& options) {
+Table stage1_family(const Options &options) {
   Table table;
   table.title = "Stage 1 at high noise (mean normal error, degrees)";
   table.note = "Noisy polyhedra at noise 0.3 (seed 1) before and after "
@@ -187,7 +202,7 @@ Table stage1_family(const Options& options) {
                "over faces of the angle to the true face normal; ratio = before / after.";
   table.header = {"case", "faces", "before", "after", "ratio"};
   double before_sum = 0, after_sum = 0;
-  for (const Flat_solid& solid : chosen_solids(options)) {
+  for (const Flat_solid &solid : chosen_solids(options)) {
     Labeled_solid s = refine(solid);
     add_vertex_noise(s.mesh, 0.3, 1);
     const double before = mean_normal_error_degrees(s.mesh, s.true_normal);
@@ -207,13 +222,13 @@ Table stage1_family(const Options& options) {
 
 } // namespace
 
-const std::vector<std::string>& family_names() {
+const std::vector<std::string> &family_names() {
   static const std::vector<std::string> names = {"polyhedra", "cad",        "fandisk",
                                                  "psb",       "resolution", "stage1"};
   return names;
 }
 
-Table run_family(const std::string& name, const Options& options) {
+Table run_family(const std::string &name, const Options &options) {
   if (name == "polyhedra")
     return polyhedra_family(options);
   if (name == "cad")

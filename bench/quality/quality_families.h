@@ -14,20 +14,20 @@ namespace quality {
 
 struct Options {
   std::vector<std::string> methods;
-  bool quick = false;            ///< one case per family
-  std::string cgal_meshes;       ///< CGAL's data/meshes folder
-  std::string shared_data;       ///< the folder with meshes/ and psb/; may not exist
-  std::size_t psb_limit = 0;     ///< the first K PSB models only; 0 for all
+  bool quick = false;        ///< one case per family
+  std::string cgal_meshes;   ///< CGAL's data/meshes folder
+  std::string shared_data;   ///< the folder with meshes/ and psb/; may not exist
+  std::size_t psb_limit = 0; ///< the first K PSB models only; 0 for all
 };
 
 /// the family names in run order: polyhedra, cad, fandisk, psb, resolution, stage1.
-const std::vector<std::string>& family_names();
+const std::vector<std::string> &family_names();
 
 /// runs family `name`; a family whose data is missing gives a table holding only a note.
-Table run_family(const std::string& name, const Options& options);
+Table run_family(const std::string &name, const Options &options);
 
 /// the PSB family (quality_psb.cpp).
-Table psb_family(const Options& options);
+Table psb_family(const Options &options);
 
 } // namespace quality
 

@@ -24,17 +24,17 @@ namespace {
 namespace mp = msseg::parameters;
 
 template <class NamedParameters>
-std::vector<std::size_t> segment(const Mesh& mesh, std::size_t charts, const NamedParameters& np) {
+std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const NamedParameters &np) {
   std::vector<std::size_t> labels(num_faces(mesh), 0);
   msseg::segment_mesh(
-      mesh, charts,
-      boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh)), np);
+      mesh, charts, boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh)),
+      np);
   return labels;
 }
 
 } // namespace
 
-const std::vector<std::string>& quality_method_names() {
+const std::vector<std::string> &quality_method_names() {
   static const std::vector<std::string> names = {
       "default", "feature", "crease", "mcgim", "auto", "literal", "no-mean-shift", "vsa", "sdf"};
   return names;
@@ -52,11 +52,11 @@ std::string quality_method_descriptions() {
          "  sdf            CGAL's SDF segmentation\n";
 }
 
-std::vector<std::string> parse_quality_methods(const std::string& list) {
+std::vector<std::string> parse_quality_methods(const std::string &list) {
   std::set<std::string> wanted;
   std::istringstream in(list);
   std::string name;
-  const auto& known = quality_method_names();
+  const auto &known = quality_method_names();
   while (std::getline(in, name, ','))
     if (!name.empty()) {
       if (std::find(known.begin(), known.end(), name) == known.end())
@@ -67,11 +67,11 @@ std::vector<std::string> parse_quality_methods(const std::string& list) {
     throw std::invalid_argument("--methods: no method given");
   std::vector<std::string> methods;
   std::copy_if(known.begin(), known.end(), std::back_inserter(methods),
-               [&](const std::string& m) { return wanted.count(m) > 0; });
+               [&](const std::string &m) { return wanted.count(m) > 0; });
   return methods;
 }
 
-std::vector<std::size_t> run_quality_method(const std::string& name, const Mesh& mesh,
+std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,
                                             std::size_t charts, std::size_t sdf_clusters) {
   if (name == "default")
     return segment(mesh, charts, CGAL::parameters::default_values());

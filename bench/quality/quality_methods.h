@@ -15,18 +15,18 @@ namespace quality {
 
 /// the method names in table order: default, feature, crease, mcgim, auto, literal,
 /// no-mean-shift, vsa, sdf.
-const std::vector<std::string>& quality_method_names();
+const std::vector<std::string> &quality_method_names();
 
 /// one line per method for --help.
 std::string quality_method_descriptions();
 
 /// splits a comma-separated list, keeps the table order; throws `std::invalid_argument`
 /// naming an unknown method.
-std::vector<std::string> parse_quality_methods(const std::string& list);
+std::vector<std::string> parse_quality_methods(const std::string &list);
 
 /// the labels per face of `mesh` that method `name` gives for `charts` charts (SDF takes
 /// `sdf_clusters` clusters instead); throws what the method throws.
-std::vector<std::size_t> run_quality_method(const std::string& name, const Mesh& mesh,
+std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,
                                             std::size_t charts, std::size_t sdf_clusters);
 
 } // namespace quality

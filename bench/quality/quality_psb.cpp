@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 // SDF clusters, as `msseg benchmark` runs it (doc/benchmarks.md).
 const std::size_t psb_sdf_clusters = 5;
 
-std::vector<std::size_t> segment_counts(const fs::path& path) {
+std::vector<std::size_t> segment_counts(const fs::path &path) {
   std::ifstream in(path);
   std::vector<std::size_t> counts;
   long value = 0;
@@ -36,9 +36,9 @@ std::vector<std::size_t> segment_counts(const fs::path& path) {
   return counts;
 }
 
-std::vector<int> model_ids(const fs::path& off_dir, std::size_t limit) {
+std::vector<int> model_ids(const fs::path &off_dir, std::size_t limit) {
   std::set<int> ids;
-  for (const auto& entry : fs::directory_iterator(off_dir)) {
+  for (const auto &entry : fs::directory_iterator(off_dir)) {
     const std::string stem = entry.path().stem().string();
     if (entry.path().extension() == ".off" && !stem.empty() &&
         stem.find_first_not_of("0123456789") == std::string::npos)
@@ -50,8 +50,8 @@ std::vector<int> model_ids(const fs::path& off_dir, std::size_t limit) {
   return sorted;
 }
 
-std::vector<std::vector<std::size_t>> human_segmentations(const fs::path& root, int id,
-                                                          const msseg_tool::Loaded_mesh& loaded) {
+std::vector<std::vector<std::size_t>> human_segmentations(const fs::path &root, int id,
+                                                          const msseg_tool::Loaded_mesh &loaded) {
   std::vector<std::vector<std::size_t>> references;
   const std::string name = std::to_string(id);
   for (int k = 0;; ++k) {
@@ -67,7 +67,7 @@ std::vector<std::vector<std::size_t>> human_segmentations(const fs::path& root, 
 struct Metric_sums {
   std::size_t models = 0, cd_models = 0;
   double one_minus_ri = 0, hd = 0, gce = 0, lce = 0, cd = 0;
-  void add(const msseg::Segmentation_metrics& m) {
+  void add(const msseg::Segmentation_metrics &m) {
     ++models;
     one_minus_ri += 1 - m.rand_index;
     hd += m.hamming.distance;
@@ -78,17 +78,21 @@ struct Metric_sums {
       ++cd_models;
     }
   }
-  std::vector<std::string> row(const std::string& method) const {
+  std::vector<std::string> row(const std::string &method) const {
     const double n = double(models);
-    return {method, std::to_string(models), format_score(one_minus_ri / n),
-            format_score(hd / n), format_score(gce / n), format_score(lce / n),
+    return {method,
+            std::to_string(models),
+            format_score(one_minus_ri / n),
+            format_score(hd / n),
+            format_score(gce / n),
+            format_score(lce / n),
             cd_models ? format_score(cd / double(cd_models)) : "n/a"};
   }
 };
 
 } // namespace
 
-Table psb_family(const Options& options) {
+Table psb_family(const Options &options) {
   Table table;
   table.title = "PSB subset (benchmark metrics, lower is better)";
   table.header = {"method", "models", "1-RI", "HD", "GCE", "LCE", "CD"};
@@ -108,21 +112,21 @@ Table psb_family(const Options& options) {
     if (std::size_t(id) > counts.size() || counts[id - 1] == 0)
       throw std::runtime_error("nSeg-ByModel.txt has no segment count for model " +
                                std::to_string(id));
-    const auto loaded = msseg_tool::load_mesh((root / "off" / (std::to_string(id) + ".off")).string());
+    const auto loaded =
+        msseg_tool::load_mesh((root / "off" / (std::to_string(id) + ".off")).string());
     const auto references = human_segmentations(root, id, loaded);
     std::cerr << "PSB model " << id << " (" << references.size() << " references)\n";
     if (references.empty())
       continue;
-    for (const std::string& method : options.methods) {
+    for (const std::string &method : options.methods) {
       CGAL::Real_timer timer;
       timer.start();
-      const auto labels =
-          run_quality_method(method, loaded.mesh, counts[id - 1], psb_sdf_clusters);
+      const auto labels = run_quality_method(method, loaded.mesh, counts[id - 1], psb_sdf_clusters);
       std::cerr << "  " << id << " " << method << ": " << timer.time() << " s\n";
       sums[method].add(msseg_tool::mean_against(loaded.mesh, labels, references));
     }
   }
-  for (const std::string& method : options.methods)
+  for (const std::string &method : options.methods)
     if (sums[method].models > 0)
       table.rows.push_back(sums[method].row(method));
   return table;

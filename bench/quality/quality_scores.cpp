@@ -14,8 +14,8 @@ namespace quality {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-double matched_area(const Mesh& mesh, const std::vector<std::size_t>& reference,
-                    const std::vector<std::size_t>& predicted) {
+double matched_area(const Mesh &mesh, const std::vector<std::size_t> &reference,
+                    const std::vector<std::size_t> &predicted) {
   std::map<std::pair<std::size_t, std::size_t>, double> shared;
   double total = 0;
   for (auto f : faces(mesh)) {
@@ -25,9 +25,9 @@ double matched_area(const Mesh& mesh, const std::vector<std::size_t>& reference,
   }
   // Largest shared area first; ties broken by the labels so that the order is fixed.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
-  for (const auto& entry : shared)
+  for (const auto &entry : shared)
     pairs.emplace_back(entry.second, entry.first.first, entry.first.second);
-  std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
+  std::sort(pairs.begin(), pairs.end(), [](const auto &a, const auto &b) {
     if (std::get<0>(a) != std::get<0>(b))
       return std::get<0>(a) > std::get<0>(b);
     return std::make_pair(std::get<1>(a), std::get<2>(a)) <
@@ -35,7 +35,7 @@ double matched_area(const Mesh& mesh, const std::vector<std::size_t>& reference,
   });
   std::set<std::size_t> used_reference, used_predicted;
   double matched = 0;
-  for (const auto& [area, r, p] : pairs)
+  for (const auto &[area, r, p] : pairs)
     if (!used_reference.count(r) && !used_predicted.count(p)) {
       used_reference.insert(r);
       used_predicted.insert(p);
@@ -44,7 +44,7 @@ double matched_area(const Mesh& mesh, const std::vector<std::size_t>& reference,
   return total > 0 ? matched / total : 0;
 }
 
-std::size_t count_labels_covering(const Mesh& mesh, const std::vector<std::size_t>& labels,
+std::size_t count_labels_covering(const Mesh &mesh, const std::vector<std::size_t> &labels,
                                   double share) {
   std::map<std::size_t, double> area;
   double total = 0;
@@ -53,11 +53,11 @@ std::size_t count_labels_covering(const Mesh& mesh, const std::vector<std::size_
     area[labels[std::size_t(f)]] += a;
     total += a;
   }
-  return std::size_t(std::count_if(area.begin(), area.end(),
-                                   [&](const auto& entry) { return entry.second >= share * total; }));
+  return std::size_t(std::count_if(
+      area.begin(), area.end(), [&](const auto &entry) { return entry.second >= share * total; }));
 }
 
-double mean_normal_error_degrees(const Mesh& mesh, const std::vector<Vector>& true_normal) {
+double mean_normal_error_degrees(const Mesh &mesh, const std::vector<Vector> &true_normal) {
   double sum = 0;
   for (auto f : faces(mesh)) {
     const Vector n = PMP::compute_face_normal(f, mesh);

@@ -20,7 +20,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
-Triangle_soup triangles_of(const Mesh& mesh) {
+Triangle_soup triangles_of(const Mesh &mesh) {
   Triangle_soup soup;
   for (auto v : vertices(mesh))
     soup.points.push_back(mesh.point(v));
@@ -35,7 +35,7 @@ Triangle_soup triangles_of(const Mesh& mesh) {
 }
 
 // Convex solids are the hull of their corners; CGAL orients the hull outwards.
-Triangle_soup convex_solid(const std::vector<Point>& corners) {
+Triangle_soup convex_solid(const std::vector<Point> &corners) {
   Mesh hull;
   CGAL::convex_hull_3(corners.begin(), corners.end(), hull);
   return triangles_of(hull);
@@ -54,17 +54,17 @@ std::vector<Point> icosahedron_corners() {
 }
 
 // The exposed unit squares of a set of unit cells, two triangles each.
-Triangle_soup polycube(const std::vector<std::array<int, 3>>& cells) {
+Triangle_soup polycube(const std::vector<std::array<int, 3>> &cells) {
   const std::set<std::array<int, 3>> solid(cells.begin(), cells.end());
   Triangle_soup soup;
   std::map<std::array<int, 3>, std::size_t> corner_index;
-  auto corner = [&](const std::array<int, 3>& c) {
+  auto corner = [&](const std::array<int, 3> &c) {
     auto inserted = corner_index.emplace(c, soup.points.size());
     if (inserted.second)
       soup.points.emplace_back(c[0], c[1], c[2]);
     return inserted.first->second;
   };
-  for (const auto& cell : solid)
+  for (const auto &cell : solid)
     for (int axis = 0; axis < 3; ++axis)
       for (int dir : {-1, 1}) {
         std::array<int, 3> beyond = cell;
@@ -94,12 +94,12 @@ Triangle_soup polycube(const std::vector<std::array<int, 3>>& cells) {
 // Cuts each triangle (a, b, c) at the points (i a + j b + k c) / n, i + j + k = n. A lattice
 // point is keyed by its nonzero weights on the coarse corners, so that triangles sharing an
 // edge share its points exactly.
-Triangle_soup lattice_subdivision(const Triangle_soup& coarse, int n,
-                                  std::vector<std::size_t>& parent) {
+Triangle_soup lattice_subdivision(const Triangle_soup &coarse, int n,
+                                  std::vector<std::size_t> &parent) {
   Triangle_soup fine;
   std::map<std::array<std::size_t, 6>, std::size_t> index;
   for (std::size_t t = 0; t < coarse.triangles.size(); ++t) {
-    const auto& corner = coarse.triangles[t];
+    const auto &corner = coarse.triangles[t];
     auto point = [&](int j, int k) {
       const int w[3] = {n - j - k, j, k};
       std::array<std::pair<std::size_t, int>, 3> weights;
@@ -141,21 +141,21 @@ std::vector<Flat_solid> flat_solids() {
       for (double r : {-1., 1.})
         cube.emplace_back(s, t, r);
   }
-  return {{"octahedron", convex_solid(octahedron), 21},
-          {"icosahedron", convex_solid(icosahedron_corners()), 11},
-          {"cube", convex_solid(cube), 14},
-          {"L-block", polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), 9},
-          {"steps", polycube({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 0, 1}, {2, 0, 1}, {2, 0, 2}}),
-           7}};
+  return {
+      {"octahedron", convex_solid(octahedron), 21},
+      {"icosahedron", convex_solid(icosahedron_corners()), 11},
+      {"cube", convex_solid(cube), 14},
+      {"L-block", polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), 9},
+      {"steps", polycube({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 0, 1}, {2, 0, 1}, {2, 0, 2}}), 7}};
 }
 
-Mesh mesh_of(const Triangle_soup& soup) {
+Mesh mesh_of(const Triangle_soup &soup) {
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.triangles, mesh);
   return mesh;
 }
 
-Labeled_solid refine(const Flat_solid& solid) {
+Labeled_solid refine(const Flat_solid &solid) {
   // Coplanar coarse triangles meet at 0 degrees, distinct faces at 40 degrees or more.
   Mesh coarse = mesh_of(solid.coarse);
   auto sharp = coarse.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
@@ -173,7 +173,7 @@ Labeled_solid refine(const Flat_solid& solid) {
   return out;
 }
 
-void add_vertex_noise(Mesh& mesh, double fraction, unsigned seed) {
+void add_vertex_noise(Mesh &mesh, double fraction, unsigned seed) {
   double length = 0;
   for (auto e : edges(mesh))
     length += PMP::edge_length(e, mesh);
@@ -184,7 +184,7 @@ void add_vertex_noise(Mesh& mesh, double fraction, unsigned seed) {
     mesh.point(v) = mesh.point(v) + (*offsets++ - CGAL::ORIGIN);
 }
 
-Mesh split_in_four(const Mesh& mesh, std::vector<std::size_t>& parent) {
+Mesh split_in_four(const Mesh &mesh, std::vector<std::size_t> &parent) {
   Triangle_soup soup = triangles_of(mesh);
   std::vector<std::size_t> midpoint(num_edges(mesh));
   for (auto e : edges(mesh)) {
@@ -200,7 +200,7 @@ Mesh split_in_four(const Mesh& mesh, std::vector<std::size_t>& parent) {
       c[k] = std::size_t(source(h, mesh));
       m[k++] = midpoint[std::size_t(edge(h, mesh))];
     }
-    for (const auto& t : {std::array<std::size_t, 3>{c[0], m[0], m[2]},
+    for (const auto &t : {std::array<std::size_t, 3>{c[0], m[0], m[2]},
                           std::array<std::size_t, 3>{m[0], c[1], m[1]},
                           std::array<std::size_t, 3>{m[2], m[1], c[2]}, m}) {
       soup.triangles.push_back(t);

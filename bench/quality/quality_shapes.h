@@ -45,18 +45,18 @@ struct Labeled_solid {
 };
 
 /// refines `solid` and labels its faces by the coplanar patches of the coarse triangulation.
-Labeled_solid refine(const Flat_solid& solid);
+Labeled_solid refine(const Flat_solid &solid);
 
 /// the mesh of a soup whose triangles keep their order as face indices.
-Mesh mesh_of(const Triangle_soup& soup);
+Mesh mesh_of(const Triangle_soup &soup);
 
 /// moves each vertex by a uniform random point of the ball of radius
 /// `fraction` times the mean edge length; the same `seed` gives the same mesh.
-void add_vertex_noise(Mesh& mesh, double fraction, unsigned seed);
+void add_vertex_noise(Mesh &mesh, double fraction, unsigned seed);
 
 /// splits every triangle into four at its edge midpoints (the surface does not change);
 /// `parent[f]` is the face of `mesh` that new face `f` lies in.
-Mesh split_in_four(const Mesh& mesh, std::vector<std::size_t>& parent);
+Mesh split_in_four(const Mesh &mesh, std::vector<std::size_t> &parent);
 
 } // namespace quality
 

@@ -7,14 +7,14 @@
 
 namespace quality {
 
-std::string to_markdown(const Table& table) {
+std::string to_markdown(const Table &table) {
   std::ostringstream out;
   out << "### " << table.title << "\n\n";
   if (!table.note.empty())
     out << table.note << "\n\n";
-  auto line = [&](const std::vector<std::string>& cells) {
+  auto line = [&](const std::vector<std::string> &cells) {
     out << "|";
-    for (const std::string& cell : cells)
+    for (const std::string &cell : cells)
       out << " " << cell << " |";
     out << "\n";
   };
@@ -23,7 +23,7 @@ std::string to_markdown(const Table& table) {
   for (std::size_t i = 0; i < table.header.size(); ++i)
     out << (i == 0 ? "---|" : "---:|");
   out << "\n";
-  for (const auto& row : table.rows)
+  for (const auto &row : table.rows)
     line(row);
   out << "\n";
   return out.str();
@@ -44,14 +44,14 @@ Score_table::Score_table(std::string title, std::string note, std::vector<std::s
   table_.header.insert(table_.header.end(), methods.begin(), methods.end());
 }
 
-void Score_table::add(const std::string& group, const std::string& name, std::size_t faces,
-                      std::size_t charts, const std::vector<std::optional<double>>& scores) {
+void Score_table::add(const std::string &group, const std::string &name, std::size_t faces,
+                      std::size_t charts, const std::vector<std::optional<double>> &scores) {
   std::vector<std::string> row = {name, std::to_string(faces), std::to_string(charts)};
-  for (const auto& s : scores)
+  for (const auto &s : scores)
     row.push_back(format_score(s));
   table_.rows.push_back(row);
-  auto it = std::find_if(groups_.begin(), groups_.end(),
-                         [&](const Group& g) { return g.name == group; });
+  auto it =
+      std::find_if(groups_.begin(), groups_.end(), [&](const Group &g) { return g.name == group; });
   if (it == groups_.end()) {
     groups_.push_back({group, 0, std::vector<double>(scores.size(), 0.),
                        std::vector<std::size_t>(scores.size(), 0)});
@@ -67,7 +67,7 @@ void Score_table::add(const std::string& group, const std::string& name, std::si
 
 Table Score_table::table() const {
   Table out = table_;
-  for (const Group& g : groups_) {
+  for (const Group &g : groups_) {
     std::vector<std::string> row = {
         "**mean, " + g.name + "** (" + std::to_string(g.cases) + " cases)", "", ""};
     for (std::size_t m = 0; m < g.sums.size(); ++m)

@@ -19,7 +19,7 @@ struct Table {
 };
 
 /// the table as Markdown: a level-3 heading, the note, the pipe table.
-std::string to_markdown(const Table& table);
+std::string to_markdown(const Table &table);
 
 /// `value` with `digits` decimals, or "err" when there is none.
 std::string format_score(std::optional<double> value, int digits = 3);
@@ -29,8 +29,8 @@ class Score_table {
 public:
   Score_table(std::string title, std::string note, std::vector<std::string> methods);
   /// one case: its group, name, face count, N, and a score per method (none if it failed).
-  void add(const std::string& group, const std::string& name, std::size_t faces,
-           std::size_t charts, const std::vector<std::optional<double>>& scores);
+  void add(const std::string &group, const std::string &name, std::size_t faces, std::size_t charts,
+           const std::vector<std::optional<double>> &scores);
   /// the cases, then "mean, GROUP" for every group in first-seen order.
   Table table() const;
 
