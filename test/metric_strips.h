@@ -64,6 +64,13 @@ inline void check_close(double value, double expected) {
   BOOST_TEST(value == expected, boost::test_tools::tolerance(tolerance));
 }
 
+/// the six faces with the issue's segmentation `s` and reference `r`.
+struct Issue_example {
+  Mesh mesh = six_faces();
+  Mesh::Property_map<face_descriptor, int> s = labels(mesh, issue_segmentation, "f:s");
+  Mesh::Property_map<face_descriptor, int> r = labels(mesh, issue_reference, "f:r");
+};
+
 } // namespace metric_strips
 
 #endif

@@ -9,20 +9,17 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace metric_strips;
 
 BOOST_AUTO_TEST_CASE(consistency_error_six_faces_of_equal_area) {
-  Mesh mesh = six_faces();
-  auto s = labels(mesh, issue_segmentation, "f:s");
-  auto r = labels(mesh, issue_reference, "f:r");
+  Issue_example example;
+  Mesh &mesh = example.mesh;
+  auto &s = example.s;
+  auto &r = example.r;
   const msseg::Consistency_error e = msseg::consistency_error(mesh, s, r);
   check_close(e.gce, 2. / 9);
   check_close(e.lce, 1. / 12);

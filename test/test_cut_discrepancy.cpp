@@ -9,20 +9,17 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace metric_strips;
 
 BOOST_AUTO_TEST_CASE(cut_discrepancy_six_faces_of_equal_area) {
-  Mesh mesh = six_faces();
-  auto s = labels(mesh, issue_segmentation, "f:s");
-  auto r = labels(mesh, issue_reference, "f:r");
+  Issue_example example;
+  Mesh &mesh = example.mesh;
+  auto &s = example.s;
+  auto &r = example.r;
   // C1 = {b1, t1, b2, t2}, C2 = {b1, t0, t1, b2}: only t2 (to t1) and t0 (to t1) are off the
   // other cut, each one unit edge away, so the mean over the 8 cut vertices is 1/4.
   const std::optional<double> cd = msseg::cut_discrepancy(mesh, s, r);

@@ -9,20 +9,17 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace metric_strips;
 
 BOOST_AUTO_TEST_CASE(rand_index_six_faces_of_equal_area) {
-  Mesh mesh = six_faces();
-  auto s = labels(mesh, issue_segmentation, "f:s");
-  auto r = labels(mesh, issue_reference, "f:r");
+  Issue_example example;
+  Mesh &mesh = example.mesh;
+  auto &s = example.s;
+  auto &r = example.r;
   // 4 of the 15 face pairs disagree: {0,1}, {2,3}, {3,4}, {3,5}.
   check_close(1 - msseg::rand_index(mesh, s, r), 4. / 15);
   check_close(1 - msseg::rand_index(mesh, r, s), 4. / 15);

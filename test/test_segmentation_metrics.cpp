@@ -9,11 +9,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,9 +52,10 @@ BOOST_AUTO_TEST_CASE(segmentation_metrics_identical_segmentations_give_zero) {
 }
 
 BOOST_AUTO_TEST_CASE(mean_over_references_skips_undefined_cut_discrepancy) {
-  Mesh mesh = six_faces();
-  auto s = labels(mesh, issue_segmentation, "f:s");
-  auto r = labels(mesh, issue_reference, "f:r");
+  Issue_example example;
+  Mesh &mesh = example.mesh;
+  auto &s = example.s;
+  auto &r = example.r;
   auto one = labels(mesh, {0, 0, 0, 0, 0, 0}, "f:one");
   const msseg::Segmentation_metrics a = msseg::segmentation_metrics(mesh, s, r);
   const msseg::Segmentation_metrics b = msseg::segmentation_metrics(mesh, s, one);
