@@ -80,14 +80,18 @@ void with_mean_shift_parameters(const Mean_shift_options &o, const NamedParamete
     run(all);
 }
 
-/// `chart_cost` by the names of the tool's --distance.
-msseg_tool::Chart_distance parse_chart_cost(const std::string &name) {
+/// `chart_cost` by the names of the tool's --distance; none is the library's default
+/// (`feature`, the paper's eq. 3, under `literal`).
+msseg_tool::Chart_distance parse_chart_cost(const std::optional<std::string> &name, bool literal) {
   using D = msseg_tool::Chart_distance;
-  for (D d : {D::feature, D::crease, D::mcgim, D::automatic})
-    if (name == msseg_tool::chart_distance_name(d))
+  if (!name)
+    return literal ? D::feature : D::crease_concavity;
+  for (D d : {D::crease_concavity, D::feature, D::crease, D::mcgim, D::automatic})
+    if (*name == msseg_tool::chart_distance_name(d))
       return d;
-  throw std::invalid_argument("chart_cost must be 'feature', 'crease', 'mcgim' or 'auto', not '" +
-                              name + "'");
+  throw std::invalid_argument(
+      "chart_cost must be 'crease-concavity', 'feature', 'crease', 'mcgim' or 'auto', not '" +
+      *name + "'");
 }
 
 /// the statistics of stage 1 under the keys of the tool's --stats JSON.
@@ -124,7 +128,7 @@ py::array_t<double> normals_of_input_faces(const Loaded_mesh &loaded,
 struct Segment_request {
   std::size_t charts = 20;
   Mean_shift_options mean_shift;
-  msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::feature;
+  msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::crease_concavity;
   unsigned int seed = 0;
   bool use_mean_shift = true;
   std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
@@ -174,15 +178,15 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
 
 py::object segment_mesh(const py::object &V, const py::object &F, long long charts,
                         std::optional<double> hg, std::optional<double> hn,
-                        const std::string &chart_cost, long long random_seed, bool literal,
-                        bool use_mean_shift, long long maximum_growth_iterations,
+                        const std::optional<std::string> &chart_cost, long long random_seed,
+                        bool literal, bool use_mean_shift, long long maximum_growth_iterations,
                         long long number_of_iterations, double convergence_tolerance,
                         double mode_merge_tolerance, long long threads, bool return_stats) {
   Segment_request request;
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
   request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
                                           mode_merge_tolerance, literal);
-  request.distance = parse_chart_cost(chart_cost);
+  request.distance = parse_chart_cost(chart_cost, literal);
   request.seed = unsigned(checked_integer(random_seed, 0, 4294967295LL, "random_seed"));
   request.use_mean_shift = use_mean_shift;
   request.max_iterations = std::size_t(
@@ -281,7 +285,7 @@ py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<d
 void bind_segmentation(py::module_ &m) {
   m.def("segment_mesh", &segment_mesh, py::arg("V"), py::arg("F"), py::arg("charts") = 20,
         py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
-        py::arg("normal_bandwidth") = py::none(), py::arg("chart_cost") = "feature",
+        py::arg("normal_bandwidth") = py::none(), py::arg("chart_cost") = py::none(),
         py::arg("random_seed") = 0, py::arg("literal") = false, py::arg("use_mean_shift") = true,
         py::arg("maximum_growth_iterations") =
             msseg::Chart_growing_defaults::maximum_growth_iterations,
@@ -305,7 +309,7 @@ void bind_segmentation(py::module_ &m) {
         "The unit filtered normal of every row of F (m x 3 float64) and its mode id (int32 in\n"
         "[0, stats['modes'] - 1], -1 for a face without one).");
   m.def("smooth_mesh", &smooth_mesh, py::arg("V"), py::arg("F"), py::kw_only(),
-        py::arg("geometric_bandwidth") = py::none(), py::arg("normal_bandwidth") = 0.3,
+        py::arg("geometric_bandwidth") = py::none(), py::arg("normal_bandwidth") = py::none(),
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
         py::arg("number_of_fitting_iterations") =
             msseg::Smoothing_defaults::number_of_fitting_iterations,
@@ -313,7 +317,7 @@ void bind_segmentation(py::module_ &m) {
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
         py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
         "smooth_mesh(V, F, *, ...) -> new V, or (new V, stats)\n\n"
-        "Feature-sensitive smoothing as `msseg smooth` (normal_bandwidth 0.3 as its --hn):\n"
+        "Feature-sensitive smoothing as `msseg smooth` (normal_bandwidth as its --hn):\n"
         "the new position of every row of V (n x 3 float64).");
 }
 

@@ -7,6 +7,7 @@
 #include "exit_codes.h"
 
 #include <msseg/Automatic_chart_cost.h>
+#include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/Crease_chart_cost.h>
 #include <msseg/Feature_sensitive_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
@@ -17,11 +18,14 @@
 namespace msseg_tool {
 
 /// one value per model of `ChartCost` the tool offers.
-enum class Chart_distance { feature, crease, mcgim, automatic };
+enum class Chart_distance { crease_concavity, feature, crease, mcgim, automatic };
 
-/// `feature`, `crease`, `mcgim` or `auto`; throws `Usage_error` naming the choices
-/// (`allow_mcgim` false leaves out `mcgim`, which compare and benchmark run as ours-mcgim).
+/// `crease-concavity` (the default), `feature`, `crease`, `mcgim` or `auto`; throws
+/// `Usage_error` naming the choices (`allow_mcgim` false leaves out `mcgim`, which compare and
+/// benchmark run as ours-mcgim).
 inline Chart_distance parse_chart_distance(const std::string &name, bool allow_mcgim = true) {
+  if (name == "crease-concavity")
+    return Chart_distance::crease_concavity;
   if (name == "feature")
     return Chart_distance::feature;
   if (name == "crease")
@@ -31,14 +35,17 @@ inline Chart_distance parse_chart_distance(const std::string &name, bool allow_m
   if (name == "auto")
     return Chart_distance::automatic;
   if (allow_mcgim)
-    throw Usage_error("--distance must be feature, crease, mcgim or auto, not '" + name + "'");
-  throw Usage_error("--distance must be feature, crease or auto, not '" + name +
+    throw Usage_error("--distance must be crease-concavity, feature, crease, mcgim or auto, not '" +
+                      name + "'");
+  throw Usage_error("--distance must be crease-concavity, feature, crease or auto, not '" + name +
                     "' (ours-mcgim runs the mcgim distance)");
 }
 
 /// the `--distance` name of `d`.
 inline const char *chart_distance_name(Chart_distance d) {
   switch (d) {
+  case Chart_distance::crease_concavity:
+    return "crease-concavity";
   case Chart_distance::crease:
     return "crease";
   case Chart_distance::mcgim:
@@ -55,6 +62,8 @@ template <class NamedParameters, class Run>
 auto run_with_chart_cost(Chart_distance d, const NamedParameters &np, Run run) {
   namespace mp = msseg::parameters;
   switch (d) {
+  case Chart_distance::crease_concavity:
+    return run(mp::chart_cost(msseg::Crease_and_concavity_chart_cost(), np));
   case Chart_distance::crease:
     return run(mp::chart_cost(msseg::Crease_chart_cost(), np));
   case Chart_distance::mcgim:

@@ -158,7 +158,7 @@ bool parse_benchmark_options(const Arguments &args, Benchmark_options &o) {
       "model and averaged (see doc/metrics.md); tables give the means per category\n"
       "and over all models, then one summary line per method. Progress goes to\n"
       "stderr.");
-  std::string methods_text = "ours,vsa,sdf", models_text, distance = "feature";
+  std::string methods_text = "ours,vsa,sdf", models_text, distance = "crease-concavity";
   line.visible.add_options()("help,h", "print this help and exit")(
       "methods", po::value<std::string>(&methods_text)->default_value(methods_text),
       "comma-separated methods (see 'msseg compare --help')")(

@@ -61,7 +61,7 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
                     "each method's segmentation is also written to DIR/<method>.seg, one line\n"
                     "per input face, for 'msseg render' or 'msseg evaluate'. Methods:\n" +
                         method_descriptions());
-  std::string methods_text, distance = "feature";
+  std::string methods_text, distance = "crease-concavity";
   line.visible.add_options()("help,h", "print this help and exit")(
       "charts", po::value<std::size_t>(&o.charts)->value_name("N"),
       "segments asked of ours and VSA (default: the most frequent segment count of the "
@@ -138,7 +138,7 @@ std::string table_head(const Compare_options &o, const Loaded_mesh &loaded,
   std::ostringstream table;
   table << "mesh " << o.mesh_path << ": " << loaded.input_face_to_face.size() << " faces; "
         << o.settings.charts << " charts asked of ours and vsa";
-  if (o.settings.distance != Chart_distance::feature)
+  if (o.settings.distance != Chart_distance::crease_concavity)
     table << "; ours with --distance " << chart_distance_name(o.settings.distance);
   if (references > 0)
     table << "; metrics averaged over " << references

@@ -114,7 +114,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                       {"hg", s.geometric_bandwidth},
                       {"hg_absolute", s.geometric_bandwidth_absolute},
                       {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(parse_chart_distance(o.growth.distance))},
+                      {"distance", chart_distance_name(o.growth.chart_distance)},
                       {"mean_shift", o.growth.use_mean_shift},
                       {"literal", o.growth.literal},
                       {"seed", o.growth.seed},
@@ -141,10 +141,9 @@ std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<s
           mp::maximum_growth_iterations(
               g.max_iterations,
               mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(callback)))));
-  const Chart_distance distance = parse_chart_distance(g.distance);
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(distance, params, [&](const auto &all) {
+      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
       });
     });

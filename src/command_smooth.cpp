@@ -54,11 +54,11 @@ bool parse_smooth_options(const Arguments &args, Smooth_options &o) {
       "fit the filtered normals with the update of Ohtake, Belyaev and Seidel:\n"
       "  x_i += sum_T A_T n_T (n_T . (c_T - x_i)) / sum_T A_T   over the faces T at x_i\n"
       "The connectivity is unchanged. See doc/smoothing.md.");
-  std::ostringstream hn_default;
-  hn_default << msseg::Mean_shift_defaults::normal_bandwidth;
   line.visible.add_options()("help,h", "print this help and exit");
   line.visible.add(mesh_output_options(o.output, "OFF, OBJ, PLY or STL"))
-      .add(bandwidth_options(o.bandwidths, hn_default.str()));
+      .add(bandwidth_options(o.bandwidths,
+                             "adaptive, as msseg segment's; more rounds while it is above 0.3 "
+                             "(see doc/smoothing.md)"));
   po::options_description fitting;
   fitting.add_options()(
       "iterations", po::value<int>(&o.iterations)->default_value(o.iterations)->value_name("K"),
@@ -79,9 +79,6 @@ bool parse_smooth_options(const Arguments &args, Smooth_options &o) {
   o.input = inputs[0];
   if (o.output.path.empty())
     throw Usage_error(std::string("missing -o OUTPUT (") + usage_line + ")");
-  // smooth has always filtered with h_n = 0.3 unless told otherwise
-  if (!o.bandwidths.hn)
-    o.bandwidths.hn = msseg::Mean_shift_defaults::normal_bandwidth;
   check_bandwidths(o.bandwidths);
   if (o.iterations < 0)
     throw Usage_error("--iterations must be 0 or more, got " + std::to_string(o.iterations));
@@ -103,8 +100,9 @@ void print_summary(const Smooth_options &o, const Mesh &mesh, const std::vector<
   const double edge = mean_edge_length(mesh);
   std::cout << "smoothed '" << o.input << "' (" << mesh.number_of_vertices() << " vertices, "
             << mesh.number_of_faces() << " faces) with h_g = " << stats.geometric_bandwidth << " ("
-            << stats.geometric_bandwidth_absolute << " in model units), h_n = " << *o.bandwidths.hn
-            << ", " << o.iterations << " fitting iterations: " << modes << " normal modes; "
+            << stats.geometric_bandwidth_absolute
+            << " in model units), h_n = " << stats.normal_bandwidth << ", " << o.iterations
+            << " fitting iterations: " << modes << " normal modes; "
             << "vertices moved by " << total / double(mesh.number_of_vertices()) / edge
             << " mean edge lengths on average, " << largest / edge << " at most; wrote '"
             << o.output.path << "'\n";

@@ -89,8 +89,9 @@ po::options_description growth_options(Growth_settings &g) {
   options.add_options()
       ("charts,n", po::value(&g.charts)->default_value(g.charts), "number of charts N_c (>= 1)")
       ("distance", po::value(&g.distance)->default_value(g.distance),
-       "chart distance: feature (eq. 3), crease (squared normal difference), mcgim (eq. 4) "
-       "or auto (crease on CAD-like meshes)")
+       "chart distance: crease-concavity (creases beyond the noise, then concave turning), "
+       "feature (the paper's eq. 3; the default under --literal), crease (squared normal "
+       "difference), mcgim (eq. 4) or auto (crease on CAD-like meshes, else feature)")
       ("no-mean-shift", "grow charts on the raw face normals")
       ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair")
       ("seed", po::value(&g.seed)->default_value(g.seed), "random seed for the first chart seed")
@@ -105,7 +106,9 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
   g.use_mean_shift = vm.count("no-mean-shift") == 0;
   if (g.charts == 0)
     throw Usage_error("--charts must be at least 1");
-  parse_chart_distance(g.distance);
+  if (g.literal && vm["distance"].defaulted())
+    g.distance = "feature"; // the paper to the letter, its eq. 3 included
+  g.chart_distance = parse_chart_distance(g.distance);
 }
 
 po::options_description method_options(Method_settings &s, std::string &distance) {
@@ -113,8 +116,8 @@ po::options_description method_options(Method_settings &s, std::string &distance
   options.add_options()("sdf-clusters", po::value<std::size_t>(&s.sdf_clusters)->default_value(5),
                         "number of SDF clusters of CGAL's SDF segmentation")(
       "distance", po::value<std::string>(&distance)->default_value(distance)->value_name("D"),
-      "chart distance of ours and ours-no-ms: feature (eq. 3), crease (squared normal "
-      "difference) or auto (see 'msseg segment --help')");
+      "chart distance of ours and ours-no-ms: crease-concavity (the default), feature "
+      "(eq. 3), crease (squared normal difference) or auto (see 'msseg segment --help')");
   return options;
 }
 

@@ -5,6 +5,7 @@
 #ifndef MSSEG_TOOL_OPTIONS_H
 #define MSSEG_TOOL_OPTIONS_H
 
+#include "chart_cost_option.h"
 #include "commands.h"
 #include "exit_codes.h"
 
@@ -74,7 +75,8 @@ auto with_bandwidths(const Bandwidths &b, const NamedParameters &np, F &&f) {
 /// The options of chart growth.
 struct Growth_settings {
   std::size_t charts = 20;
-  std::string distance = "feature";
+  std::string distance = "crease-concavity"; ///< `feature` under --literal unless given
+  Chart_distance chart_distance = Chart_distance::crease_concavity; ///< `distance`, parsed
   bool literal = false, use_mean_shift = true;
   unsigned int seed = 0;
   std::size_t max_iterations = 0; ///< set to the library's default by `growth_options`

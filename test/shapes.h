@@ -182,6 +182,58 @@ inline Soup plane(int n) {
   return soup;
 }
 
+/// the closed cylinder of radius 1 and height 2 on the z axis: the side (true face 0) cut into
+/// `around` x `along` quads, each cap (1 on top, 2 below) into `rings` rings of `around` cells.
+inline Soup capped_cylinder(int around, int along, int rings) {
+  Soup soup;
+  const auto at = [&](double r, int i, double z) {
+    const double a = 2 * CGAL_PI * i / around;
+    soup.points.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    return soup.points.size() - 1;
+  };
+  // Outward-facing quads a, b, c, d (counter-clockwise seen from outside), as two triangles.
+  const auto quad = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d, int face) {
+    soup.triangles.push_back({a, b, c});
+    soup.triangles.push_back({a, c, d});
+    soup.true_face.insert(soup.true_face.end(), 2, face);
+  };
+  // side[j][i]: the side's vertex at angle step i and height step j; the caps share its rims.
+  std::vector<std::vector<std::size_t>> side(along + 1);
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < around; ++i)
+      side[j].push_back(at(1, i, 2. * j / along));
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i)
+      quad(side[j][i], side[j][(i + 1) % around], side[j + 1][(i + 1) % around], side[j + 1][i], 0);
+  for (const bool top : {true, false}) {
+    const double z = top ? 2 : 0;
+    const int face = top ? 1 : 2;
+    std::vector<std::size_t> outer = top ? side[along] : side[0];
+    for (int r = rings - 1; r >= 1; --r) {
+      std::vector<std::size_t> inner;
+      for (int i = 0; i < around; ++i)
+        inner.push_back(at(double(r) / rings, i, z));
+      for (int i = 0; i < around; ++i) {
+        const int k = (i + 1) % around;
+        if (top)
+          quad(inner[i], outer[i], outer[k], inner[k], face);
+        else
+          quad(inner[k], outer[k], outer[i], inner[i], face);
+      }
+      outer = inner;
+    }
+    const std::size_t centre = soup.points.size();
+    soup.points.emplace_back(0, 0, z);
+    for (int i = 0; i < around; ++i) {
+      const int k = (i + 1) % around;
+      soup.triangles.push_back(top ? std::array<std::size_t, 3>{centre, outer[i], outer[k]}
+                                   : std::array<std::size_t, 3>{centre, outer[k], outer[i]});
+      soup.true_face.push_back(face);
+    }
+  }
+  return soup;
+}
+
 inline double mean_edge_length(const Soup &soup) {
   double sum = 0;
   for (const auto &t : soup.triangles)

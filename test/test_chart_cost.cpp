@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <msseg/Automatic_chart_cost.h>
+#include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/Crease_chart_cost.h>
 #include <msseg/Feature_sensitive_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
@@ -47,6 +48,33 @@ BOOST_AUTO_TEST_CASE(a_right_angle_costs_root_two_under_eq_3_and_two_squared) {
   BOOST_TEST(msseg::Crease_chart_cost()(flat) == 0.);
 }
 
+BOOST_AUTO_TEST_CASE(
+    crease_and_concavity_charges_creases_beyond_the_threshold_and_concave_turning) {
+  const msseg::Crease_and_concavity_chart_cost cost; // threshold 0.1, weights 0.2 and 0.2
+  const auto close = boost::test_tools::tolerance(1e-14);
+  const double root_two = std::sqrt(2.), crease = (root_two - 0.1) * (root_two - 0.1);
+  // From the top of a box (normal up) to its side at +x (normal side): the faces bend away
+  // from each other, (c_j - c_i) . (N_i - N_j) = (2, 0, 0) . (-1, 0, 1) < 0, so it is convex.
+  const V below_side(2, 0, -1);
+  BOOST_TEST(cost({up, side, origin, below_side}) == crease + 0.2 * root_two * 0.2, close);
+  // The same normals with the side face above, (1, 0, 2) . (-1, 0, 1) > 0: a concave (valley)
+  // edge pays all the turning.
+  const V above_side(1, 0, 2);
+  BOOST_TEST(cost({up, side, origin, above_side}) == crease + 0.2 * root_two, close);
+  // A jump of 2 sin(2.5 degrees) = 0.087 < 0.1 is within the noise: turning only.
+  const double small = (up - tilted(5)).norm();
+  BOOST_TEST(small < 0.1);
+  BOOST_TEST(cost({up, tilted(5), origin, origin}) == 0.2 * small, close);
+  BOOST_TEST(cost({up, up, origin, two_along_x}) == 0.);
+  // A 90-degree turn spread over 18 faces (5-degree jumps) pays no crease term at all, against
+  // (sqrt 2 - 0.1)^2 = 1.73 as one crease.
+  double spread = 0;
+  for (int k = 0; k < 18; ++k)
+    spread += cost({tilted(5. * k), tilted(5. * (k + 1)), origin, origin}) -
+              0.2 * (tilted(5. * k) - tilted(5. * (k + 1))).norm();
+  BOOST_TEST(spread == 0.);
+}
+
 BOOST_AUTO_TEST_CASE(mcgim_uses_the_mean_normal_of_the_settled_faces_and_the_step) {
   // (1 - N_r . N_j) |c_i - c_j| with |c_i - c_j| = 2.
   const msseg::Mcgim_chart_cost cost;
@@ -84,6 +112,7 @@ BOOST_AUTO_TEST_CASE(automatic_picks_crease_when_most_turning_is_sharp) {
 BOOST_AUTO_TEST_CASE(the_models_are_classified_static_or_chart_dependent) {
   BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Feature_sensitive_chart_cost>::value);
   BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Crease_chart_cost>::value);
+  BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Crease_and_concavity_chart_cost>::value);
   BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Automatic_chart_cost>::value);
   BOOST_TEST(msseg::is_chart_dependent_cost<msseg::Mcgim_chart_cost>::value);
 }

@@ -7,7 +7,7 @@
 #include "segmentation_checks.h"
 
 #include <msseg/Automatic_chart_cost.h>
-#include <msseg/Crease_chart_cost.h>
+#include <msseg/Feature_sensitive_chart_cost.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -71,10 +71,8 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
         copy, normals, mp::chart_cost(msseg::Automatic_chart_cost()));
     BOOST_TEST(growing.cost().uses_crease_cost());
   }
-  const auto check_cost = [&](const auto &cost, bool crease) {
-    std::size_t count = 0;
-    const auto chart = checks::segment(mesh, big, mp::chart_cost(cost), &count);
-    // Share of the chart boundary (by length) lying on crease edges.
+  // Share of the chart boundary (by length) on crease edges, and matched area.
+  const auto score = [&](const std::vector<std::size_t> &chart, const char *cost) {
     double boundary = 0, on_crease = 0;
     for (auto e : edges(mesh)) {
       auto h = halfedge(e, mesh);
@@ -86,15 +84,22 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
         on_crease += len;
     }
     const double matched = checks::matched_area(mesh, chart, patch);
-    BOOST_TEST_MESSAGE("fandisk, " << big << " crease patches, distance "
-                                   << (crease ? "crease" : "feature") << ": boundary on creases "
+    BOOST_TEST_MESSAGE("fandisk, " << big << " crease patches, " << cost << ": boundary on creases "
                                    << on_crease / boundary << ", matched area " << matched);
-    BOOST_TEST(count == big);
-    BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
-    // Measured: feature 0.75 / 0.65, crease 0.96 / 0.91 (boundary on creases / matched area).
-    BOOST_TEST(on_crease / boundary > (crease ? 0.93 : 0.7));
-    BOOST_TEST(matched > (crease ? 0.88 : 0.6));
+    return std::make_pair(on_crease / boundary, matched);
   };
-  check_cost(msseg::Feature_sensitive_chart_cost(), false);
-  check_cost(msseg::Crease_chart_cost(), true);
+  // The default: inside a patch the filtered normals turn by little, which costs almost
+  // nothing, while every crease (at least 30 degrees, a jump of 0.52) pays at least
+  // (0.52 - 0.1)^2. With one chart per patch asked for, the charts are the patches.
+  std::size_t count = 0;
+  const auto chart = checks::segment(mesh, big, CGAL::parameters::default_values(), &count);
+  BOOST_TEST(count == big);
+  BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
+  const auto [on_crease, matched] = score(chart, "default");
+  BOOST_TEST(on_crease == 1., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(matched == 1., boost::test_tools::tolerance(1e-12));
+  // Eq. 3 adds up the turning of the curved faces and cuts them: the reason for the default.
+  const auto eq3 =
+      checks::segment(mesh, big, mp::chart_cost(msseg::Feature_sensitive_chart_cost()));
+  BOOST_TEST(score(eq3, "eq. 3").second < 0.9);
 }

@@ -24,17 +24,13 @@ Soup noisy_octahedron(double noise) {
 } // namespace
 
 BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
-  // (h_g, h_n, N_c) = (0.3, 0.5, 8) as in the paper's Figure 4.
-  // Upper bounds show what mean shift and the robust default add; a matched area is at most
-  // 1, so no bound is given where both succeed. At 0.5 mean edges the literal procedure
-  // fails as the paper's critics describe: tiny charts.
-  struct Expect {
-    double noise, ours;
-    std::optional<double> raw_below, literal_below;
-  };
-  for (Expect e :
-       {Expect{0.1, 0.995, {}, {}}, Expect{0.3, 0.995, 0.9, {}}, Expect{0.5, 0.985, 0.7, 0.6}}) {
-    const Soup soup = noisy_octahedron(e.noise);
+  // (h_g, h_n, N_c) = (0.3, 0.5, 8) as in the paper's Figure 4, whose noise is 0.2: up to 0.3
+  // mean edges every face is right. At 0.5 the ablations show what each part adds: without
+  // mean shift the raw normals (about 30 degrees off) blur the creases, and the literal
+  // procedure leaves four of the eight charts a few faces each, as the paper's critics
+  // describe, so at most half the area (plus those few faces) can match.
+  for (double noise : {0.1, 0.2, 0.3, 0.5}) {
+    const Soup soup = noisy_octahedron(noise);
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto params = mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5));
     std::size_t count = 0;
@@ -44,17 +40,46 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
         mesh, checks::segment(mesh, 8, mp::use_mean_shift(false, params)), soup.true_face);
     const double literal = checks::matched_area(
         mesh, checks::segment(mesh, 8, mp::literal(true, params)), soup.true_face);
-    BOOST_TEST_MESSAGE("octahedron noise " << e.noise << ": matched area ours " << ours
+    BOOST_TEST_MESSAGE("octahedron noise " << noise << ": matched area ours " << ours
                                            << ", without mean shift " << raw << ", literal "
                                            << literal);
     BOOST_TEST(count == 8u);
-    BOOST_TEST(ours >= e.ours);
-    if (e.raw_below)
-      BOOST_TEST(raw < *e.raw_below);
-    if (e.literal_below)
-      BOOST_TEST(literal < *e.literal_below);
     BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count));
+    if (noise < 0.4) {
+      BOOST_TEST(ours == 1., boost::test_tools::tolerance(1e-12));
+    } else {
+      BOOST_TEST(raw < ours - 0.1);
+      BOOST_TEST(literal < 0.6);
+    }
   }
+}
+
+BOOST_AUTO_TEST_CASE(a_capped_cylinder_gives_its_side_and_two_caps) {
+  // The side turns by 2 pi, so under eq. 3 half the way round costs about pi, more than the
+  // 90-degree rims (sqrt 2): eq. 3 cuts the side and cannot give the three faces. The default
+  // charges gentle turning almost nothing against (sqrt 2 - 0.1)^2 at a rim, so with one seed
+  // per face every face is right.
+  const Soup soup = capped_cylinder(48, 16, 8);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  std::size_t count = 0;
+  const auto chart = checks::segment(mesh, 3, CGAL::parameters::default_values(), &count);
+  BOOST_TEST(count == 3u);
+  BOOST_TEST(checks::matched_area(mesh, chart, soup.true_face) == 1.,
+             boost::test_tools::tolerance(1e-12)); // a sum of face areas
+  const auto eq3 = checks::segment(mesh, 3, mp::chart_cost(msseg::Feature_sensitive_chart_cost()));
+  BOOST_TEST(checks::matched_area(mesh, eq3, soup.true_face) < 0.9);
+}
+
+BOOST_AUTO_TEST_CASE(the_default_cost_and_literal_eq_3) {
+  // No chart_cost: Crease_and_concavity_chart_cost, or the paper's eq. 3 under literal.
+  const Soup soup = capped_cylinder(48, 16, 8);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  BOOST_TEST(checks::segment(mesh, 5, CGAL::parameters::default_values()) ==
+             checks::segment(mesh, 5, mp::chart_cost(msseg::Crease_and_concavity_chart_cost())));
+  BOOST_TEST(
+      checks::segment(mesh, 5, mp::literal(true)) ==
+      checks::segment(mesh, 5,
+                      mp::chart_cost(msseg::Feature_sensitive_chart_cost(), mp::literal(true))));
 }
 
 BOOST_AUTO_TEST_CASE(blocks_give_one_chart_per_planar_face) {

@@ -103,6 +103,53 @@ BOOST_AUTO_TEST_CASE(smooth_mesh_with_mean_shift_noisy_cube_gets_flat_sides_and_
   BOOST_TEST(creases.second < 5.0);
 }
 
+/// the area-weighted mean angle, in degrees, between each face normal and the clean one.
+double mean_normal_error(const Mesh &mesh, const Mesh &clean) {
+  double sum = 0, total = 0;
+  for (Face f : mesh.faces()) {
+    const double a = face_area(clean, f);
+    sum += a * angle_in_degrees(face_normal(mesh, f), face_normal(clean, f));
+    total += a;
+  }
+  return sum / total;
+}
+
+BOOST_AUTO_TEST_CASE(smooth_mesh_with_mean_shift_repeats_rounds_while_h_n_is_widened) {
+  namespace mp = msseg::parameters;
+  const Mesh clean = make_cube(10);
+  // Mild noise: the adaptive h_n stays at its floor, so the default is exactly one round.
+  {
+    const Mesh noisy = noisy_cube(clean, 11);
+    Mesh by_default = noisy, one_round = noisy;
+    msseg::Segmentation_statistics stats;
+    msseg::smooth_mesh_with_mean_shift(by_default, mp::statistics(&stats));
+    BOOST_TEST(stats.normal_bandwidth == msseg::Mean_shift_defaults::normal_bandwidth);
+    msseg::smooth_mesh_with_mean_shift(
+        one_round, mp::normal_bandwidth(msseg::Mean_shift_defaults::normal_bandwidth));
+    BOOST_TEST((std::equal(by_default.points().begin(), by_default.points().end(),
+                           one_round.points().begin())));
+  }
+  // Noise of 0.6 mean edges per coordinate: h_n is widened, and the later, narrower rounds
+  // must do better than one round with that first h_n (the one a single round would use).
+  Mesh noisy = clean;
+  add_noise(noisy, 0.6 * mean_edge_length(clean), 11);
+  auto normals = noisy.add_property_map<Face, Vector>("f:filtered").first;
+  msseg::Segmentation_statistics first;
+  msseg::mean_shift_face_normals(noisy, normals, mp::statistics(&first));
+  noisy.remove_property_map(normals);
+  BOOST_TEST_REQUIRE(first.normal_bandwidth > msseg::Mean_shift_defaults::normal_bandwidth);
+  Mesh by_default = noisy, one_round = noisy;
+  msseg::smooth_mesh_with_mean_shift(by_default);
+  msseg::smooth_mesh_with_mean_shift(one_round, mp::normal_bandwidth(first.normal_bandwidth));
+  const double before = mean_normal_error(noisy, clean),
+               after = mean_normal_error(by_default, clean),
+               after_one = mean_normal_error(one_round, clean);
+  BOOST_TEST_MESSAGE("cube, noise 0.6: first h_n " << first.normal_bandwidth << "; normal error "
+                                                   << before << " -> " << after_one
+                                                   << " (one round), " << after << " (default)");
+  BOOST_TEST(after < after_one);
+}
+
 BOOST_AUTO_TEST_CASE(smooth_mesh_with_mean_shift_larger_normal_bandwidth_smooths_more) {
   // Figure 3 of the paper: h_n = 0.2, 0.5, 1.0 at a fixed h_g. On a smooth noisy surface, a
   // larger h_n averages more normals together, so the vertices move further from the input.

@@ -182,7 +182,7 @@ BOOST_AUTO_TEST_CASE(compare_saves_the_labels_of_every_method) {
   const nlohmann::json json = Files::read_json(json_path);
   BOOST_TEST(json["faces"].get<double>() == 192.);
   BOOST_TEST(json["charts"].get<double>() == 6.);
-  BOOST_TEST(json["distance"].get<std::string>() == "feature");
+  BOOST_TEST(json["distance"].get<std::string>() == "crease-concavity");
   const nlohmann::json *sharp = nullptr;
   for (const nlohmann::json &method : json["methods"])
     if (method["method"] == "sharp")

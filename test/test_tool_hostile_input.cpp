@@ -22,6 +22,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -248,6 +249,14 @@ BOOST_AUTO_TEST_CASE(repairable_input_gives_the_documented_result) {
   for (const char *options :
        {"--hg 0.5 --hn 0.5", "--literal", "--no-mean-shift", "--distance mcgim"})
     expect_success(box, triangle, options, 1, std::string("single triangle ") + options);
+  // The chart cost recorded: the default, the paper's eq. 3 under --literal unless one is given.
+  for (const auto &[options, distance] : std::vector<std::pair<std::string, std::string>>{
+           {"", "crease-concavity"},
+           {"--literal", "feature"},
+           {"--literal --distance crease", "crease"}}) {
+    json = expect_success(box, triangle, options, 1, "single triangle " + options);
+    BOOST_TEST(json["parameters"]["distance"].get<std::string>() == distance, options);
+  }
 
   // a triangle in OBJ, STL and PLY
   expect_success(box, box.write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "", 1,

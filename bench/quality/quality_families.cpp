@@ -199,24 +199,35 @@ Table stage1_family(const Options &options) {
   table.title = "Stage 1 at high noise (mean normal error, degrees)";
   table.note = "Noisy polyhedra at noise 0.3 (seed 1) before and after "
                "msseg::smooth_mesh_with_mean_shift with its defaults; the error is the mean "
-               "over faces of the angle to the true face normal; ratio = before / after.";
-  table.header = {"case", "faces", "before", "after", "ratio"};
-  double before_sum = 0, after_sum = 0;
-  for (const Flat_solid &solid : chosen_solids(options)) {
-    Labeled_solid s = refine(solid);
-    add_vertex_noise(s.mesh, 0.3, 1);
-    const double before = mean_normal_error_degrees(s.mesh, s.true_normal);
-    std::cerr << solid.name << " (stage 1)\n";
-    msseg::smooth_mesh_with_mean_shift(s.mesh);
-    const double after = mean_normal_error_degrees(s.mesh, s.true_normal);
-    before_sum += before;
-    after_sum += after;
-    table.rows.push_back({solid.name, std::to_string(num_faces(s.mesh)), format_score(before, 2),
-                          format_score(after, 2), format_score(before / after, 2)});
+               "over faces of the angle to the true face normal; ratio = before / after. "
+               "ball: uniform in a ball of radius 0.3 mean edge; Gaussian: standard deviation "
+               "0.3 mean edge per coordinate (issue 10's noise: about 28 degrees).";
+  table.header = {"case", "noise", "faces", "before", "after", "ratio"};
+  for (const bool gaussian : {false, true}) {
+    double before_sum = 0, after_sum = 0;
+    std::size_t cases = 0;
+    for (const Flat_solid &solid : chosen_solids(options)) {
+      Labeled_solid s = refine(solid);
+      if (gaussian)
+        add_gaussian_vertex_noise(s.mesh, 0.3, 1);
+      else
+        add_vertex_noise(s.mesh, 0.3, 1);
+      const double before = mean_normal_error_degrees(s.mesh, s.true_normal);
+      std::cerr << solid.name << " (stage 1)\n";
+      msseg::smooth_mesh_with_mean_shift(s.mesh);
+      const double after = mean_normal_error_degrees(s.mesh, s.true_normal);
+      before_sum += before;
+      after_sum += after;
+      ++cases;
+      table.rows.push_back({solid.name, gaussian ? "Gaussian" : "ball",
+                            std::to_string(num_faces(s.mesh)), format_score(before, 2),
+                            format_score(after, 2), format_score(before / after, 2)});
+    }
+    table.rows.push_back({"**mean**", gaussian ? "Gaussian" : "ball", "",
+                          format_score(before_sum / double(cases), 2),
+                          format_score(after_sum / double(cases), 2),
+                          format_score(before_sum / after_sum, 2)});
   }
-  table.rows.push_back({"**mean**", "", format_score(before_sum / table.rows.size(), 2),
-                        format_score(after_sum / table.rows.size(), 2),
-                        format_score(before_sum / after_sum, 2)});
   return table;
 }
 

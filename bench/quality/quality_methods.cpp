@@ -46,7 +46,7 @@ std::string quality_method_descriptions() {
          "  crease         chart_cost(Crease_chart_cost())\n"
          "  mcgim          chart_cost(Mcgim_chart_cost())\n"
          "  auto           chart_cost(Automatic_chart_cost())\n"
-         "  literal        literal(true), the default chart cost\n"
+         "  literal        literal(true): the paper to the letter, eq. 3 included\n"
          "  no-mean-shift  use_mean_shift(false), the default chart cost\n"
          "  vsa            CGAL's VSA as msseg compare runs it (L21, N proxies)\n"
          "  sdf            CGAL's SDF segmentation\n";

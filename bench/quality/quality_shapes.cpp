@@ -173,11 +173,31 @@ Labeled_solid refine(const Flat_solid &solid) {
   return out;
 }
 
-void add_vertex_noise(Mesh &mesh, double fraction, unsigned seed) {
+namespace {
+double mean_edge_length(const Mesh &mesh) {
   double length = 0;
   for (auto e : edges(mesh))
     length += PMP::edge_length(e, mesh);
-  length /= double(num_edges(mesh));
+  return length / double(num_edges(mesh));
+}
+} // namespace
+
+void add_gaussian_vertex_noise(Mesh &mesh, double fraction, unsigned seed) {
+  const double sigma = fraction * mean_edge_length(mesh);
+  CGAL::Random random(seed);
+  // Box-Muller on CGAL::Random, so the mesh is the same whatever the standard library.
+  const auto gaussian = [&] {
+    const double u = 1. - random.get_double(), v = random.get_double();
+    return sigma * std::sqrt(-2. * std::log(u)) * std::cos(2. * CGAL_PI * v);
+  };
+  for (auto v : vertices(mesh)) {
+    const double x = gaussian(), y = gaussian(), z = gaussian();
+    mesh.point(v) = mesh.point(v) + Vector(x, y, z);
+  }
+}
+
+void add_vertex_noise(Mesh &mesh, double fraction, unsigned seed) {
+  const double length = mean_edge_length(mesh);
   CGAL::Random random(seed);
   CGAL::Random_points_in_sphere_3<Point> offsets(fraction * length, random);
   for (auto v : vertices(mesh))

@@ -54,6 +54,11 @@ Mesh mesh_of(const Triangle_soup &soup);
 /// `fraction` times the mean edge length; the same `seed` gives the same mesh.
 void add_vertex_noise(Mesh &mesh, double fraction, unsigned seed);
 
+/// moves each vertex by a Gaussian offset whose three coordinates have standard deviation
+/// `fraction` times the mean edge length (about 2.2 times the amplitude of the ball noise of the
+/// same fraction).
+void add_gaussian_vertex_noise(Mesh &mesh, double fraction, unsigned seed);
+
 /// splits every triangle into four at its edge midpoints (the surface does not change);
 /// `parent[f]` is the face of `mesh` that new face `f` lies in.
 Mesh split_in_four(const Mesh &mesh, std::vector<std::size_t> &parent);

@@ -60,6 +60,36 @@ for row in "${comparisons[@]}"; do
     --views "$view" --up "$up" --size "$size"
 done
 
+# 2a. A noisy mechanical part: the default chart cost against the paper's eq. 3. The noise is
+#     uniform in a ball of 0.3 mean edges per vertex (fixed seed), written as OFF with Python.
+noisy="$work/fandisk-noisy.off"
+say "noisy fandisk: default against --distance feature"
+python3 - "$meshes/fandisk.off" "$noisy" <<'PY'
+import math, random, sys
+words = open(sys.argv[1]).read().split()
+nv, nf = int(words[1]), int(words[2])
+v = [[float(x) for x in words[4 + 3 * i:7 + 3 * i]] for i in range(nv)]
+at = 4 + 3 * nv
+faces = [words[at + 4 * k + 1:at + 4 * k + 4] for k in range(nf)]
+edges = [(int(f[i]), int(f[(i + 1) % 3])) for f in faces for i in range(3)]
+mean_edge = sum(math.dist(v[a], v[b]) for a, b in edges) / len(edges)
+rng = random.Random(1)
+with open(sys.argv[2], "w") as out:
+    out.write("OFF\n%d %d 0\n" % (nv, nf))
+    for p in v:
+        while True:
+            d = [rng.uniform(-1, 1) for _ in range(3)]
+            if sum(x * x for x in d) <= 1:
+                break
+        out.write(" ".join(repr(x + 0.3 * mean_edge * y) for x, y in zip(p, d)) + "\n")
+    for f in faces:
+        out.write("3 " + " ".join(f) + "\n")
+PY
+segment noisy-default "$noisy" 12
+segment noisy-feature "$noisy" 12 --distance feature
+"$msseg" render "$noisy" "$work/noisy-feature.seg" "$work/noisy-default.seg" \
+  -o "$gallery/default_noisy_fandisk.png" --views -1,0.5,-1 --up 0,1,0 --size 600x300
+
 # 2. The paper's Figure 5: h_g = 0.0125, 0.05, 0.1, 0.2 with h_n = 0.3 and N_c = 30.
 head="$meshes/mannequin-devil.off"
 sweep=()
@@ -106,6 +136,17 @@ face normals (\`--distance mcgim --no-mean-shift\`). $vsa_note
 | ![](compare_mannequin.png) | mannequin-devil.off | 20 |
 | ![](compare_camel.png) | camel.off | 20 |
 | ![](compare_joint.png) | joint.off | 12 |
+
+## The default chart cost on a noisy mechanical part
+
+![](default_noisy_fandisk.png)
+
+fandisk.off with every vertex moved uniformly in a ball of 0.3 mean edges, N_c = 12 (its crease
+patches, as in `test_segment_fandisk`), seen from below the fan. Left: the
+paper's eq. 3 (\`--distance feature\`, the previous default): it adds up the turning of the
+curved faces and cuts them, leaving crease-bounded faces without a chart. Right: the default,
+\`crease-concavity\` (\`doc/manual.md\`, "The default chart cost"), whose charts follow the
+creases.
 
 ## Geometric bandwidth (the paper's Figure 5)
 

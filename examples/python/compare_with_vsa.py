@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Segments a CGAL mesh with two settings of msseg, and with CGAL's VSA where the msseg tool
+"""Segments a CGAL mesh with three settings of msseg, and with CGAL's VSA where the msseg tool
 is at hand, scores them against one another with msseg.evaluate, and saves a picture.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/compare_with_vsa.py \
@@ -85,10 +85,11 @@ def main():
 
     start = time.perf_counter()
     segmentations = {
-        "feature (eq. 3)": msseg.segment_mesh(V, F, args.charts),
+        "default (crease-concavity)": msseg.segment_mesh(V, F, args.charts),
+        "feature (eq. 3)": msseg.segment_mesh(V, F, args.charts, chart_cost="feature"),
         "mcgim (eq. 4)": msseg.segment_mesh(V, F, args.charts, chart_cost="mcgim"),
     }
-    print(f"two msseg settings: {time.perf_counter() - start:.2f} s")
+    print(f"three msseg settings: {time.perf_counter() - start:.2f} s")
     tool = find_tool()
     if tool:
         with tempfile.TemporaryDirectory() as folder:

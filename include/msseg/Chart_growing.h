@@ -2,7 +2,7 @@
 #ifndef MSSEG_CHART_GROWING_H
 #define MSSEG_CHART_GROWING_H
 
-#include <msseg/Feature_sensitive_chart_cost.h>
+#include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/internal/Chart_interiors.h>
 #include <msseg/internal/Seeded_growth.h>
 #include <msseg/internal/face_adjacency.h>
@@ -46,7 +46,7 @@ struct Chart_growing_defaults {
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam Cost a model of `ChartCost`
-template <class FaceGraph, class Cost = Feature_sensitive_chart_cost> class Chart_growing {
+template <class FaceGraph, class Cost = Crease_and_concavity_chart_cost> class Chart_growing {
 public:
   using face_descriptor = typename boost::graph_traits<FaceGraph>::face_descriptor;
 

@@ -39,8 +39,9 @@ struct Chart_cost_edge {
 /// once before any cost: `for_each_edge(f)` calls `f(const Chart_cost_edge&)` on every directed
 /// edge. `Automatic_chart_cost` picks its rule there.
 ///
-/// Models: `Feature_sensitive_chart_cost` (eq. 3, the default), `Crease_chart_cost`,
-/// `Mcgim_chart_cost` (MCGIM's eq. 4), `Automatic_chart_cost`.
+/// Models: `Crease_and_concavity_chart_cost` (the default), `Feature_sensitive_chart_cost`
+/// (the paper's eq. 3, the default under `literal`), `Crease_chart_cost`, `Mcgim_chart_cost`
+/// (MCGIM's eq. 4), `Automatic_chart_cost`.
 
 /// whether `Cost` is a chart-dependent model of `ChartCost`.
 template <class Cost, class = void> struct is_chart_dependent_cost : std::false_type {};

@@ -3,6 +3,8 @@
 #define MSSEG_GROW_CHARTS_H
 
 #include <msseg/Chart_growing.h>
+#include <msseg/Crease_and_concavity_chart_cost.h>
+#include <msseg/Feature_sensitive_chart_cost.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -32,7 +34,8 @@ namespace msseg {
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{the Phase 1 edge cost (`msseg::parameters::chart_cost`)}
 ///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
-///     \cgalParamDefault{`msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
+///     \cgalParamDefault{`msseg::Crease_and_concavity_chart_cost()`; under `literal`,
+///       `msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_distance_epsilon}
 ///     \cgalParamDescription{added to every edge cost (`msseg::parameters`)}
@@ -94,20 +97,17 @@ namespace msseg {
 /// \returns the number of charts
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
 ///         is 0, a normal is not finite, or `chart_distance_epsilon` is not positive
-template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
-                        FaceChartMap charts,
-                        const NamedParameters &np = CGAL::parameters::default_values()) {
+namespace internal {
+
+template <class Cost, class FaceGraph, class FaceNormalMap, class FaceChartMap,
+          class NamedParameters>
+std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
+                                  std::size_t number_of_charts, FaceChartMap charts,
+                                  const NamedParameters &np) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   CGAL::Real_timer timer;
   timer.start();
-  if (number_of_charts == 0)
-    throw std::invalid_argument("the number of charts must be at least 1");
-  using Cost =
-      typename CGAL::internal_np::Lookup_named_param_def<internal_np::chart_cost_t, NamedParameters,
-                                                         Feature_sensitive_chart_cost>::type;
   using Growing = Chart_growing<FaceGraph, Cost>;
   Growing growing(g, normals, np);
   // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
@@ -133,6 +133,32 @@ std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t n
     stats->growth_seconds = timer.time();
   }
   return count;
+}
+
+} // namespace internal
+
+template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
+                        FaceChartMap charts,
+                        const NamedParameters &np = CGAL::parameters::default_values()) {
+  if (number_of_charts == 0)
+    throw std::invalid_argument("the number of charts must be at least 1");
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::chart_cost_t>::value) {
+    using Cost = typename CGAL::internal_np::Lookup_named_param_def<
+        internal_np::chart_cost_t, NamedParameters, Crease_and_concavity_chart_cost>::type;
+    return internal::grow_charts_with_cost<Cost>(g, normals, number_of_charts, charts, np);
+  } else {
+    // `literal` is the paper to the letter, its eq. 3 included.
+    const bool literal = CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::literal), false);
+    if (literal)
+      return internal::grow_charts_with_cost<Feature_sensitive_chart_cost>(
+          g, normals, number_of_charts, charts, np);
+    return internal::grow_charts_with_cost<Crease_and_concavity_chart_cost>(
+        g, normals, number_of_charts, charts, np);
+  }
 }
 
 } // namespace msseg

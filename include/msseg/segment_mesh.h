@@ -75,7 +75,8 @@ namespace msseg {
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{stage 2's Phase 1 edge cost (`msseg::parameters`)}
 ///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
-///     \cgalParamDefault{`msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
+///     \cgalParamDefault{`msseg::Crease_and_concavity_chart_cost()`; under `literal`,
+///       `msseg::Feature_sensitive_chart_cost()`, the paper's eq. 3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_distance_epsilon}
 ///     \cgalParamDescription{added to every edge cost of stage 2 (`msseg::parameters`)}

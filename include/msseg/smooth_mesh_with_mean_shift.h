@@ -21,6 +21,8 @@ namespace msseg {
 /// them.
 struct Smoothing_defaults {
   static constexpr unsigned int number_of_fitting_iterations = 20;
+  /// rounds (filter, then fit) at most, while the adaptive h_n stays above its floor.
+  static constexpr unsigned int maximum_rounds = 3;
 };
 
 /// \ingroup PkgMSSegSmoothing
@@ -29,8 +31,10 @@ struct Smoothing_defaults {
 /// `msseg::fit_vertices_to_face_normals()` (Yamauchi et al. 2005, section 2 and Figure 3, after
 /// their reference [21], Ohtake, Belyaev and Seidel 2002).
 ///
-/// This is one round, as in the paper. Why, and how the bandwidths act on the result:
-/// `doc/smoothing.md`, "Parameters and defaults" and "One round, not several".
+/// This is one round, as in the paper, unless the normals are so noisy that the adaptive
+/// normal bandwidth h_n is widened past its floor (0.3): the round then repeats, up to three
+/// times, until h_n is back at the floor. Why, and how the bandwidths act on the result:
+/// `doc/smoothing.md`, "Parameters and defaults" and "Rounds".
 ///
 /// \tparam FaceGraph a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
 ///         `CGAL::Polyhedron_3`)
@@ -150,9 +154,32 @@ smooth_mesh_with_mean_shift(FaceGraph &g,
                        Smoothing_defaults::number_of_fitting_iterations);
 
   auto filtered_normals = get(CGAL::dynamic_face_property_t<Vector_3>(), g);
-  const std::size_t modes = mean_shift_face_normals(g, filtered_normals, np);
-  // The outer number_of_iterations shadows the mean-shift one passed in np.
-  fit_vertices_to_face_normals(g, filtered_normals, np.number_of_iterations(fitting_iterations));
+  // An h_n widened past its floor means normals noisier than the feature angle. One round
+  // lowers the noise, so the next round's h_n is narrower and resolves the creases better.
+  // Given normals (face_normal_map) or a given h_n leave nothing to adapt: one round.
+  constexpr bool adaptive =
+      CGAL::parameters::is_default_parameter<NamedParameters,
+                                             internal_np::normal_bandwidth_t>::value &&
+      CGAL::parameters::is_default_parameter<NamedParameters,
+                                             CGAL::internal_np::face_normal_t>::value;
+  Segmentation_statistics round_stats;
+  std::size_t modes = 0;
+  double seconds = 0;
+  for (unsigned int round = 1;; ++round) {
+    modes = mean_shift_face_normals(g, filtered_normals, parameters::statistics(&round_stats, np));
+    seconds += round_stats.mean_shift_seconds;
+    // The outer number_of_iterations shadows the mean-shift one passed in np.
+    fit_vertices_to_face_normals(g, filtered_normals, np.number_of_iterations(fitting_iterations));
+    if (!adaptive || round >= Smoothing_defaults::maximum_rounds ||
+        !(round_stats.normal_bandwidth > Mean_shift_defaults::normal_bandwidth))
+      break;
+  }
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
+  if (stats) { // the last round's figures, and the time of all
+    *stats = round_stats;
+    stats->mean_shift_seconds = seconds;
+  }
   return modes;
 }
 

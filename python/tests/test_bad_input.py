@@ -77,7 +77,7 @@ def test_empty_meshes():
     ({"threads": 5000}, "threads must be at most 4096, got 5000"),
     ({"random_seed": -3}, "random_seed must be at least 0, got -3"),
     ({"chart_cost": "fast"},
-     "chart_cost must be 'feature', 'crease', 'mcgim' or 'auto', not 'fast'"),
+     "chart_cost must be 'crease-concavity', 'feature', 'crease', 'mcgim' or 'auto', not 'fast'"),
     ({"geometric_bandwidth": -0.5},
      "geometric bandwidth h_g must be a positive finite number, got -0.500000"),
     ({"normal_bandwidth": float("nan")},
