@@ -54,8 +54,11 @@ bool parse_segment_options(const Arguments &args, Segment_options &o) {
   line.visible.add(more_output);
   line.hidden.add_options()("input", po::value(&o.input));
   line.positional.add("input", 1);
-  reject_negative_values(
-      args, {{"--charts", "-n"}, {"--seed", ""}, {"--threads", ""}, {"--max-iterations", ""}});
+  reject_negative_values(args, {{"--charts", "-n"},
+                                {"--seed", ""},
+                                {"--threads", ""},
+                                {"--max-iterations", ""},
+                                {"--max-charts", ""}});
   if (!line.parse(args))
     return false;
   finish_mesh_output(o.output, line.vm);
@@ -89,6 +92,18 @@ struct Timings {
   double read = 0, write = 0;
 };
 
+/// why `--charts auto` chose its count: the estimate's values.
+nlohmann::ordered_json chart_count_json(const msseg::Chart_count_estimate &c) {
+  return {{"chosen", c.number_of_charts},
+          {"maximum", c.maximum},
+          {"patches", c.patches},
+          {"counted_patches", c.counted_patches},
+          {"feature_threshold", c.feature_threshold},
+          {"minimum_patch_share", c.minimum_patch_share},
+          {"smallest_counted_share", c.smallest_counted_share},
+          {"largest_uncounted_share", c.largest_uncounted_share}};
+}
+
 nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_mesh &loaded,
                                        std::size_t count, const msseg::Segmentation_statistics &s,
                                        const Timings &t) {
@@ -105,12 +120,17 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
   js["degenerate_faces"] = s.degenerate_faces;
   js["mean_shift_iterations_per_face"] = s.mean_shift_iterations;
   js["neighbours_per_face"] = s.neighbours_per_face;
+  if (o.growth.automatic_charts)
+    js["chart_count"] = chart_count_json(s.chart_count);
   js["repairs"] = loaded.repairs;
   js["seconds"] = {{"read", t.read},
                    {"mean_shift", s.mean_shift_seconds},
                    {"growth", s.growth_seconds},
                    {"write", t.write}};
-  js["parameters"] = {{"charts", o.growth.charts},
+  nlohmann::ordered_json charts = o.growth.charts;
+  if (o.growth.automatic_charts)
+    charts = "auto";
+  js["parameters"] = {{"charts", charts},
                       {"hg", s.geometric_bandwidth},
                       {"hg_absolute", s.geometric_bandwidth_absolute},
                       {"hn", s.normal_bandwidth},
@@ -120,6 +140,10 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                       {"seed", o.growth.seed},
                       {"threads", o.run.threads},
                       {"max_iterations", o.growth.max_iterations}};
+  if (o.growth.automatic_charts) {
+    js["parameters"]["max_charts"] = o.growth.max_charts;
+    js["parameters"]["patch_share"] = o.growth.patch_share;
+  }
   return js;
 }
 
@@ -134,13 +158,17 @@ std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<s
   };
   namespace mp = msseg::parameters;
   const Growth_settings &g = o.growth;
-  auto np = mp::literal(
-      g.literal,
-      mp::use_mean_shift(
-          g.use_mean_shift,
-          mp::maximum_growth_iterations(
-              g.max_iterations,
-              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(callback)))));
+  auto np = mp::automatic_number_of_charts(
+      g.automatic_charts,
+      mp::minimum_patch_share(
+          g.patch_share,
+          mp::literal(g.literal,
+                      mp::use_mean_shift(
+                          g.use_mean_shift,
+                          mp::maximum_growth_iterations(
+                              g.max_iterations,
+                              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(
+                                                         callback)))))));
   const Chart_distance distance = parse_chart_distance(g.distance);
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
@@ -178,7 +206,8 @@ int run_segment(const Arguments &args) {
   msseg::Segmentation_statistics stats;
   std::vector<std::size_t> chart(num_faces(loaded.mesh));
   progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                std::to_string(o.growth.charts) + " charts");
+                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
+                " charts");
   const std::size_t count = segment(o, loaded, chart, stats, progress);
   progress.done();
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -84,10 +85,19 @@ void check_bandwidths(const Bandwidths &b) {
 
 po::options_description growth_options(Growth_settings &g) {
   g.max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
+  g.max_charts = msseg::Chart_count_defaults::maximum_number_of_charts;
+  g.patch_share = msseg::Chart_count_defaults::minimum_patch_share;
   po::options_description options;
   // clang-format off
   options.add_options()
-      ("charts,n", po::value(&g.charts)->default_value(g.charts), "number of charts N_c (>= 1)")
+      ("charts,n", po::value(&g.charts_text)->default_value(g.charts_text)->value_name("N|auto"),
+       "number of charts N_c (>= 1), or auto: as many as the filtered normals have "
+       "feature-bounded patches (doc/manual.md)")
+      ("max-charts", po::value(&g.max_charts)->default_value(g.max_charts),
+       "with --charts auto: the most charts it may choose")
+      ("patch-share", po::value(&g.patch_share)->default_value(g.patch_share),
+       "with --charts auto: the smallest patch that counts as a chart, a share of the mean "
+       "chart area in (0, 1]; smaller gives more, finer charts")
       ("distance", po::value(&g.distance)->default_value(g.distance),
        "chart distance: feature (eq. 3), crease (squared normal difference), mcgim (eq. 4) "
        "or auto (crease on CAD-like meshes)")
@@ -100,11 +110,39 @@ po::options_description growth_options(Growth_settings &g) {
   return options;
 }
 
+namespace {
+
+/// reads --charts: a positive count, or "auto" (the count is then --max-charts).
+void parse_chart_count(Growth_settings &g, const po::variables_map &vm) {
+  const std::string &text = g.charts_text;
+  g.automatic_charts = text == "auto";
+  const bool bounded = !vm["max-charts"].defaulted() || !vm["patch-share"].defaulted();
+  if (bounded && !g.automatic_charts)
+    throw Usage_error("--max-charts and --patch-share need --charts auto");
+  if (g.max_charts == 0)
+    throw Usage_error("--max-charts must be at least 1");
+  if (!(g.patch_share > 0 && g.patch_share <= 1))
+    throw Usage_error("--patch-share must be in (0, 1], got " + to_text(g.patch_share));
+  if (g.automatic_charts) {
+    g.charts = g.max_charts;
+    return;
+  }
+  const char *end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, g.charts);
+  if (error == std::errc::result_out_of_range)
+    throw Usage_error("--charts is too large: '" + text + "'");
+  if (error != std::errc() || stop != end)
+    throw Usage_error("--charts must be a positive integer or 'auto', not '" + text + "'");
+  if (g.charts == 0)
+    throw Usage_error("--charts must be at least 1");
+}
+
+} // namespace
+
 void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
   g.literal = vm.count("literal") > 0;
   g.use_mean_shift = vm.count("no-mean-shift") == 0;
-  if (g.charts == 0)
-    throw Usage_error("--charts must be at least 1");
+  parse_chart_count(g, vm);
   parse_chart_distance(g.distance);
 }
 

@@ -73,7 +73,11 @@ auto with_bandwidths(const Bandwidths &b, const NamedParameters &np, F &&f) {
 
 /// The options of chart growth.
 struct Growth_settings {
-  std::size_t charts = 20;
+  std::size_t charts = 20;        ///< N_c, or its upper bound when `automatic_charts`
+  std::string charts_text = "20"; ///< --charts as given: a count or "auto"
+  bool automatic_charts = false;  ///< --charts auto
+  std::size_t max_charts = 0;     ///< --max-charts; set to the library's default
+  double patch_share = 0;         ///< --patch-share; set to the library's default
   std::string distance = "feature";
   bool literal = false, use_mean_shift = true;
   unsigned int seed = 0;

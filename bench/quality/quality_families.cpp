@@ -44,17 +44,24 @@ std::optional<std::vector<std::size_t>> try_method(const std::string &method, co
   }
 }
 
-std::vector<std::optional<double>>
-matched_area_per_method(const Options &options, const Mesh &mesh,
-                        const std::vector<std::size_t> &reference, std::size_t charts,
-                        const std::string &name) {
+// The scores of one case per method, and the charts auto-count found.
+struct Case_scores {
   std::vector<std::optional<double>> scores;
+  std::optional<std::size_t> found;
+};
+
+Case_scores matched_area_per_method(const Options &options, const Mesh &mesh,
+                                    const std::vector<std::size_t> &reference, std::size_t charts,
+                                    const std::string &name) {
+  Case_scores out;
   for (const std::string &method : options.methods) {
     const auto labels = try_method(method, mesh, charts, name);
-    scores.push_back(labels ? std::optional<double>(matched_area(mesh, reference, *labels))
-                            : std::nullopt);
+    out.scores.push_back(labels ? std::optional<double>(matched_area(mesh, reference, *labels))
+                                : std::nullopt);
+    if (labels && method == "auto-count")
+      out.found = *std::max_element(labels->begin(), labels->end()) + 1;
   }
-  return scores;
+  return out;
 }
 
 std::vector<Flat_solid> chosen_solids(const Options &options) {
@@ -84,8 +91,10 @@ Table polyhedra_family(const Options &options) {
       add_vertex_noise(s.mesh, noise, 1);
       const std::string name = solid.name + ", noise " + fraction_text(noise);
       std::cerr << name << "\n";
+      const Case_scores c =
+          matched_area_per_method(options, s.mesh, s.face_label, s.faces_of_solid, name);
       table.add("noise " + fraction_text(noise), name, num_faces(s.mesh), s.faces_of_solid,
-                matched_area_per_method(options, s.mesh, s.face_label, s.faces_of_solid, name));
+                c.scores, c.found);
     }
   }
   return table.table();
@@ -124,8 +133,10 @@ Table cad_family(const Options &options) {
         const std::string case_name =
             name + ", noise " + fraction_text(noise) + ", seed " + std::to_string(seed);
         std::cerr << case_name << "\n";
+        const Case_scores c =
+            matched_area_per_method(options, noisy, part.reference, part.charts, case_name);
         table.add("noise " + fraction_text(noise), case_name, num_faces(noisy), part.charts,
-                  matched_area_per_method(options, noisy, part.reference, part.charts, case_name));
+                  c.scores, c.found);
       }
   }
   return table.table();
@@ -157,8 +168,9 @@ Table fandisk_family(const Options &options) {
   }
   const std::vector<std::size_t> reference = crease_patches(clean, 20);
   const std::size_t charts = count_labels_covering(clean, reference, least_counted_patch);
-  table.add("fandisk", "fandisk_noisy0.1", num_faces(noisy), charts,
-            matched_area_per_method(options, noisy, reference, charts, "fandisk_noisy0.1"));
+  const Case_scores c =
+      matched_area_per_method(options, noisy, reference, charts, "fandisk_noisy0.1");
+  table.add("fandisk", "fandisk_noisy0.1", num_faces(noisy), charts, c.scores, c.found);
   return table.table();
 }
 

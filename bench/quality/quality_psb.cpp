@@ -9,6 +9,7 @@
 
 #include <CGAL/Real_timer.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -63,11 +64,14 @@ std::vector<std::vector<std::size_t>> human_segmentations(const fs::path &root, 
   }
 }
 
-// Sums of 1-RI, HD, GCE, LCE and CD (over the models where CD is defined).
+// Sums of 1-RI, HD, GCE, LCE and CD (over the models where CD is defined), and the ratios of
+// the segment count to the humans' (nSeg-ByModel).
 struct Metric_sums {
   std::size_t models = 0, cd_models = 0;
   double one_minus_ri = 0, hd = 0, gce = 0, lce = 0, cd = 0;
-  void add(const msseg::Segmentation_metrics &m) {
+  std::vector<double> count_ratios;
+  void add(const msseg::Segmentation_metrics &m, std::size_t segments, std::size_t human) {
+    count_ratios.push_back(double(segments) / double(human));
     ++models;
     one_minus_ri += 1 - m.rand_index;
     hd += m.hamming.distance;
@@ -80,13 +84,18 @@ struct Metric_sums {
   }
   std::vector<std::string> row(const std::string &method) const {
     const double n = double(models);
+    std::vector<double> ratios = count_ratios;
+    std::sort(ratios.begin(), ratios.end());
+    const std::size_t m = ratios.size();
+    const double median = m % 2 ? ratios[m / 2] : (ratios[m / 2 - 1] + ratios[m / 2]) / 2;
     return {method,
             std::to_string(models),
             format_score(one_minus_ri / n),
             format_score(hd / n),
             format_score(gce / n),
             format_score(lce / n),
-            cd_models ? format_score(cd / double(cd_models)) : "n/a"};
+            cd_models ? format_score(cd / double(cd_models)) : "n/a",
+            format_score(median, 2)};
   }
 };
 
@@ -95,7 +104,7 @@ struct Metric_sums {
 Table psb_family(const Options &options) {
   Table table;
   table.title = "PSB subset (benchmark metrics, lower is better)";
-  table.header = {"method", "models", "1-RI", "HD", "GCE", "LCE", "CD"};
+  table.header = {"method", "models", "1-RI", "HD", "GCE", "LCE", "CD", "N / nSeg"};
   const fs::path root = fs::path(options.shared_data) / "psb";
   if (!fs::is_directory(root / "off")) {
     table.note = "Skipped: no PSB folder at " + root.string() + ".";
@@ -106,7 +115,9 @@ Table psb_family(const Options &options) {
   table.note = "The first " + std::to_string(ids.size()) +
                " models by id of SHARED/psb; N from nSeg-ByModel.txt; each segmentation scored "
                "against every human one of its model (msseg/metrics/segmentation_metrics.h), "
-               "means over models (CD over models where defined); SDF with 5 clusters.";
+               "means over models (CD over models where defined); SDF with 5 clusters; "
+               "N / nSeg = the median over models of the segments found over nSeg (auto-count "
+               "is not given nSeg).";
   std::map<std::string, Metric_sums> sums;
   for (int id : ids) {
     if (std::size_t(id) > counts.size() || counts[id - 1] == 0)
@@ -123,7 +134,9 @@ Table psb_family(const Options &options) {
       timer.start();
       const auto labels = run_quality_method(method, loaded.mesh, counts[id - 1], psb_sdf_clusters);
       std::cerr << "  " << id << " " << method << ": " << timer.time() << " s\n";
-      sums[method].add(msseg_tool::mean_against(loaded.mesh, labels, references));
+      const std::size_t segments = std::set<std::size_t>(labels.begin(), labels.end()).size();
+      sums[method].add(msseg_tool::mean_against(loaded.mesh, labels, references), segments,
+                       counts[id - 1]);
     }
   }
   for (const std::string &method : options.methods)

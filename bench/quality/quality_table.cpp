@@ -41,12 +41,18 @@ Score_table::Score_table(std::string title, std::string note, std::vector<std::s
   table_.title = std::move(title);
   table_.note = std::move(note);
   table_.header = {"case", "faces", "N"};
+  counts_charts_ = std::find(methods.begin(), methods.end(), "auto-count") != methods.end();
+  if (counts_charts_)
+    table_.header.push_back("N auto");
   table_.header.insert(table_.header.end(), methods.begin(), methods.end());
 }
 
 void Score_table::add(const std::string &group, const std::string &name, std::size_t faces,
-                      std::size_t charts, const std::vector<std::optional<double>> &scores) {
+                      std::size_t charts, const std::vector<std::optional<double>> &scores,
+                      std::optional<std::size_t> found) {
   std::vector<std::string> row = {name, std::to_string(faces), std::to_string(charts)};
+  if (counts_charts_)
+    row.push_back(found ? std::to_string(*found) : "err");
   for (const auto &s : scores)
     row.push_back(format_score(s));
   table_.rows.push_back(row);
@@ -58,6 +64,11 @@ void Score_table::add(const std::string &group, const std::string &name, std::si
     it = groups_.end() - 1;
   }
   ++it->cases;
+  if (found) {
+    ++it->found;
+    it->exact += *found == charts;
+    it->close += 4 * (std::max(*found, charts) - std::min(*found, charts)) <= charts;
+  }
   for (std::size_t m = 0; m < scores.size(); ++m)
     if (scores[m]) {
       it->sums[m] += *scores[m];
@@ -70,6 +81,9 @@ Table Score_table::table() const {
   for (const Group &g : groups_) {
     std::vector<std::string> row = {
         "**mean, " + g.name + "** (" + std::to_string(g.cases) + " cases)", "", ""};
+    if (counts_charts_)
+      row.push_back("exact " + std::to_string(g.exact) + "/" + std::to_string(g.found) + ", ±25% " +
+                    std::to_string(g.close) + "/" + std::to_string(g.found));
     for (std::size_t m = 0; m < g.sums.size(); ++m)
       row.push_back(g.counts[m] ? "**" + format_score(g.sums[m] / double(g.counts[m])) + "**"
                                 : "err");

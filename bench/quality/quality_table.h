@@ -25,13 +25,17 @@ std::string to_markdown(const Table &table);
 std::string format_score(std::optional<double> value, int digits = 3);
 
 /// Scores per case and method, with a mean row per group of cases (e.g. a noise level).
+/// Among the methods, "auto-count" adds the column "N auto": the number of charts it found.
 class Score_table {
 public:
   Score_table(std::string title, std::string note, std::vector<std::string> methods);
-  /// one case: its group, name, face count, N, and a score per method (none if it failed).
+  /// one case: its group, name, face count, N, a score per method (none if it failed) and
+  /// the charts auto-count found (none if it did not run or failed).
   void add(const std::string &group, const std::string &name, std::size_t faces, std::size_t charts,
-           const std::vector<std::optional<double>> &scores);
-  /// the cases, then "mean, GROUP" for every group in first-seen order.
+           const std::vector<std::optional<double>> &scores,
+           std::optional<std::size_t> found = std::nullopt);
+  /// the cases, then "mean, GROUP" for every group in first-seen order; in "N auto", how many
+  /// of the group's counts are exact and how many within 25 % of N.
   Table table() const;
 
 private:
@@ -40,8 +44,10 @@ private:
     std::size_t cases = 0;
     std::vector<double> sums;
     std::vector<std::size_t> counts;
+    std::size_t found = 0, exact = 0, close = 0; // auto-count: runs, exact, within 25 %
   };
   Table table_;
+  bool counts_charts_ = false;
   std::vector<Group> groups_;
 };
 

@@ -3,6 +3,7 @@
 #define MSSEG_GROW_CHARTS_H
 
 #include <msseg/Chart_growing.h>
+#include <msseg/estimate_number_of_charts.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -22,13 +23,22 @@ namespace msseg {
 ///
 /// \param g the mesh
 /// \param normals face normals, typically from `mean_shift_face_normals()`
-/// \param number_of_charts N_c, at least 1. It is raised to the number of connected components
+/// \param number_of_charts N_c, at least 1, or its upper bound under
+///        `automatic_number_of_charts`. It is raised to the number of connected components
 ///        (each gets at least one chart) and lowered to the number of faces.
 /// \param[out] charts receives chart ids in [0, returned value - 1]; ids are numbered by
 ///        their lowest face index, and every chart is edge-connected
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{automatic_number_of_charts}
+///     \cgalParamDescription{`true` grows the number of charts `estimate_number_of_charts()`
+///       finds in `normals`, at most `number_of_charts`; it reads that function's parameters
+///       (`minimum_patch_share`, `normal_bandwidth`)
+///       (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{the Phase 1 edge cost (`msseg::parameters::chart_cost`)}
 ///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
@@ -93,7 +103,8 @@ namespace msseg {
 ///
 /// \returns the number of charts
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
-///         is 0, a normal is not finite, or `chart_distance_epsilon` is not positive
+///         is 0, a normal is not finite, `chart_distance_epsilon` is not positive, or in any
+///         case where `estimate_number_of_charts()` throws it (when automatic)
 template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
@@ -105,6 +116,11 @@ std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t n
   timer.start();
   if (number_of_charts == 0)
     throw std::invalid_argument("the number of charts must be at least 1");
+  Chart_count_estimate estimate;
+  if (choose_parameter(get_parameter(np, internal_np::automatic_number_of_charts), false)) {
+    estimate = estimate_number_of_charts(g, normals, number_of_charts, np);
+    number_of_charts = estimate.number_of_charts;
+  }
   using Cost =
       typename CGAL::internal_np::Lookup_named_param_def<internal_np::chart_cost_t, NamedParameters,
                                                          Feature_sensitive_chart_cost>::type;
@@ -131,6 +147,7 @@ std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t n
     stats->stop_reason = reason;
     stats->removed_seeds = growing.removed_seeds();
     stats->growth_seconds = timer.time();
+    stats->chart_count = estimate;
   }
   return count;
 }

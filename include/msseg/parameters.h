@@ -30,6 +30,8 @@ enum maximum_growth_iterations_t { maximum_growth_iterations };
 enum statistics_t { statistics };
 enum number_of_fitting_iterations_t { number_of_fitting_iterations };
 enum face_mode_map_t { face_mode_map };
+enum automatic_number_of_charts_t { automatic_number_of_charts };
+enum minimum_patch_share_t { minimum_patch_share };
 } // namespace internal_np
 
 namespace parameters {
@@ -80,6 +82,12 @@ MSSEG_ADD_NAMED_PARAMETER(statistics)
 MSSEG_ADD_NAMED_PARAMETER(number_of_fitting_iterations)
 /// receives each face's mode id: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(face_mode_map)
+/// `true` makes the number of charts an upper bound and finds the count itself:
+/// `grow_charts()`, `segment_mesh()` (see `estimate_number_of_charts()`).
+MSSEG_ADD_NAMED_PARAMETER(automatic_number_of_charts)
+/// the smallest feature patch that counts as a chart, a share of the mean chart area:
+/// `estimate_number_of_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 

@@ -24,6 +24,20 @@ inline const char *to_string(Stop_reason r) {
   }
 }
 
+/// What `estimate_number_of_charts()` found, and why it chose its count. All zero when the
+/// count was given.
+struct Chart_count_estimate {
+  std::size_t number_of_charts = 0; ///< the count chosen
+  std::size_t jumps = 0;            ///< patches bounded by the jumps of the normal field, all sizes
+  std::size_t patches = 0;          ///< those patches once smooth boundaries are joined, all sizes
+  std::size_t counted_patches = 0;  ///< patches large enough to be a chart (before the bound)
+  std::size_t maximum = 0;          ///< the upper bound
+  double feature_threshold = 0;     ///< |n_i - n_j| at or above which an edge bounds patches
+  double minimum_patch_share = 0;   ///< of the mean chart area, for a patch to count
+  double smallest_counted_share = 0;  ///< the smallest counted patch, a share of the surface
+  double largest_uncounted_share = 0; ///< the largest patch left out, a share of the surface
+};
+
 /// What a run did, filled through the named parameter `msseg::parameters::statistics(&s)`:
 /// the stage 1 members by `mean_shift_face_normals()`, the stage 2 members by `grow_charts()`,
 /// all by `segment_mesh()`.
@@ -44,6 +58,8 @@ struct Segmentation_statistics {
   Stop_reason stop_reason = Stop_reason::not_run; ///< why the iterations stopped
   std::size_t removed_seeds = 0; ///< seeds whose chart could not grow, moved elsewhere
   double growth_seconds = 0;     ///< wall-clock time of stage 2
+  /// the automatic chart count (`automatic_number_of_charts`); zero when N_c was given.
+  Chart_count_estimate chart_count;
 };
 
 } // namespace msseg

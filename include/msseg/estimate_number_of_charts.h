@@ -1,0 +1,238 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
+#define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
+
+#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/face_data.h>
+#include <msseg/mean_shift_face_normals.h>
+#include <msseg/parameters.h>
+#include <msseg/segmentation_statistics.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace msseg {
+
+/// Defaults of the automatic chart count.
+struct Chart_count_defaults {
+  /// the upper bound `msseg segment --charts auto` uses without `--max-charts`.
+  static constexpr std::size_t maximum_number_of_charts = 50;
+  /// a patch counts when its area is at least this share of the mean chart area: stage 2's
+  /// own limit below which a chart loses its seed (`Chart_growing_defaults`).
+  static constexpr double minimum_patch_share = 0.1;
+};
+
+namespace internal {
+
+/// the largest k such that the k largest patches are each at least `share` times the mean
+/// chart area of k charts (an h-index of the patch areas); fills the shares of `estimate`.
+inline std::size_t count_significant_patches(std::vector<double> area, double share,
+                                             Chart_count_estimate &estimate) {
+  const double total = std::accumulate(area.begin(), area.end(), 0.);
+  std::sort(area.begin(), area.end(), std::greater<double>());
+  std::size_t k = 0;
+  for (std::size_t j = 1; j <= area.size(); ++j)
+    if (area[j - 1] * double(j) >= share * total)
+      k = j;
+  estimate.smallest_counted_share = k > 0 && total > 0 ? area[k - 1] / total : 0.;
+  estimate.largest_uncounted_share = k < area.size() && total > 0 ? area[k] / total : 0.;
+  if (std::getenv("MSSEG_AUTO_AREAS")) { // SCRATCH
+    for (std::size_t j = 0; j < std::min<std::size_t>(area.size(), 40); ++j)
+      std::fprintf(stderr, " %.4f", area[j] / total);
+    std::fprintf(stderr, "\n");
+  }
+  return std::max<std::size_t>(1, k);
+}
+
+/// +1 if the raw normals of `data` point away from its area centroid on the whole (outwards,
+/// on a closed mesh), -1 otherwise: which sign of turning is convex.
+inline double outward_sign(const Face_data &data) {
+  Vector3 centre = Vector3::Zero();
+  double total = 0;
+  for (std::size_t f = 0; f < data.size(); ++f) {
+    centre += data.area[f] * data.centroid[f];
+    total += data.area[f];
+  }
+  centre /= total > 0 ? total : 1.;
+  double flux = 0;
+  for (std::size_t f = 0; f < data.size(); ++f)
+    flux += data.area[f] * (data.centroid[f] - centre).dot(data.normal[f]);
+  return flux >= 0 ? 1. : -1.;
+}
+
+/// joins adjacent patches whose shared boundary is a smooth convex bend of the input: it has
+/// at least `shortest` edges, the median difference of the raw normals across them is below
+/// `threshold`, and the filtered normals `normal` turn convexly across it. Mean shift also
+/// splits smooth surfaces where its modes cluster (a sphere, a cylinder), where the input
+/// does not turn; a smooth concave bend is kept, as people cut shapes there (the minima rule).
+/// Relabels `patch` in [0, returned count - 1], numbered by lowest face.
+inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_data &data,
+                                          const std::vector<Vector3> &normal,
+                                          std::vector<std::uint32_t> &patch, double threshold,
+                                          double shortest) {
+  struct Boundary {
+    std::vector<double> turn; // raw normal differences across the edges
+    double bend = 0;          // sum of (c_b - c_a) . (n_b - n_a): positive where convex
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Boundary> boundary;
+  const double sign = outward_sign(data);
+  for (auto e : make_iterator_range(edges(graph))) {
+    const std::uint32_t a = source(e, graph), b = target(e, graph);
+    if (a < b && patch[a] != patch[b] && !data.degenerate[a] && !data.degenerate[b]) {
+      Boundary &between = boundary[std::minmax(patch[a], patch[b])];
+      between.turn.push_back((data.normal[a] - data.normal[b]).norm());
+      between.bend += sign * (data.centroid[b] - data.centroid[a]).dot(normal[b] - normal[a]);
+    }
+  }
+  std::vector<std::uint32_t> parent(
+      patch.empty() ? 0 : *std::max_element(patch.begin(), patch.end()) + 1);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto root = [&](std::uint32_t x) {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (auto &[pair, between] : boundary) {
+    std::vector<double> &turn = between.turn;
+    auto middle = turn.begin() + turn.size() / 2;
+    std::nth_element(turn.begin(), middle, turn.end());
+    if (double(turn.size()) >= shortest && *middle < threshold &&
+        (std::getenv("MSSEG_NO_CONCAVE") || between.bend >= 0)) {
+      const std::uint32_t x = root(pair.first), y = root(pair.second);
+      parent[std::max(x, y)] = std::min(x, y);
+    }
+  }
+  std::vector<std::uint32_t> id(parent.size(), ~std::uint32_t(0));
+  std::uint32_t next = 0;
+  for (std::uint32_t &p : patch) {
+    std::uint32_t &r = id[root(p)];
+    if (r == ~std::uint32_t(0))
+      r = next++;
+    p = r;
+  }
+  return next;
+}
+
+} // namespace internal
+
+/// estimates how many charts `g` has from the face normals `normals`, typically the filtered
+/// normals of `mean_shift_face_normals()`: the number of its feature-bounded patches.
+///
+/// Stage 1 gives every face the normal of its mode, so the filtered normal field is nearly
+/// piecewise constant, and its jumps are the features. Faces are flood-filled across the edges
+/// whose normals differ by less than h_n, stage 1's normal window: two normals closer than
+/// that lie in each other's window, and mean shift does not keep them apart; each flood is a
+/// patch. Two adjacent patches are then joined where the input itself does not turn: where
+/// the mean difference of the raw normals across their boundary is below h_n too. Taken by
+/// decreasing area, a patch counts while it is at least `minimum_patch_share` times the mean
+/// chart area that counting it gives, the share below which stage 2 takes a chart's seed away.
+/// The count is at least 1 and at most `maximum`. `doc/manual.md` gives the measurements.
+///
+/// \tparam FaceGraph a model of `FaceListGraph`, triangles only
+/// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param g the mesh
+/// \param normals face normals, typically from `mean_shift_face_normals()`
+/// \param maximum the upper bound on the count, at least 1
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{minimum_patch_share}
+///     \cgalParamDescription{the smallest patch that counts, as a share of the mean chart
+///       area; smaller gives more and finer charts (`msseg::parameters`)}
+///     \cgalParamType{`double`, in (0, 1]}
+///     \cgalParamDefault{`0.1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_bandwidth}
+///     \cgalParamDescription{stage 1's h_n, which sets the feature threshold
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{stage 1's default (see `mean_shift_face_normals()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index in [0, `num_faces(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a vertex index in [0, `num_vertices(g)`) (`CGAL::parameters`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `std::size_t`}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the count, the patches and the thresholds that chose it
+/// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `maximum` is 0,
+///         `minimum_patch_share` is not in (0, 1], or h_n is not positive and finite
+template <class FaceGraph, class FaceNormalMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Chart_count_estimate
+estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t maximum,
+                          const NamedParameters &np = CGAL::parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if (maximum == 0)
+    throw std::invalid_argument("the maximum number of charts must be at least 1");
+  const double share = choose_parameter(get_parameter(np, internal_np::minimum_patch_share),
+                                        Chart_count_defaults::minimum_patch_share);
+  if (!(share > 0 && share <= 1))
+    throw std::invalid_argument("minimum patch share must be in (0, 1], got " +
+                                std::to_string(share));
+  const internal::Face_data data = internal::collect_face_data(g, np);
+  const internal::Face_graph graph = internal::build_face_graph(g, np);
+  const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),
+                                      internal::default_normal_bandwidth(graph, data));
+  if (!(h_n > 0) || !std::isfinite(h_n))
+    throw std::invalid_argument("normal bandwidth h_n must be a positive finite number, got " +
+                                std::to_string(h_n));
+
+  auto fim = CGAL::get_initialized_face_index_map(g, np);
+  std::vector<internal::Vector3> normal(data.size());
+  for (auto f : faces(g)) {
+    const auto n = get(normals, f);
+    normal[get(fim, f)] =
+        internal::Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+  }
+  Chart_count_estimate estimate;
+  estimate.maximum = maximum;
+  estimate.feature_threshold = h_n;
+  estimate.minimum_patch_share = share;
+  const double threshold2 = estimate.feature_threshold * estimate.feature_threshold;
+  std::vector<std::uint32_t> patch;
+  estimate.jumps = internal::label_components(graph, patch, [&](std::uint32_t a, std::uint32_t b) {
+    return (normal[a] - normal[b]).squaredNorm() < threshold2;
+  });
+  // A boundary of fewer edges than h_g spans is below stage 1's resolution (patches touching
+  // at a corner), and says nothing about the turning between them.
+  const double h_g = internal::absolute_geometric_bandwidth(data, np);
+  estimate.patches = internal::join_smooth_boundaries(graph, data, normal, patch, h_n,
+                                                      h_g / data.mean_edge_length);
+  std::vector<double> area(estimate.patches, 0.);
+  for (std::size_t f = 0; f < data.size(); ++f)
+    area[patch[f]] += data.area[f];
+  estimate.counted_patches = internal::count_significant_patches(area, share, estimate);
+  estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
+  return estimate;
+}
+
+} // namespace msseg
+
+#endif

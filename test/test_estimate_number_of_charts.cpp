@@ -1,0 +1,183 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The automatic chart count (msseg/estimate_number_of_charts.h, and
+// `automatic_number_of_charts` of `segment_mesh`): shapes whose patch count is known by
+// construction, the patch-area rule on hand-picked areas, the bound and the refusals.
+#define BOOST_TEST_MODULE estimate_number_of_charts
+#include <boost/test/unit_test.hpp>
+
+#include "shapes.h"
+#include "smoothing_shapes.h"
+
+#include <msseg/estimate_number_of_charts.h>
+#include <msseg/segment_mesh.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+namespace mp = msseg::parameters;
+using smoothing_shapes::Mesh;
+
+namespace {
+
+/// the cube of `make_cube(n)` pushed onto the sphere about its centre: smooth, no feature.
+Mesh make_sphere(int n) {
+  Mesh mesh = smoothing_shapes::make_cube(n);
+  const smoothing_shapes::Point centre(0.5, 0.5, 0.5);
+  for (auto v : mesh.vertices()) {
+    const smoothing_shapes::Vector d = mesh.point(v) - centre;
+    mesh.point(v) = centre + d / std::sqrt(d.squared_length());
+  }
+  return mesh;
+}
+
+/// the charts `segment_mesh` grows with the automatic count, at most `maximum`, in face
+/// order; fills `stats`.
+template <class G, class NamedParameters>
+std::vector<std::size_t> automatic_charts(const G &g, std::size_t maximum,
+                                          msseg::Segmentation_statistics &stats,
+                                          const NamedParameters &np) {
+  std::map<typename boost::graph_traits<G>::face_descriptor, std::size_t> store;
+  const std::size_t count =
+      msseg::segment_mesh(g, maximum, boost::make_assoc_property_map(store),
+                          mp::automatic_number_of_charts(true, mp::statistics(&stats, np)));
+  std::vector<std::size_t> chart;
+  for (auto f : faces(g))
+    chart.push_back(store[f]);
+  BOOST_TEST(count == stats.charts);
+  BOOST_TEST(std::set<std::size_t>(chart.begin(), chart.end()).size() == count);
+  return chart;
+}
+
+std::size_t automatic_count(const Mesh &mesh) {
+  msseg::Segmentation_statistics stats;
+  automatic_charts(mesh, 50, stats, CGAL::parameters::default_values());
+  return stats.charts;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(patch_areas_count_while_each_holds_its_share_of_the_mean_chart) {
+  // Areas 40, 30, 20, 5, 5 of 100. With share 0.1, five charts have a mean of 20, and the
+  // smallest patch, 5, is above its tenth: all five count. With share 0.3 the fifth would need
+  // 0.3 x 20 = 6, the fourth 0.3 x 25 = 7.5, the third 0.3 x 33.3 = 10 <= 20: three count.
+  msseg::Chart_count_estimate e;
+  BOOST_TEST(msseg::internal::count_significant_patches({5, 40, 20, 30, 5}, 0.1, e) == 5u);
+  BOOST_TEST(e.smallest_counted_share == 0.05);
+  BOOST_TEST(msseg::internal::count_significant_patches({5, 40, 20, 30, 5}, 0.3, e) == 3u);
+  BOOST_TEST(e.smallest_counted_share == 0.2);
+  BOOST_TEST(e.largest_uncounted_share == 0.05);
+  // Twenty equal patches (an icosahedron) count in full whatever the share up to 1; a patch
+  // far below its share does not hide the larger ones after it in the order.
+  BOOST_TEST(msseg::internal::count_significant_patches(std::vector<double>(20, 1.), 1., e) == 20u);
+  BOOST_TEST(msseg::internal::count_significant_patches({1, 97, 1, 1}, 0.1, e) == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
+  const Mesh cube = smoothing_shapes::make_cube(8);
+  BOOST_TEST(automatic_count(cube) == 6u);
+  BOOST_TEST(automatic_count(make_sphere(10)) == 1u);
+  BOOST_TEST(automatic_count(smoothing_shapes::make_plane(16)) == 1u);
+
+  // The statistics say why: the cube's filtered normals form six patches of one sixth each,
+  // bounded where the normals differ by sqrt 2, above the threshold h_n.
+  msseg::Segmentation_statistics stats;
+  automatic_charts(cube, 50, stats, CGAL::parameters::default_values());
+  const msseg::Chart_count_estimate &c = stats.chart_count;
+  BOOST_TEST(c.number_of_charts == 6u);
+  BOOST_TEST(c.patches == 6u);
+  BOOST_TEST(c.counted_patches == 6u);
+  BOOST_TEST(c.maximum == 50u);
+  BOOST_TEST(c.feature_threshold == stats.normal_bandwidth);
+  BOOST_TEST(c.smallest_counted_share == 1. / 6, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c.largest_uncounted_share == 0.);
+}
+
+BOOST_AUTO_TEST_CASE(noisy_polyhedra_have_their_face_count) {
+  // Noise of a fifth of an edge tilts face normals by about 10 degrees; mean shift brings each
+  // face back to its plane's mode, and the planes meet at 70 (octahedron) or 90 degrees.
+  shapes::Soup octahedron = shapes::subdivided_octahedron(16);
+  shapes::add_noise(octahedron, 0.2 * shapes::mean_edge_length(octahedron), 1);
+  shapes::Soup steps = shapes::steps(4);
+  shapes::add_noise(steps, 0.2 * shapes::mean_edge_length(steps), 2);
+  for (const auto &[soup, faces] : {std::make_pair(&octahedron, 8), std::make_pair(&steps, 10)}) {
+    const auto sm = shapes::to_mesh<shapes::Surface_mesh>(*soup);
+    const auto poly = shapes::to_mesh<shapes::Polyhedron>(*soup);
+    msseg::Segmentation_statistics a, b;
+    const auto charts_sm = automatic_charts(sm, 50, a, CGAL::parameters::default_values());
+    const auto charts_poly = automatic_charts(poly, 50, b, CGAL::parameters::default_values());
+    BOOST_TEST(a.charts == std::size_t(faces));
+    BOOST_TEST(b.charts == std::size_t(faces)); // every FaceGraph model counts alike
+    BOOST_TEST(charts_sm == charts_poly);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_upper_bound_is_respected_and_the_count_is_thread_independent) {
+  const Mesh cube = smoothing_shapes::make_cube(8);
+  msseg::Segmentation_statistics stats;
+  automatic_charts(cube, 4, stats, CGAL::parameters::default_values());
+  BOOST_TEST(stats.charts == 4u);
+  BOOST_TEST(stats.chart_count.counted_patches == 6u); // found six, kept to the bound
+  BOOST_TEST(stats.chart_count.maximum == 4u);
+
+  shapes::Soup noisy = shapes::l_block(4);
+  shapes::add_noise(noisy, 0.3 * shapes::mean_edge_length(noisy), 3);
+  const auto mesh = shapes::to_mesh<shapes::Surface_mesh>(noisy);
+  std::vector<std::size_t> one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = automatic_charts(mesh, 50, stats, CGAL::parameters::default_values());
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = automatic_charts(mesh, 50, stats, CGAL::parameters::default_values());
+  }
+  BOOST_TEST(one == two);
+}
+
+BOOST_AUTO_TEST_CASE(a_larger_patch_share_gives_fewer_charts) {
+  // The clean L-block of three unit voxels has 8 planar faces of areas 3, 3, 2, 2, 1, 1, 1, 1
+  // (14 in all). Share 0.5: eight charts have a mean of 1.75, and the smallest face, 1, is
+  // above half of it. Share 0.6: k x (k-th largest area) is at most 8, below 0.6 x 14 = 8.4,
+  // for every k, so no patch stands out: one chart.
+  const auto mesh = shapes::to_mesh<shapes::Surface_mesh>(shapes::l_block(4));
+  msseg::Segmentation_statistics fine, coarse;
+  automatic_charts(mesh, 50, fine, mp::minimum_patch_share(0.5));
+  automatic_charts(mesh, 50, coarse, mp::minimum_patch_share(0.6));
+  BOOST_TEST(fine.charts == 8u);
+  BOOST_TEST(fine.chart_count.smallest_counted_share == 1. / 14,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(coarse.charts == 1u);
+  BOOST_TEST(coarse.chart_count.patches == 8u);
+}
+
+BOOST_AUTO_TEST_CASE(bad_parameters_are_refused) {
+  const Mesh cube = smoothing_shapes::make_cube(2);
+  std::vector<smoothing_shapes::Vector> normal(num_faces(cube), smoothing_shapes::Vector(0, 0, 1));
+  auto normals = boost::make_iterator_property_map(normal.begin(), get(CGAL::face_index, cube));
+  BOOST_CHECK_THROW(msseg::estimate_number_of_charts(cube, normals, 0), std::invalid_argument);
+  for (double share : {0., -0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
+    BOOST_CHECK_THROW(
+        msseg::estimate_number_of_charts(cube, normals, 10, mp::minimum_patch_share(share)),
+        std::invalid_argument);
+  BOOST_CHECK_THROW(msseg::estimate_number_of_charts(cube, normals, 10, mp::normal_bandwidth(0.)),
+                    std::invalid_argument);
+  std::vector<std::size_t> chart(num_faces(cube));
+  auto chart_map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, cube));
+  BOOST_CHECK_THROW(msseg::segment_mesh(cube, 0, chart_map, mp::automatic_number_of_charts(true)),
+                    std::invalid_argument);
+  BOOST_CHECK_THROW(
+      msseg::segment_mesh(cube, 5, chart_map,
+                          mp::automatic_number_of_charts(true, mp::minimum_patch_share(2.))),
+      std::invalid_argument);
+  // One constant normal field is one patch, whatever the shape.
+  BOOST_TEST(msseg::estimate_number_of_charts(cube, normals, 10).number_of_charts == 1u);
+}
