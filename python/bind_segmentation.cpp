@@ -122,7 +122,9 @@ py::array_t<double> normals_of_input_faces(const Loaded_mesh &loaded,
 }
 
 struct Segment_request {
-  std::size_t charts = 20;
+  std::size_t charts = 20; ///< N_c, or its upper bound when `automatic`
+  bool automatic = false;
+  double patch_share = msseg::Chart_count_defaults::minimum_patch_share;
   Mean_shift_options mean_shift;
   msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::feature;
   unsigned int seed = 0;
@@ -143,11 +145,15 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
     chart.assign(num_faces(loaded.mesh), 0);
     auto chart_map =
         boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-    const auto np = mp::use_mean_shift(
-        request.use_mean_shift,
-        mp::maximum_growth_iterations(
-            request.max_iterations,
-            mp::statistics(&stats, CGAL::parameters::random_seed(request.seed))));
+    const auto np = mp::automatic_number_of_charts(
+        request.automatic,
+        mp::minimum_patch_share(
+            request.patch_share,
+            mp::use_mean_shift(
+                request.use_mean_shift,
+                mp::maximum_growth_iterations(
+                    request.max_iterations,
+                    mp::statistics(&stats, CGAL::parameters::random_seed(request.seed))))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
       count = msseg_tool::run_with_chart_cost(request.distance, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
@@ -169,6 +175,15 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
       "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
       "seed"_a = request.seed, "threads"_a = request.threads,
       "max_iterations"_a = request.max_iterations);
+  if (request.automatic) {
+    const msseg::Chart_count_estimate &c = stats.chart_count;
+    d["chart_count"] = py::dict(
+        "chosen"_a = c.number_of_charts, "maximum"_a = c.maximum, "jumps"_a = c.jumps,
+        "patches"_a = c.patches, "counted_patches"_a = c.counted_patches,
+        "feature_threshold"_a = c.feature_threshold, "minimum_patch_share"_a = c.minimum_patch_share,
+        "smallest_counted_share"_a = c.smallest_counted_share,
+        "largest_uncounted_share"_a = c.largest_uncounted_share);
+  }
   return py::make_tuple(result, d);
 }
 
@@ -177,9 +192,15 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
                         const std::string &chart_cost, long long random_seed, bool literal,
                         bool use_mean_shift, long long maximum_growth_iterations,
                         long long number_of_iterations, double convergence_tolerance,
-                        double mode_merge_tolerance, long long threads, bool return_stats) {
+                        double mode_merge_tolerance, bool automatic_number_of_charts,
+                        double minimum_patch_share, long long threads, bool return_stats) {
   Segment_request request;
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
+  request.automatic = automatic_number_of_charts;
+  if (!(minimum_patch_share > 0 && minimum_patch_share <= 1))
+    throw py::value_error("minimum_patch_share must be in (0, 1], got " +
+                          std::to_string(minimum_patch_share));
+  request.patch_share = minimum_patch_share;
   request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
                                           mode_merge_tolerance, literal);
   request.distance = parse_chart_cost(chart_cost);
@@ -288,6 +309,8 @@ void bind_segmentation(py::module_ &m) {
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
         py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
+        py::arg("automatic_number_of_charts") = false,
+        py::arg("minimum_patch_share") = msseg::Chart_count_defaults::minimum_patch_share,
         py::arg("threads") = 0, py::arg("return_stats") = false,
         "segment_mesh(V, F, charts=20, *, ...) -> labels, or (labels, stats) with "
         "return_stats=True\n\n"

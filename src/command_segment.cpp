@@ -96,6 +96,7 @@ struct Timings {
 nlohmann::ordered_json chart_count_json(const msseg::Chart_count_estimate &c) {
   return {{"chosen", c.number_of_charts},
           {"maximum", c.maximum},
+          {"jumps", c.jumps},
           {"patches", c.patches},
           {"counted_patches", c.counted_patches},
           {"feature_threshold", c.feature_threshold},

@@ -8,6 +8,7 @@
 #define BOOST_TEST_MODULE test_tool_hostile_input
 #include <boost/test/unit_test.hpp>
 
+#include "shapes.h"
 #include "tool_sandbox.h"
 
 #include <sys/stat.h>
@@ -286,6 +287,44 @@ BOOST_AUTO_TEST_CASE(repairable_input_gives_the_documented_result) {
   json = expect_success(box, quads, "--charts 6", 6, "quads with CRLF");
   BOOST_TEST(json["faces"].get<double>() == 12);
   BOOST_TEST(has_repair(json, "triangulated 6 non-triangle faces into 12 triangles"), json.dump());
+}
+
+BOOST_AUTO_TEST_CASE(automatic_chart_count) {
+  // The clean octahedron's faces, each cut into 36 triangles, meet at 70.5 degrees (normals
+  // 1.15 apart, above h_n = 0.3), each a patch of one eighth: eight charts, and the
+  // statistics say why.
+  Sandbox box;
+  const shapes::Soup soup = shapes::subdivided_octahedron(6);
+  const std::string octa =
+      box.write("octahedron.off", tool_test::off_text(soup.points, soup.triangles));
+  nlohmann::json json = expect_success(box, octa, "--charts auto", 288, "auto");
+  BOOST_TEST(json["charts"].get<double>() == 8);
+  BOOST_TEST(json["parameters"]["charts"].get<std::string>() == "auto");
+  BOOST_TEST(json["parameters"]["max_charts"].get<double>() == 50);
+  BOOST_TEST(json["chart_count"]["chosen"].get<double>() == 8);
+  BOOST_TEST(json["chart_count"]["patches"].get<double>() == 8);
+  BOOST_TEST(json["chart_count"]["smallest_counted_share"].get<double>() == 0.125,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(json["chart_count"]["feature_threshold"].get<double>() == 0.3);
+  json = expect_success(box, octa, "--charts auto --max-charts 3", 288, "auto, at most 3");
+  BOOST_TEST(json["charts"].get<double>() == 3);
+  BOOST_TEST(json["chart_count"]["counted_patches"].get<double>() == 8);
+  json = expect_success(box, octa, "--charts 8", 288, "fixed");
+  BOOST_TEST(!json.contains("chart_count"));
+  BOOST_TEST(json["parameters"]["charts"].get<double>() == 8);
+
+  const std::string base = quote(octa) + " -o " + quote(box.out("o.ply")) + " --quiet ";
+  const std::pair<const char *, const char *> refused[] = {
+      {"--charts auto --max-charts 0", "--max-charts must be at least 1"},
+      {"--charts auto --max-charts -2", "--max-charts must be a non-negative integer"},
+      {"--charts 5 --max-charts 5", "--max-charts and --patch-share need --charts auto"},
+      {"--patch-share 0.5", "need --charts auto"},
+      {"--charts auto --patch-share 0", "--patch-share must be in (0, 1]"},
+      {"--charts auto --patch-share 1.5", "--patch-share must be in (0, 1]"},
+      {"--charts AUTO", "--charts must be a positive integer or 'auto', not 'AUTO'"},
+      {"--charts 3x", "--charts must be a positive integer or 'auto', not '3x'"}};
+  for (const auto &[options, needle] : refused)
+    expect_error(box.segment(base + options), needle, options);
 }
 
 BOOST_AUTO_TEST_CASE(chart_counts_at_the_extremes) {

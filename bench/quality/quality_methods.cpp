@@ -13,8 +13,6 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
-#include <cstdlib>
-#include <iostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -32,24 +30,6 @@ std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const Nam
       mesh, charts, boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh)),
       np);
   return labels;
-}
-
-// SCRATCH diagnostic
-void diagnose(const Mesh &mesh) {
-  using V = msseg_tool::Kernel::Vector_3;
-  std::vector<V> n(num_faces(mesh));
-  auto nm = boost::make_iterator_property_map(n.begin(), get(CGAL::face_index, mesh));
-  msseg::Segmentation_statistics st;
-  msseg::mean_shift_face_normals(mesh, nm, mp::statistics(&st));
-  std::cerr << "DIAG hn=" << st.normal_bandwidth << " modes=" << st.modes;
-  for (double f : {0.25, 0.5, 0.75, 1.0}) {
-    for (double sh : {0.05, 0.1, 0.2}) {
-      auto e = msseg::estimate_number_of_charts(
-          mesh, nm, 50, mp::mode_merge_tolerance(f, mp::minimum_patch_share(sh)));
-      std::cerr << " f" << f << "s" << sh << ":" << e.number_of_charts << "/" << e.patches;
-    }
-  }
-  std::cerr << "\n";
 }
 
 } // namespace
@@ -97,8 +77,6 @@ std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh 
                                             std::size_t charts, std::size_t sdf_clusters) {
   if (name == "default")
     return segment(mesh, charts, CGAL::parameters::default_values());
-  if (name == "auto-count" && std::getenv("MSSEG_AUTO_DIAG"))
-    diagnose(mesh);
   if (name == "auto-count")
     return segment(mesh, msseg::Chart_count_defaults::maximum_number_of_charts,
                    mp::automatic_number_of_charts(true));

@@ -14,8 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -48,11 +46,6 @@ inline std::size_t count_significant_patches(std::vector<double> area, double sh
       k = j;
   estimate.smallest_counted_share = k > 0 && total > 0 ? area[k - 1] / total : 0.;
   estimate.largest_uncounted_share = k < area.size() && total > 0 ? area[k] / total : 0.;
-  if (std::getenv("MSSEG_AUTO_AREAS")) { // SCRATCH
-    for (std::size_t j = 0; j < std::min<std::size_t>(area.size(), 40); ++j)
-      std::fprintf(stderr, " %.4f", area[j] / total);
-    std::fprintf(stderr, "\n");
-  }
   return std::max<std::size_t>(1, k);
 }
 
@@ -108,8 +101,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
     std::vector<double> &turn = between.turn;
     auto middle = turn.begin() + turn.size() / 2;
     std::nth_element(turn.begin(), middle, turn.end());
-    if (double(turn.size()) >= shortest && *middle < threshold &&
-        (std::getenv("MSSEG_NO_CONCAVE") || between.bend >= 0)) {
+    if (double(turn.size()) >= shortest && *middle < threshold && between.bend >= 0) {
       const std::uint32_t x = root(pair.first), y = root(pair.second);
       parent[std::max(x, y)] = std::min(x, y);
     }

@@ -118,3 +118,17 @@ def test_the_gil_is_released_while_segmenting(fandisk):
     gaps = np.diff(ticks) if len(ticks) > 1 else [alone]
     # Holding the GIL would stop this loop for the whole C++ run.
     assert max(gaps) < 0.5 * alone, (max(gaps), alone)
+
+
+def test_automatic_chart_count_gives_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
+    V, F, report = fandisk
+    expected, stats = tool_labels(tool, fandisk_path, tmp_path, "--charts", "auto",
+                                  "--max-charts", 30)
+    labels, py_stats = msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True,
+                                          return_stats=True)
+    np.testing.assert_array_equal(file_order(labels, report), expected)
+    assert py_stats["charts"] == stats["charts"] == stats["chart_count"]["chosen"]
+    for key in ("maximum", "jumps", "patches", "counted_patches"):
+        assert py_stats["chart_count"][key] == stats["chart_count"][key], key
+    with pytest.raises(ValueError, match="minimum_patch_share"):
+        msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True, minimum_patch_share=0)
