@@ -83,6 +83,17 @@ done
 "$msseg" render "$bunny" "${smoothed[@]}" -o "$gallery/smoothing_hn.png" \
   --views front --size 800x250
 
+# 4. The automatic chart count (--charts auto): a part where it finds the count, one where not.
+say "automatic chart count: fandisk, mannequin"
+"$msseg" segment "$meshes/fandisk.off" -o "$work/auto-fandisk.ply" --charts auto \
+  --labels "$work/auto-fandisk.seg" --quiet
+"$msseg" render "$meshes/fandisk.off" "$work/auto-fandisk.seg" -o "$gallery/auto_count_fandisk.png" \
+  --views iso --up 0,1,0 --size 400x300
+"$msseg" segment "$head" -o "$work/auto-mannequin.ply" --charts auto \
+  --labels "$work/auto-mannequin.seg" --quiet
+"$msseg" render "$head" "$work/auto-mannequin.seg" -o "$gallery/auto_count_mannequin.png" \
+  --views 0.5,-1,0.3 --up 0,0,1 --size 400x300
+
 vsa_note="Right: VSA (CGAL's \`Variational_shape_approximation\`: L21 metric,
 hierarchical seeding, relaxation, region teleportation), the labels of
 \`msseg compare --methods vsa --save-labels DIR\`."
@@ -120,6 +131,14 @@ mannequin-devil.off, N_c = 30, h_n = 0.3; from left to right h_g = 0.0125, 0.05,
 
 bunny00.off: the original, then \`msseg smooth\` with h_g = 0.03 and, from left to right,
 h_n = 0.2, 0.5, 1.0.
+
+## The number of charts, found automatically (\`--charts auto\`)
+
+| ![](auto_count_fandisk.png) | ![](auto_count_mannequin.png) |
+|---|---|
+| fandisk.off: one chart per crease patch | mannequin-devil.off: one chart, no feature wider than h_n |
+
+See \`doc/manual.md\`, "The number of charts, found automatically".
 EOF
 
 ls -l "$gallery"/*.png >&2

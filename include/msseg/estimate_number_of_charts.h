@@ -190,11 +190,7 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
                                 std::to_string(share));
   const internal::Face_data data = internal::collect_face_data(g, np);
   const internal::Face_graph graph = internal::build_face_graph(g, np);
-  const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),
-                                      internal::default_normal_bandwidth(graph, data));
-  if (!(h_n > 0) || !std::isfinite(h_n))
-    throw std::invalid_argument("normal bandwidth h_n must be a positive finite number, got " +
-                                std::to_string(h_n));
+  const double h_n = internal::normal_bandwidth(graph, data, np);
 
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   std::vector<internal::Vector3> normal(data.size());

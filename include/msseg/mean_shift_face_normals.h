@@ -75,6 +75,19 @@ inline double default_normal_bandwidth(const Face_graph &graph, const Face_data 
                            Mean_shift_defaults::normal_noise_factor * *middle));
 }
 
+/// h_n from the named parameters, or its default; throws unless positive and finite.
+template <class NamedParameters>
+double normal_bandwidth(const Face_graph &graph, const Face_data &data, const NamedParameters &np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),
+                                      default_normal_bandwidth(graph, data));
+  if (!(h_n > 0) || !std::isfinite(h_n))
+    throw std::invalid_argument("normal bandwidth h_n must be a positive finite number, got " +
+                                std::to_string(h_n));
+  return h_n;
+}
+
 } // namespace internal
 
 /// computes, for each face, the unit normal of its mean-shift mode in the 6-D space of face
@@ -197,11 +210,7 @@ mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
   const internal::Face_data data = internal::collect_face_data(g, np);
   const double h_g = internal::absolute_geometric_bandwidth(data, np);
   const internal::Face_graph graph = internal::build_face_graph(g, np);
-  const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),
-                                      internal::default_normal_bandwidth(graph, data));
-  if (!(h_n > 0) || !std::isfinite(h_n))
-    throw std::invalid_argument("normal bandwidth h_n must be a positive finite number, got " +
-                                std::to_string(h_n));
+  const double h_n = internal::normal_bandwidth(graph, data, np);
   const unsigned int max_iterations =
       choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                        Mean_shift_defaults::number_of_iterations);
