@@ -39,6 +39,34 @@ Mesh make_sphere(int n) {
   return mesh;
 }
 
+/// a closed surface of revolution about z, z = 2 cos t and radius sin t (1 - depth
+/// exp(-(cos t / 0.4)^2)) for t in [0, pi]: two round lobes joined by a smooth waist, which is
+/// concave along the meridians. `rings` rings of `segments` vertices between the poles.
+Mesh make_dumbbell(int rings, int segments, double depth) {
+  Mesh mesh;
+  std::vector<std::vector<Mesh::Vertex_index>> ring(rings + 1);
+  for (int i = 0; i <= rings; ++i) {
+    const double t = smoothing_shapes::pi * i / rings, c = std::cos(t);
+    const double r = std::sin(t) * (1 - depth * std::exp(-(c / 0.4) * (c / 0.4)));
+    const int count = i == 0 || i == rings ? 1 : segments;
+    for (int j = 0; j < count; ++j) {
+      const double a = 2 * smoothing_shapes::pi * j / segments;
+      ring[i].push_back(
+          mesh.add_vertex(smoothing_shapes::Point(r * std::cos(a), r * std::sin(a), 2 * c)));
+    }
+  }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const int k = (j + 1) % segments;
+      auto at = [&](int row, int col) { return ring[row][ring[row].size() == 1 ? 0 : col]; };
+      if (i > 0)
+        mesh.add_face(at(i, j), at(i + 1, j), at(i, k));
+      if (i + 1 < rings)
+        mesh.add_face(at(i, k), at(i + 1, j), at(i + 1, k));
+    }
+  return mesh;
+}
+
 /// the charts `segment_mesh` grows with the automatic count, at most `maximum`, in face
 /// order; fills `stats`.
 template <class G, class NamedParameters>
@@ -99,6 +127,21 @@ BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
   BOOST_TEST(c.feature_threshold == stats.normal_bandwidth);
   BOOST_TEST(c.smallest_counted_share == 1. / 6, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(c.largest_uncounted_share == 0.);
+}
+
+BOOST_AUTO_TEST_CASE(a_smooth_concave_waist_keeps_two_lobes_apart) {
+  // Without a waist the surface (an ellipsoid) is convex: mean shift cuts it into bands, and
+  // every band boundary is joined. Waists of depth 0.45 and 0.6 turn the meridian's normal by
+  // 41 and 57 degrees (0.70 and 0.95 apart, over twice h_n = 0.3), concavely: the boundaries
+  // there stay, and the lobes are two charts (the minima rule). Without the concavity test
+  // both come out as one chart. (A waist of depth 0.3 turns by 24 degrees, spread so wide that
+  // mean shift does not cut it: one chart, not asked here.)
+  for (double depth : {0., 0.45, 0.6}) {
+    msseg::Segmentation_statistics stats;
+    automatic_charts(make_dumbbell(60, 48, depth), 50, stats, CGAL::parameters::default_values());
+    BOOST_TEST(stats.charts == (depth == 0 ? 1u : 2u), "depth " << depth);
+    BOOST_TEST(stats.chart_count.jumps > stats.chart_count.patches, "depth " << depth);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(noisy_polyhedra_have_their_face_count) {
