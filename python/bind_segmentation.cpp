@@ -177,12 +177,13 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
       "max_iterations"_a = request.max_iterations);
   if (request.automatic) {
     const msseg::Chart_count_estimate &c = stats.chart_count;
-    d["chart_count"] = py::dict(
-        "chosen"_a = c.number_of_charts, "maximum"_a = c.maximum, "jumps"_a = c.jumps,
-        "patches"_a = c.patches, "counted_patches"_a = c.counted_patches,
-        "feature_threshold"_a = c.feature_threshold, "minimum_patch_share"_a = c.minimum_patch_share,
-        "smallest_counted_share"_a = c.smallest_counted_share,
-        "largest_uncounted_share"_a = c.largest_uncounted_share);
+    d["chart_count"] =
+        py::dict("chosen"_a = c.number_of_charts, "maximum"_a = c.maximum, "jumps"_a = c.jumps,
+                 "patches"_a = c.patches, "counted_patches"_a = c.counted_patches,
+                 "feature_threshold"_a = c.feature_threshold,
+                 "minimum_patch_share"_a = c.minimum_patch_share,
+                 "smallest_counted_share"_a = c.smallest_counted_share,
+                 "largest_uncounted_share"_a = c.largest_uncounted_share);
   }
   return py::make_tuple(result, d);
 }

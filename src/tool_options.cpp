@@ -95,7 +95,7 @@ po::options_description growth_options(Growth_settings &g) {
        "feature-bounded patches (doc/manual.md)")
       ("max-charts", po::value(&g.max_charts)->default_value(g.max_charts),
        "with --charts auto: the most charts it may choose")
-      ("patch-share", po::value(&g.patch_share)->default_value(g.patch_share),
+      ("patch-share", po::value(&g.patch_share)->default_value(g.patch_share, to_text(g.patch_share)),
        "with --charts auto: the smallest patch that counts as a chart, a share of the mean "
        "chart area in (0, 1]; smaller gives more, finer charts")
       ("distance", po::value(&g.distance)->default_value(g.distance),

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The segmentations the quality benchmark scores: msseg with its defaults, with each chart
-// cost, literal and without mean shift, and CGAL's VSA and SDF.
+// The segmentations the quality benchmark scores: msseg with its defaults (N given or found),
+// with each chart cost, literal and without mean shift, and CGAL's VSA and SDF.
 #ifndef MSSEG_BENCH_QUALITY_METHODS_H
 #define MSSEG_BENCH_QUALITY_METHODS_H
 
@@ -13,7 +13,7 @@
 
 namespace quality {
 
-/// the method names in table order: default, feature, crease, mcgim, auto, literal,
+/// the method names in table order: default, auto-count, feature, crease, mcgim, auto, literal,
 /// no-mean-shift, vsa, sdf.
 const std::vector<std::string> &quality_method_names();
 

@@ -136,7 +136,7 @@ h_n = 0.2, 0.5, 1.0.
 
 | ![](auto_count_fandisk.png) | ![](auto_count_mannequin.png) |
 |---|---|
-| fandisk.off: one chart per crease patch | mannequin-devil.off: one chart, no feature wider than h_n |
+| fandisk.off: 15 charts, bounded by its creases | mannequin-devil.off: one chart; its parts meet at no feature wider than h_n |
 
 See \`doc/manual.md\`, "The number of charts, found automatically".
 EOF

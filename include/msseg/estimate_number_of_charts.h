@@ -126,11 +126,12 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 /// piecewise constant, and its jumps are the features. Faces are flood-filled across the edges
 /// whose normals differ by less than h_n, stage 1's normal window: two normals closer than
 /// that lie in each other's window, and mean shift does not keep them apart; each flood is a
-/// patch. Two adjacent patches are then joined where the input itself does not turn: where
-/// the mean difference of the raw normals across their boundary is below h_n too. Taken by
-/// decreasing area, a patch counts while it is at least `minimum_patch_share` times the mean
-/// chart area that counting it gives, the share below which stage 2 takes a chart's seed away.
-/// The count is at least 1 and at most `maximum`. `doc/manual.md` gives the measurements.
+/// patch. Two adjacent patches are then joined where the input bends smoothly and convexly
+/// between them: a boundary at least h_g long, the median difference of the raw normals
+/// across it below h_n too, and the filtered normals turning convexly. The count is the
+/// largest k such that the k largest patches each hold at least `minimum_patch_share` times
+/// the mean chart area of k charts, the share below which stage 2 takes a chart's seed away;
+/// at least 1 and at most `maximum`. `doc/manual.md` gives the reasons and the measurements.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
@@ -154,6 +155,12 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 ///     \cgalParamType{`double`, positive and finite}
 ///     \cgalParamDefault{stage 1's default (see `mean_shift_face_normals()`)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{geometric_bandwidth}
+///     \cgalParamDescription{stage 1's h_g, relative to the longest edge of the bounding box:
+///       patch boundaries shorter than it are not joined (`msseg::parameters`)}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{3 times the mean edge length}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}
 ///     \cgalParamType{a model of `ReadablePropertyMap` from vertices to `Point_3`}
@@ -173,7 +180,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 ///
 /// \returns the count, the patches and the thresholds that chose it
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `maximum` is 0,
-///         `minimum_patch_share` is not in (0, 1], or h_n is not positive and finite
+///         `minimum_patch_share` is not in (0, 1], or a bandwidth is not positive and finite
 template <class FaceGraph, class FaceNormalMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Chart_count_estimate

@@ -34,10 +34,16 @@ namespace msseg {
 ///   \cgalParamNBegin{automatic_number_of_charts}
 ///     \cgalParamDescription{`true` grows the number of charts `estimate_number_of_charts()`
 ///       finds in `normals`, at most `number_of_charts`; it reads that function's parameters
-///       (`minimum_patch_share`, `normal_bandwidth`)
+///       (`minimum_patch_share`, `normal_bandwidth`, `geometric_bandwidth`)
 ///       (`msseg::parameters`)}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_patch_share}
+///     \cgalParamDescription{with `automatic_number_of_charts`: the smallest patch that counts
+///       as a chart, a share of the mean chart area (`msseg::parameters`)}
+///     \cgalParamType{`double`, in (0, 1]}
+///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{the Phase 1 edge cost (`msseg::parameters::chart_cost`)}

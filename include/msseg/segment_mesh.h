@@ -20,7 +20,8 @@ namespace msseg {
 /// \tparam NamedParameters a sequence of named parameters
 ///
 /// \param g the mesh
-/// \param number_of_charts N_c, at least 1; adjusted as in `grow_charts()`
+/// \param number_of_charts N_c, at least 1, or its upper bound under
+///        `automatic_number_of_charts`; adjusted as in `grow_charts()`
 /// \param[out] charts receives chart ids in [0, returned value - 1]
 /// \param np an optional sequence of named parameters among the ones listed below; each one is
 ///        passed to the stage that reads it, and is described in full there
@@ -71,6 +72,19 @@ namespace msseg {
 ///     \cgalParamDescription{the paper to the letter in both stages (`msseg::parameters`)}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{automatic_number_of_charts}
+///     \cgalParamDescription{`true` grows as many charts as `estimate_number_of_charts()`
+///       finds in the filtered normals, at most `number_of_charts` (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_patch_share}
+///     \cgalParamDescription{with `automatic_number_of_charts`: the smallest patch that counts
+///       as a chart, a share of the mean chart area; smaller gives more, finer charts
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double`, in (0, 1]}
+///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{stage 2's Phase 1 edge cost (`msseg::parameters`)}
