@@ -189,9 +189,12 @@ Table resolution_family(const Options &options) {
     const Mesh fine = split_in_four(part.clean, parent);
     std::cerr << name << " (resolution)\n";
     std::vector<std::optional<double>> scores;
+    std::optional<std::size_t> found; // auto-count's charts on the split mesh
     for (const std::string &method : options.methods) {
       const auto coarse_labels = try_method(method, part.clean, part.charts, name);
       const auto fine_labels = try_method(method, fine, part.charts, name + " split");
+      if (fine_labels && method == "auto-count")
+        found = *std::max_element(fine_labels->begin(), fine_labels->end()) + 1;
       if (!coarse_labels || !fine_labels) {
         scores.push_back(std::nullopt);
         continue;
@@ -201,7 +204,7 @@ Table resolution_family(const Options &options) {
         inherited[f] = (*coarse_labels)[parent[f]];
       scores.push_back(matched_area(fine, inherited, *fine_labels));
     }
-    table.add("resolution", name, num_faces(fine), part.charts, scores);
+    table.add("resolution", name, num_faces(fine), part.charts, scores, found);
   }
   return table.table();
 }
