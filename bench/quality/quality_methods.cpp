@@ -36,12 +36,14 @@ std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const Nam
 
 const std::vector<std::string> &quality_method_names() {
   static const std::vector<std::string> names = {
-      "default", "feature", "crease", "mcgim", "auto", "literal", "no-mean-shift", "vsa", "sdf"};
+      "default", "auto-count", "feature",       "crease", "mcgim",
+      "auto",    "literal",    "no-mean-shift", "vsa",    "sdf"};
   return names;
 }
 
 std::string quality_method_descriptions() {
   return "  default        msseg::segment_mesh with no parameter but N (the library's defaults)\n"
+         "  auto-count     automatic_number_of_charts(true), N not given: at most 50 charts\n"
          "  feature        chart_cost(Feature_sensitive_chart_cost()), the paper's eq. 3\n"
          "  crease         chart_cost(Crease_chart_cost())\n"
          "  mcgim          chart_cost(Mcgim_chart_cost())\n"
@@ -75,6 +77,9 @@ std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh 
                                             std::size_t charts, std::size_t sdf_clusters) {
   if (name == "default")
     return segment(mesh, charts, CGAL::parameters::default_values());
+  if (name == "auto-count")
+    return segment(mesh, msseg::Chart_count_defaults::maximum_number_of_charts,
+                   mp::automatic_number_of_charts(true));
   if (name == "feature")
     return segment(mesh, charts, mp::chart_cost(msseg::Feature_sensitive_chart_cost()));
   if (name == "crease")

@@ -5,6 +5,7 @@
 #include <msseg/Chart_growing.h>
 #include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/Feature_sensitive_chart_cost.h>
+#include <msseg/estimate_number_of_charts.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -13,6 +14,52 @@
 #include <functional>
 
 namespace msseg {
+
+namespace internal {
+
+template <class Cost, class FaceGraph, class FaceNormalMap, class FaceChartMap,
+          class NamedParameters>
+std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
+                                  std::size_t number_of_charts, FaceChartMap charts,
+                                  const NamedParameters &np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  CGAL::Real_timer timer;
+  timer.start();
+  Chart_count_estimate estimate;
+  if (choose_parameter(get_parameter(np, internal_np::automatic_number_of_charts), false)) {
+    estimate = estimate_number_of_charts(g, normals, number_of_charts, np);
+    number_of_charts = estimate.number_of_charts;
+  }
+  using Growing = Chart_growing<FaceGraph, Cost>;
+  Growing growing(g, normals, np);
+  // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
+  std::function<bool(double)> callback = choose_parameter(
+      get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  const Stop_reason reason = growing.run(number_of_charts, [&](const Growing &c) {
+    if (!callback)
+      return true;
+    const double seeding =
+        double(c.number_of_charts()) / double(std::max<std::size_t>(1, number_of_charts));
+    return callback(0.9 * std::min(1., seeding));
+  });
+  if (callback)
+    callback(1.0);
+  const std::size_t count = growing.write_charts(charts);
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
+  if (stats) {
+    stats->charts = count;
+    stats->iterations = growing.iterations();
+    stats->stop_reason = reason;
+    stats->removed_seeds = growing.removed_seeds();
+    stats->growth_seconds = timer.time();
+    stats->chart_count = estimate;
+  }
+  return count;
+}
+
+} // namespace internal
 
 /// cuts `g` into charts by Lloyd-style iterated region growing over the face normals
 /// `normals` (Yamauchi et al. 2005, section 3), and returns the number of charts.
@@ -24,13 +71,28 @@ namespace msseg {
 ///
 /// \param g the mesh
 /// \param normals face normals, typically from `mean_shift_face_normals()`
-/// \param number_of_charts N_c, at least 1. It is raised to the number of connected components
+/// \param number_of_charts N_c, at least 1, or its upper bound under
+///        `automatic_number_of_charts`. It is raised to the number of connected components
 ///        (each gets at least one chart) and lowered to the number of faces.
 /// \param[out] charts receives chart ids in [0, returned value - 1]; ids are numbered by
 ///        their lowest face index, and every chart is edge-connected
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{automatic_number_of_charts}
+///     \cgalParamDescription{`true` grows the number of charts `estimate_number_of_charts()`
+///       finds in `normals`, at most `number_of_charts`; it reads that function's parameters
+///       (`minimum_patch_share`, `normal_bandwidth`, `geometric_bandwidth`)
+///       (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_patch_share}
+///     \cgalParamDescription{with `automatic_number_of_charts`: the smallest patch that counts
+///       as a chart, a share of the mean chart area (`msseg::parameters`)}
+///     \cgalParamType{`double`, in (0, 1]}
+///     \cgalParamDefault{`0.1`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{chart_cost}
 ///     \cgalParamDescription{the Phase 1 edge cost (`msseg::parameters::chart_cost`)}
 ///     \cgalParamType{a model of `ChartCost` (`msseg/chart_cost.h`)}
@@ -96,47 +158,8 @@ namespace msseg {
 ///
 /// \returns the number of charts
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
-///         is 0, a normal is not finite, or `chart_distance_epsilon` is not positive
-namespace internal {
-
-template <class Cost, class FaceGraph, class FaceNormalMap, class FaceChartMap,
-          class NamedParameters>
-std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
-                                  std::size_t number_of_charts, FaceChartMap charts,
-                                  const NamedParameters &np) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  CGAL::Real_timer timer;
-  timer.start();
-  using Growing = Chart_growing<FaceGraph, Cost>;
-  Growing growing(g, normals, np);
-  // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
-  std::function<bool(double)> callback = choose_parameter(
-      get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  const Stop_reason reason = growing.run(number_of_charts, [&](const Growing &c) {
-    if (!callback)
-      return true;
-    const double seeding =
-        double(c.number_of_charts()) / double(std::max<std::size_t>(1, number_of_charts));
-    return callback(0.9 * std::min(1., seeding));
-  });
-  if (callback)
-    callback(1.0);
-  const std::size_t count = growing.write_charts(charts);
-  Segmentation_statistics *stats = choose_parameter(
-      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
-  if (stats) {
-    stats->charts = count;
-    stats->iterations = growing.iterations();
-    stats->stop_reason = reason;
-    stats->removed_seeds = growing.removed_seeds();
-    stats->growth_seconds = timer.time();
-  }
-  return count;
-}
-
-} // namespace internal
-
+///         is 0, a normal is not finite, `chart_distance_epsilon` is not positive, or in any
+///         case where `estimate_number_of_charts()` throws it (when automatic)
 template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
