@@ -86,7 +86,7 @@ msseg_tool::Chart_distance parse_chart_cost(const std::optional<std::string> &na
   using D = msseg_tool::Chart_distance;
   if (!name)
     return literal ? D::feature : D::crease_concavity;
-  for (D d : {D::crease_concavity, D::feature, D::crease, D::mcgim, D::automatic})
+  for (D d : msseg_tool::all_chart_distances)
     if (*name == msseg_tool::chart_distance_name(d))
       return d;
   throw std::invalid_argument(

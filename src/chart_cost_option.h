@@ -20,27 +20,6 @@ namespace msseg_tool {
 /// one value per model of `ChartCost` the tool offers.
 enum class Chart_distance { crease_concavity, feature, crease, mcgim, automatic };
 
-/// `crease-concavity` (the default), `feature`, `crease`, `mcgim` or `auto`; throws
-/// `Usage_error` naming the choices (`allow_mcgim` false leaves out `mcgim`, which compare and
-/// benchmark run as ours-mcgim).
-inline Chart_distance parse_chart_distance(const std::string &name, bool allow_mcgim = true) {
-  if (name == "crease-concavity")
-    return Chart_distance::crease_concavity;
-  if (name == "feature")
-    return Chart_distance::feature;
-  if (name == "crease")
-    return Chart_distance::crease;
-  if (name == "mcgim" && allow_mcgim)
-    return Chart_distance::mcgim;
-  if (name == "auto")
-    return Chart_distance::automatic;
-  if (allow_mcgim)
-    throw Usage_error("--distance must be crease-concavity, feature, crease, mcgim or auto, not '" +
-                      name + "'");
-  throw Usage_error("--distance must be crease-concavity, feature, crease or auto, not '" + name +
-                    "' (ours-mcgim runs the mcgim distance)");
-}
-
 /// the `--distance` name of `d`.
 inline const char *chart_distance_name(Chart_distance d) {
   switch (d) {
@@ -55,6 +34,25 @@ inline const char *chart_distance_name(Chart_distance d) {
   default:
     return "feature";
   }
+}
+
+/// every `Chart_distance`, in the order the messages list them.
+inline constexpr Chart_distance all_chart_distances[] = {
+    Chart_distance::crease_concavity, Chart_distance::feature, Chart_distance::crease,
+    Chart_distance::mcgim, Chart_distance::automatic};
+
+/// `crease-concavity` (the default), `feature`, `crease`, `mcgim` or `auto`; throws
+/// `Usage_error` naming the choices (`allow_mcgim` false leaves out `mcgim`, which compare and
+/// benchmark run as ours-mcgim).
+inline Chart_distance parse_chart_distance(const std::string &name, bool allow_mcgim = true) {
+  for (Chart_distance d : all_chart_distances)
+    if (name == chart_distance_name(d) && (allow_mcgim || d != Chart_distance::mcgim))
+      return d;
+  if (allow_mcgim)
+    throw Usage_error("--distance must be crease-concavity, feature, crease, mcgim or auto, not '" +
+                      name + "'");
+  throw Usage_error("--distance must be crease-concavity, feature, crease or auto, not '" + name +
+                    "' (ours-mcgim runs the mcgim distance)");
 }
 
 /// returns `run(np')`, with `np'` = `np` plus `chart_cost` set to the model of `d`.

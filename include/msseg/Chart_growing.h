@@ -256,15 +256,10 @@ private:
     // A zero-cost edge would tie faces at the seed's distance: no farthest face, no new seed.
     if (!(epsilon > 0) || !std::isfinite(epsilon))
       throw std::invalid_argument("chart distance epsilon must be a positive number");
-    auto fim = CGAL::get_initialized_face_index_map(g, np);
-    std::vector<internal::Vector3> normal(data_.size());
-    for (auto f : faces(g)) {
-      const auto n = get(normals, f);
-      normal[get(fim, f)] =
-          internal::Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
-      if (!normal[get(fim, f)].allFinite())
-        throw std::invalid_argument("a face normal given to chart growth is not finite");
-    }
+    std::vector<internal::Vector3> normal = internal::face_normal_vectors(g, normals, np);
+    if (!std::all_of(normal.begin(), normal.end(),
+                     [](const internal::Vector3 &n) { return n.allFinite(); }))
+      throw std::invalid_argument("a face normal given to chart growth is not finite");
     return internal::Seeded_growth<Cost>(
         graph_, std::move(normal), data_.centroid,
         choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon);

@@ -199,13 +199,7 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
   const internal::Face_graph graph = internal::build_face_graph(g, np);
   const double h_n = internal::normal_bandwidth(graph, data, np);
 
-  auto fim = CGAL::get_initialized_face_index_map(g, np);
-  std::vector<internal::Vector3> normal(data.size());
-  for (auto f : faces(g)) {
-    const auto n = get(normals, f);
-    normal[get(fim, f)] =
-        internal::Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
-  }
+  const std::vector<internal::Vector3> normal = internal::face_normal_vectors(g, normals, np);
   Chart_count_estimate estimate;
   estimate.maximum = maximum;
   estimate.feature_threshold = h_n;

@@ -8,6 +8,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -114,6 +115,20 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
     }
   }
   return data;
+}
+
+/// the vectors of the face map `normals` (any kernel's `Vector_3`) by face index.
+template <class FaceGraph, class FaceNormalMap, class NamedParameters>
+std::vector<Vector3> face_normal_vectors(const FaceGraph &g, const FaceNormalMap &normals,
+                                         const NamedParameters &np) {
+  auto fim = CGAL::get_initialized_face_index_map(g, np);
+  std::vector<Vector3> normal(num_faces(g));
+  for (auto f : faces(g)) {
+    const auto n = get(normals, f);
+    normal[get(fim, f)] =
+        Vector3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+  }
+  return normal;
 }
 
 } // namespace internal
