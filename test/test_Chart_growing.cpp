@@ -9,6 +9,7 @@
 #include <msseg/Mcgim_chart_cost.h>
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <queue>
 #include <vector>
@@ -123,6 +124,66 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
                  differ << " of " << compared << " iterations differ, literal " << literal);
       BOOST_TEST(compared >= 11u);
     }
+  }
+}
+
+/// charts grown by hop count from `seeds` over `graph`, ties to the lower chart index.
+std::vector<msseg::internal::Chart_label> hop_charts(const msseg::internal::Face_graph &graph,
+                                                     const std::vector<std::uint32_t> &seeds) {
+  std::vector<msseg::internal::Chart_label> label(num_vertices(graph),
+                                                  msseg::internal::unreached_label);
+  std::vector<std::uint32_t> front;
+  for (std::uint32_t k = 0; k < seeds.size(); ++k) {
+    label[seeds[k]] = {0., k};
+    front.push_back(seeds[k]);
+  }
+  for (double hops = 1; !front.empty(); ++hops) {
+    std::vector<std::uint32_t> next;
+    for (std::uint32_t u : front)
+      for (auto e : make_iterator_range(out_edges(u, graph))) {
+        const std::uint32_t v = target(e, graph);
+        if (label[v].distance > hops ||
+            (label[v].distance == hops && label[v].chart > label[u].chart)) {
+          if (label[v].distance > hops)
+            next.push_back(v);
+          label[v] = {hops, label[u].chart};
+        }
+      }
+    front = next;
+  }
+  return label;
+}
+
+BOOST_AUTO_TEST_CASE(partial_phase_2_gives_the_depths_of_a_full_measure) {
+  // Phase 2 measures again only the depths that the faces which changed chart can change.
+  // Over a run of moving seeds, every depth must equal that of a measure from scratch, on an
+  // open plane, a closed cube, and a cube that starts as one chart without a boundary.
+  namespace mi = msseg::internal;
+  for (const Soup &soup : {plane(12), cube(6), noisy_octahedron(0.3)}) {
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto np = CGAL::parameters::default_values();
+    const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+    const mi::Face_data data = mi::collect_face_data(mesh, np);
+    mi::Chart_interiors partial(graph, data.centroid);
+    CGAL::Random random(11);
+    std::vector<std::uint32_t> seeds(1, 0);
+    std::size_t rounds = 0, differ = 0;
+    for (; rounds < 24; ++rounds) {
+      if (rounds == 1 || rounds == 2)
+        for (int k = 0; k < 5; ++k)
+          seeds.push_back(std::uint32_t(random.get_int(0, int(num_faces(mesh)))));
+      for (std::uint32_t &s : seeds) // a random walk of up to three steps
+        for (int step = random.get_int(0, 4); step > 0; --step)
+          s = target(
+              *std::next(out_edges(s, graph).first, random.get_int(0, int(out_degree(s, graph)))),
+              graph);
+      const std::vector<mi::Chart_label> labels = hop_charts(graph, seeds);
+      mi::Chart_interiors full(graph, data.centroid);
+      partial.most_interior_faces(graph, labels, seeds);
+      full.most_interior_faces(graph, labels, seeds);
+      differ += partial.depths() != full.depths();
+    }
+    BOOST_TEST(differ == 0u, differ << " of " << rounds << " rounds differ");
   }
 }
 

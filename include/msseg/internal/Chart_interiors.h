@@ -10,6 +10,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -19,18 +20,42 @@
 namespace msseg {
 namespace internal {
 
+/// A face's eq. 5 distance from its chart's boundary, and the neighbour it was reached from
+/// (itself on the boundary; `no_index` if the chart has no boundary).
+struct Chart_depth {
+  double value;
+  std::uint32_t parent;
+};
+
+inline double distance_of(const Chart_depth &depth) {
+  return depth.value;
+}
+
+inline bool operator==(const Chart_depth &a, const Chart_depth &b) {
+  return a.value == b.value; // the parent is one of possibly several equally short ways
+}
+inline bool operator!=(const Chart_depth &a, const Chart_depth &b) {
+  return !(a == b);
+}
+
+struct Chart_depth_less {
+  bool operator()(const Chart_depth &a, const Chart_depth &b) const { return a.value < b.value; }
+};
+
 /// Phase 2: the most interior face of every chart, the one with the largest centroid-path
 /// distance (eq. 5) from the chart's boundary, i.e. its faces beside another chart or the
 /// mesh border.
 ///
-/// Between calls, `depth_[f]` is that distance for the charts of `measured_chart_`, each face's
-/// chart at the last call (empty: nothing measured, or chart indices changed since). A chart's
-/// depths depend on its own faces alone, so only charts whose faces changed are measured again.
+/// Between calls, `depth_[f]` is that distance for each face's chart at the last call,
+/// `measured_chart_[f]` (empty: nothing measured, or chart indices changed since). The next
+/// call then measures again only what the faces that changed chart can change: their own
+/// depths, and those reached through them or through a face that is no longer on a boundary
+/// (the subtrees of the shortest-path forest that `parent` links). The depths are the
+/// shortest distances over all paths, so this gives exactly the depths of measuring anew.
 class Chart_interiors {
 public:
   Chart_interiors(const Face_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
-      : step_(num_edges(graph)),
-        depth_(num_vertices(graph), std::numeric_limits<double>::infinity()) {
+      : step_(num_edges(graph)), depth_(num_vertices(graph), unmeasured) {
     for (auto e : make_iterator_range(edges(graph)))
       step_[boost::get(boost::edge_index, graph, e)] =
           (centroid[source(e, graph)] - centroid[target(e, graph)]).norm();
@@ -42,13 +67,16 @@ public:
                                                  const std::vector<Chart_label> &labels,
                                                  const std::vector<std::uint32_t> &seeds) {
     const std::vector<char> changed = changed_charts(labels, seeds.size());
-    measure(graph, labels, changed);
+    if (measured_chart_.size() != labels.size())
+      measure_all(graph, labels);
+    else
+      measure_changes(graph, labels);
     std::vector<std::uint32_t> best(seeds);
     for (std::uint32_t f = 0; f < labels.size(); ++f) {
       const std::uint32_t k = labels[f].chart;
       if (k == no_index || !changed[k])
         continue;
-      const double d = depth_[f], b = depth_[best[k]];
+      const double d = depth_[f].value, b = depth_[best[k]].value;
       if ((std::isinf(d) ? 0. : d) > (std::isinf(b) ? 0. : b))
         best[k] = f;
     }
@@ -61,7 +89,12 @@ public:
   /// forgets the last measure: the next call measures every chart (chart indices changed).
   void invalidate() { measured_chart_.clear(); }
 
+  /// each face's depth at the last call, as `depths()[f].value`.
+  const std::vector<Chart_depth> &depths() const { return depth_; }
+
 private:
+  static constexpr Chart_depth unmeasured{std::numeric_limits<double>::infinity(), no_index};
+
   std::vector<char> changed_charts(const std::vector<Chart_label> &labels,
                                    std::size_t charts) const {
     const bool all = measured_chart_.size() != labels.size();
@@ -78,37 +111,115 @@ private:
     return changed;
   }
 
-  void measure(const Face_graph &graph, const std::vector<Chart_label> &labels,
-               const std::vector<char> &changed) {
-    std::vector<std::vector<std::uint32_t>> boundary_of(changed.size());
+  static bool on_boundary(const Face_graph &graph, const std::vector<Chart_label> &labels,
+                          std::uint32_t f) {
+    bool boundary = out_degree(f, graph) < 3;
+    for (auto e : make_iterator_range(out_edges(f, graph)))
+      boundary = boundary || labels[target(e, graph)].chart != labels[f].chart;
+    return boundary;
+  }
+
+  static std::size_t chart_count(const std::vector<Chart_label> &labels) {
+    std::size_t charts = 0;
+    for (const Chart_label &l : labels)
+      if (l.chart != no_index)
+        charts = std::max<std::size_t>(charts, l.chart + 1);
+    return charts;
+  }
+
+  void measure_all(const Face_graph &graph, const std::vector<Chart_label> &labels) {
+    std::vector<std::vector<std::uint32_t>> boundary_of(chart_count(labels));
     for (std::uint32_t f = 0; f < labels.size(); ++f) {
-      const std::uint32_t k = labels[f].chart;
-      if (k == no_index || !changed[k])
+      if (labels[f].chart == no_index)
         continue;
-      bool boundary = out_degree(f, graph) < 3;
-      for (auto e : make_iterator_range(out_edges(f, graph)))
-        boundary = boundary || labels[target(e, graph)].chart != k;
-      depth_[f] = boundary ? 0. : std::numeric_limits<double>::infinity();
+      const bool boundary = on_boundary(graph, labels, f);
+      depth_[f] = boundary ? Chart_depth{0., f} : unmeasured;
       if (boundary)
-        boundary_of[k].push_back(f);
+        boundary_of[labels[f].chart].push_back(f);
     }
-    // Charts are disjoint, so they are measured in parallel, each by itself: the depths do
-    // not depend on the thread count.
-    tbb::parallel_for(std::size_t(0), changed.size(), [&](std::size_t k) {
-      if (!changed[k])
-        return;
-      dijkstra_growth(
-          graph, boundary_of[k], depth_, std::less<double>(),
-          [this](double d, std::uint32_t, std::uint32_t, std::size_t e) { return d + step_[e]; },
-          [&labels](std::uint32_t u, std::uint32_t v) {
-            return labels[u].chart == labels[v].chart;
-          },
-          [](std::uint32_t) {});
-    });
+    grow_depths_in_parallel(graph, labels, boundary_of);
+  }
+
+  void measure_changes(const Face_graph &graph, const std::vector<Chart_label> &labels) {
+    std::vector<char> stale(labels.size(), 0);
+    std::vector<std::uint32_t> checked; // faces that changed chart, and their neighbours
+    for (std::uint32_t f = 0; f < labels.size(); ++f) {
+      if (measured_chart_[f] == labels[f].chart)
+        continue;
+      mark_stale(graph, f, stale);
+      checked.push_back(f);
+      for (auto e : make_iterator_range(out_edges(f, graph)))
+        checked.push_back(target(e, graph));
+    }
+    std::vector<std::uint32_t> sources;
+    for (std::uint32_t f : checked) {
+      if (labels[f].chart == no_index)
+        continue;
+      const bool was_boundary = depth_[f].parent == f, boundary = on_boundary(graph, labels, f);
+      if (was_boundary && !boundary)
+        mark_stale(graph, f, stale);
+      if (boundary && !was_boundary) {
+        depth_[f] = Chart_depth{0., f};
+        sources.push_back(f);
+      }
+    }
+    // The faces beside stale ones pass their still exact depths on.
+    for (std::uint32_t f = 0; f < labels.size(); ++f) {
+      if (!stale[f] || labels[f].chart == no_index)
+        continue;
+      for (auto e : make_iterator_range(out_edges(f, graph))) {
+        const std::uint32_t g = target(e, graph);
+        if (!stale[g] && labels[g].chart == labels[f].chart && depth_[g].parent != no_index)
+          sources.push_back(g);
+      }
+    }
+    std::vector<std::vector<std::uint32_t>> sources_of(chart_count(labels));
+    for (std::uint32_t f : sources)
+      sources_of[labels[f].chart].push_back(f);
+    grow_depths_in_parallel(graph, labels, sources_of);
+  }
+
+  // Clears the depth of `f` and of every face whose depth was reached through it.
+  void mark_stale(const Face_graph &graph, std::uint32_t f, std::vector<char> &stale) {
+    if (stale[f])
+      return;
+    std::vector<std::uint32_t> stack(1, f);
+    stale[f] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t u = stack.back();
+      stack.pop_back();
+      depth_[u] = unmeasured;
+      for (auto e : make_iterator_range(out_edges(u, graph))) {
+        const std::uint32_t v = target(e, graph);
+        if (!stale[v] && depth_[v].parent == u) {
+          stale[v] = 1;
+          stack.push_back(v);
+        }
+      }
+    }
+  }
+
+  // Charts are disjoint, so they are measured in parallel, each by itself from
+  // `sources_of[chart]`: the depths do not depend on the thread count.
+  void grow_depths_in_parallel(const Face_graph &graph, const std::vector<Chart_label> &labels,
+                               const std::vector<std::vector<std::uint32_t>> &sources_of) {
+    tbb::parallel_for(std::size_t(0), sources_of.size(),
+                      [&](std::size_t k) { grow_depths(graph, labels, sources_of[k]); });
+  }
+
+  void grow_depths(const Face_graph &graph, const std::vector<Chart_label> &labels,
+                   const std::vector<std::uint32_t> &sources) {
+    dijkstra_growth<Settling_order::by_value>(
+        graph, sources, depth_, Chart_depth_less(),
+        [this](const Chart_depth &d, std::uint32_t u, std::uint32_t, std::size_t e) {
+          return Chart_depth{d.value + step_[e], u};
+        },
+        [&labels](std::uint32_t u, std::uint32_t v) { return labels[u].chart == labels[v].chart; },
+        [](std::uint32_t) {});
   }
 
   std::vector<double> step_; // eq. 5's edge length: the distance between the two centroids
-  std::vector<double> depth_;
+  std::vector<Chart_depth> depth_;
   std::vector<std::uint32_t> measured_chart_;
 };
 

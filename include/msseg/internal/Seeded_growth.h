@@ -67,10 +67,13 @@ public:
       moved[k] = seeds[k] != grown_seeds_[k];
       any_moved = any_moved || moved[k];
     }
+    std::vector<std::uint32_t> cleared;
     if (any_moved)
-      for (Chart_label &l : label_)
-        if (l.chart != no_index && moved[l.chart])
-          l = unreached_label;
+      for (std::uint32_t f = 0; f < label_.size(); ++f)
+        if (label_[f].chart != no_index && moved[label_[f].chart]) {
+          label_[f] = unreached_label;
+          cleared.push_back(f);
+        }
     std::vector<std::uint32_t> sources;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       if (!moved[k])
@@ -78,8 +81,7 @@ public:
       label_[seeds[k]] = Chart_label{0., std::uint32_t(k)};
       sources.push_back(seeds[k]);
     }
-    if (any_moved)
-      append_faces_beside_unreached(graph, sources);
+    append_faces_beside(graph, cleared, sources);
     relax(graph, sources);
     grown_seeds_ = seeds;
   }
@@ -96,7 +98,7 @@ private:
   }
 
   void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources) {
-    dijkstra_growth(
+    dijkstra_growth<Settling_order::by_value>(
         graph, sources, label_, Chart_label_less(),
         [this](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
           return Chart_label{l.distance + static_weight_[e], l.chart};
@@ -108,7 +110,7 @@ private:
   void grow_chart_dependent(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
     if constexpr (is_chart_dependent_cost<Cost>::value) {
       std::vector<typename Cost::Chart_state> chart(seeds.size(), cost_.empty_chart());
-      dijkstra_growth(
+      dijkstra_growth<Settling_order::by_value_then_face>(
           graph, seeds, label_, Chart_label_less(),
           [&](const Chart_label &l, std::uint32_t u, std::uint32_t v, std::size_t) {
             return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_),
@@ -119,16 +121,17 @@ private:
     }
   }
 
-  void append_faces_beside_unreached(const Face_graph &graph,
-                                     std::vector<std::uint32_t> &sources) const {
-    for (std::uint32_t f = 0; f < label_.size(); ++f) {
-      if (label_[f].chart == no_index)
-        continue;
+  // The reached faces beside the cleared ones still unreached: their charts grow back into
+  // the cleared faces. (Faces unreached before were in components without a seed, and border
+  // none that are reached.)
+  void append_faces_beside(const Face_graph &graph, const std::vector<std::uint32_t> &cleared,
+                           std::vector<std::uint32_t> &sources) const {
+    for (std::uint32_t f : cleared) {
+      if (label_[f].chart != no_index)
+        continue; // a moved seed
       for (auto e : make_iterator_range(out_edges(f, graph)))
-        if (label_[target(e, graph)].chart == no_index) {
-          sources.push_back(f);
-          break;
-        }
+        if (label_[target(e, graph)].chart != no_index)
+          sources.push_back(target(e, graph));
     }
   }
 
