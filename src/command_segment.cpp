@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "mesh_io.h"
 #include "mesh_writers.h"
+#include "peak_memory.h"
 #include "render_png.h"
 #include "tool_options.h"
 
@@ -128,6 +129,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                    {"mean_shift", s.mean_shift_seconds},
                    {"growth", s.growth_seconds},
                    {"write", t.write}};
+  js["peak_resident_megabytes"] = peak_resident_megabytes();
   nlohmann::ordered_json charts = o.growth.charts;
   if (o.growth.automatic_charts)
     charts = "auto";

@@ -116,6 +116,8 @@ nlohmann::json expect_success(const Sandbox &box, const std::string &input,
     BOOST_TEST((x >= 0 && x < charts), what << ": label " << x << " of " << charts << " charts");
   BOOST_TEST(json["stop_reason"].get<std::string>() != "", what);
   BOOST_TEST(json["stop_reason"].get<std::string>() != "not run", what);
+  // Resident memory includes at least the pages of the 2.5 MB binary that ran.
+  BOOST_TEST(json["peak_resident_megabytes"].get<double>() > 1., what);
   return json;
 }
 
