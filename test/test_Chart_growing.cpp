@@ -9,6 +9,7 @@
 #include <msseg/Mcgim_chart_cost.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <queue>
@@ -125,6 +126,32 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
       BOOST_TEST(compared >= 11u);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_radix_heap_pops_in_key_order) {
+  // Dijkstra pushes keys no smaller than the last popped; the heap must hand every entry back
+  // in non-decreasing key order, across ties, -0, the smallest denormal and huge keys.
+  using Entry = std::pair<double, int>;
+  const auto key_of = [](const Entry &e) { return e.first; };
+  msseg::internal::Radix_heap<Entry, decltype(key_of)> heap(key_of);
+  CGAL::Random random(3);
+  std::vector<double> keys = {-0., 0., std::ldexp(1., -1074), 1., 1., 1e300};
+  int pushed = 0, popped = 0;
+  for (double k : keys)
+    heap.push(Entry(k, pushed++));
+  double last = -1;
+  while (!heap.empty()) {
+    const Entry top = heap.pop();
+    ++popped;
+    BOOST_TEST(top.first >= last);
+    last = top.first;
+    if (pushed < 2000 && last < 1e300) // a Dijkstra-like front: keys at and above the last one
+      for (int n = random.get_int(1, 3); n > 0; --n)
+        heap.push(
+            Entry(last + (random.get_int(0, 4) == 0 ? 0. : random.get_double(0, 2)), pushed++));
+  }
+  BOOST_TEST(popped == pushed);
+  BOOST_TEST(pushed > 1000);
 }
 
 /// charts grown by hop count from `seeds` over `graph`, ties to the lower chart index.
