@@ -87,7 +87,7 @@ Mesh_repair_report polygon_soup_to_triangle_mesh_with_repair(
   const internal::Polygon_triangles pieces =
       internal::triangulate_polygons(points, polygons, dropped, report); // 3
   std::vector<internal::Triangle> triangles =
-      internal::remove_duplicate_triangles(pieces, report); // 4
+      internal::remove_duplicate_triangles(pieces, points.size(), report); // 4
   internal::map_dropped_polygons_to_neighbours(polygons, dropped, triangles, points.size(),
                                                report.input_face_to_face); // 2, now 4 is done
   internal::remove_isolated_vertices(points, triangles, report);           // 5

@@ -8,9 +8,9 @@
 
 #include <msseg/Mesh_repair_report.h>
 #include <msseg/input_error.h>
-#include <msseg/internal/check_OFF_bytes.h>
 #include <msseg/internal/check_PLY_bytes.h>
 #include <msseg/internal/explain_reader_failure.h>
+#include <msseg/internal/parse_OFF_text.h>
 #include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <CGAL/IO/OBJ.h>
@@ -44,9 +44,20 @@ inline std::string lower_extension(std::string format) {
   return format;
 }
 
-/// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"),
-/// with the same per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked
-/// bytes. `upper` is the format's name in the messages.
+/// all the bytes of `in`, read in blocks (a character at a time costs a tenth of a second on
+/// a 9 MB file).
+inline std::string read_all_bytes(std::istream &in) {
+  std::string bytes;
+  std::vector<char> block(1 << 16);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
+    bytes.append(block.data(), static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+/// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"):
+/// OFF with msseg's checking parser, the others with the per-format readers
+/// `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes. `upper` is the format's
+/// name in the messages.
 template <class Point>
 void read_checked_polygon_soup(const std::string &bytes, const std::string &type,
                                const std::string &upper, std::vector<Point> &points,
@@ -54,8 +65,8 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
   bool ok = false;
   try {
     if (type == "off") {
-      std::istringstream text(checked_OFF_text(bytes));
-      ok = CGAL::IO::read_OFF(text, points, polygons, CGAL::parameters::verbose(false));
+      parse_OFF_text(bytes, points, polygons);
+      return;
     } else if (type == "ply") {
       check_PLY_bytes(bytes);
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
@@ -119,7 +130,7 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
   if (type != "off" && type != "obj" && type != "ply" && type != "stl")
     throw Input_error("unsupported format '" + format.substr(0, 30) +
                       "' (expected off, obj, ply or stl)");
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string bytes = internal::read_all_bytes(in);
   if (bytes.empty())
     throw Input_error("empty file");
   std::string upper = type;

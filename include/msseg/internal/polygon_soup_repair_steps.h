@@ -13,6 +13,7 @@
 #include <msseg/Mesh_repair_report.h>
 #include <msseg/input_error.h>
 #include <msseg/internal/text_cursor.h>
+#include <msseg/internal/triangles_around_vertices.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -33,7 +34,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -43,15 +43,6 @@ namespace internal {
 using Triangle = std::array<std::size_t, 3>;
 using Polygons = std::vector<std::vector<std::size_t>>;
 constexpr std::size_t no_face = std::numeric_limits<std::size_t>::max();
-
-struct Triangle_hash {
-  std::size_t operator()(const Triangle &t) const {
-    std::size_t h = t[0];
-    h = h * 1000003u ^ t[1];
-    h = h * 1000003u ^ t[2];
-    return h;
-  }
-};
 
 /// adds the line `before + plural(n, noun) + after` to `report.actions` when `n > 0`.
 inline void add_action(Mesh_repair_report &report, std::size_t n, const std::string &before,
@@ -207,29 +198,32 @@ Polygon_triangles triangulate_polygons(const std::vector<Point> &points, const P
   return result;
 }
 
-/// step 4: the triangles of `pieces` without those that have the same three vertices as an
-/// earlier one (either orientation). Sets `report.input_face_to_face[i]` to the triangle that
-/// polygon i's first triangle became (itself or its twin), `no_face` for a dropped polygon.
+/// step 4: the triangles of `pieces` (indices below `number_of_points`) without those that
+/// have the same three vertices as an earlier one (either orientation). Sets
+/// `report.input_face_to_face[i]` to the triangle that polygon i's first triangle became
+/// (itself or its twin), `no_face` for a dropped polygon.
 inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles &pieces,
+                                                        std::size_t number_of_points,
                                                         Mesh_repair_report &report) {
   const std::size_t polygons = pieces.first.size() - 1;
   report.input_face_to_face.assign(polygons, no_face);
+  const std::vector<std::size_t> twin =
+      first_triangles_with_same_vertices(number_of_points, pieces.triangles);
+  std::vector<std::size_t> kept(pieces.triangles.size()); // piece -> triangle
   std::vector<Triangle> triangles;
-  triangles.reserve(polygons);
-  std::unordered_map<Triangle, std::size_t, Triangle_hash> triangle_of;
-  triangle_of.reserve(polygons);
-  for (std::size_t i = 0; i < polygons; ++i)
-    for (std::size_t p = pieces.first[i]; p < pieces.first[i + 1]; ++p) {
-      Triangle key = pieces.triangles[p];
-      std::sort(key.begin(), key.end());
-      auto inserted = triangle_of.emplace(key, triangles.size());
-      if (inserted.second)
-        triangles.push_back(pieces.triangles[p]);
-      else
-        ++report.removed_duplicate_faces;
-      if (p == pieces.first[i])
-        report.input_face_to_face[i] = inserted.first->second;
+  triangles.reserve(pieces.triangles.size());
+  for (std::size_t p = 0; p < pieces.triangles.size(); ++p) {
+    if (twin[p] == p) {
+      kept[p] = triangles.size();
+      triangles.push_back(pieces.triangles[p]);
+    } else {
+      kept[p] = kept[twin[p]];
+      ++report.removed_duplicate_faces;
     }
+  }
+  for (std::size_t i = 0; i < polygons; ++i)
+    if (pieces.first[i] < pieces.first[i + 1])
+      report.input_face_to_face[i] = kept[pieces.first[i]];
   add_action(report, report.removed_duplicate_faces, "removed ", "duplicate face",
              " (same vertices as an earlier face), each labelled like its twin");
   return triangles;
@@ -297,6 +291,8 @@ template <class Point>
 void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &triangles,
                           Mesh_repair_report &report) {
   namespace PMP = CGAL::Polygon_mesh_processing;
+  if (is_oriented_manifold_triangle_soup(points.size(), triangles))
+    return; // CGAL would reverse, cut and split nothing
   Orientation_counter counter(report);
   PMP::orient_polygon_soup(points, triangles, CGAL::parameters::visitor(counter));
   add_action(report, report.reversed_faces, "reversed ", "face",

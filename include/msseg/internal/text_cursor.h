@@ -11,8 +11,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
+#include <charconv>
 #include <cstdlib>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace msseg {
@@ -48,6 +51,19 @@ inline Number_kind classify_number(const std::string &token, double &value) {
   if (std::isinf(value))
     return Number_kind::infinite; // a finite literal beyond DBL_MAX, e.g. 1e999
   return Number_kind::number;
+}
+
+/// `classify_number()` without a copy: tokens made of the characters of decimal numbers alone
+/// are read with `std::from_chars` (correctly rounded, as glibc's `strtod` that `operator>>`
+/// calls); any other token, and any `from_chars` refuses or reads in part, goes the slow way.
+inline Number_kind classify_number(std::string_view token, double &value) {
+  if (!token.empty() && token[0] != '+' &&
+      token.find_first_not_of("0123456789.eE+-") == std::string_view::npos) {
+    const std::from_chars_result r = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (r.ec == std::errc() && r.ptr == token.data() + token.size() && std::isfinite(value))
+      return Number_kind::number;
+  }
+  return classify_number(std::string(token), value);
 }
 
 inline bool is_space(char c) {
