@@ -65,8 +65,7 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
   bool ok = false;
   try {
     if (type == "off") {
-      parse_OFF_text(bytes, points, polygons);
-      return;
+      ok = parse_OFF_text(bytes, points, polygons);
     } else if (type == "ply") {
       check_PLY_bytes(bytes);
       std::istringstream data(bytes, std::ios::in | std::ios::binary);

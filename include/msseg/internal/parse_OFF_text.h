@@ -195,17 +195,21 @@ inline void read_OFF_face_lines(Text_cursor &in, std::size_t nf, std::size_t nv,
 
 /// reads the ASCII OFF `text` into a polygon soup. Colours, normals and texture coordinates
 /// (`COFF`, `NOFF`, `STOFF`, ...) are ignored; binary, homogeneous and n-dimensional OFF are
-/// refused.
+/// refused. Returns false where CGAL's `read_OFF()` failed on such text: a file without faces
+/// whose last vertex line ends without a line break (its stream hit the end in that line).
 /// \throws msseg::Input_error naming the problem and the line.
 template <class Point>
-void parse_OFF_text(const std::string &text, std::vector<Point> &points,
+bool parse_OFF_text(const std::string &text, std::vector<Point> &points,
                     std::vector<std::vector<std::size_t>> &polygons) {
   Text_cursor in(text);
   std::size_t keyword_begin = 0;
   read_OFF_keyword(in, keyword_begin);
   const std::array<std::size_t, 2> counts = read_OFF_counts(in);
   read_OFF_vertex_lines(in, counts[0], points);
+  if (counts[0] > 0 && counts[1] == 0 && in.at_end() && text.back() != '\n')
+    return false;
   read_OFF_face_lines(in, counts[1], counts[0], polygons);
+  return true;
 }
 
 } // namespace internal

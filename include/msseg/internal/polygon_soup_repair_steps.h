@@ -97,6 +97,15 @@ void check_polygon_soup(const std::vector<Point> &points, const Polygons &polygo
 template <class Point>
 void merge_duplicate_vertices(std::vector<Point> &points, Polygons &polygons,
                               Mesh_repair_report &report) {
+  // CGAL's std::map costs more than sorting a copy; with no duplicate it would change nothing
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  const typename Kernel::Less_xyz_3 less = Kernel().less_xyz_3_object();
+  std::vector<Point> sorted(points);
+  std::sort(sorted.begin(), sorted.end(), less);
+  if (std::adjacent_find(sorted.begin(), sorted.end(), [&](const Point &a, const Point &b) {
+        return !less(a, b);
+      }) == sorted.end())
+    return;
   report.merged_duplicate_vertices =
       CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup(points, polygons);
   add_action(report, report.merged_duplicate_vertices, "merged ", "vertex",

@@ -66,8 +66,9 @@ inline Number_kind classify_number(std::string_view token, double &value) {
   return classify_number(std::string(token), value);
 }
 
+/// `std::isspace` in the "C" locale, which CGAL's streams use, without a library call.
 inline bool is_space(char c) {
-  return std::isspace(static_cast<unsigned char>(c)) != 0;
+  return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
 /// splits on white space.
