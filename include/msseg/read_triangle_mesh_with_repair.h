@@ -10,6 +10,7 @@
 #include <msseg/input_error.h>
 #include <msseg/internal/check_PLY_bytes.h>
 #include <msseg/internal/explain_reader_failure.h>
+#include <msseg/internal/parse_OBJ_text.h>
 #include <msseg/internal/parse_OFF_text.h>
 #include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
 
@@ -55,9 +56,9 @@ inline std::string read_all_bytes(std::istream &in) {
 }
 
 /// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"):
-/// OFF with msseg's checking parser, the others with the per-format readers
-/// `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes. `upper` is the format's
-/// name in the messages.
+/// OFF with msseg's checking parser, plain OBJ with msseg's parser, the rest with the
+/// per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes.
+/// `upper` is the format's name in the messages.
 template <class Point>
 void read_checked_polygon_soup(const std::string &bytes, const std::string &type,
                                const std::string &upper, std::vector<Point> &points,
@@ -71,8 +72,13 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
       ok = CGAL::IO::read_PLY(data, points, polygons, CGAL::parameters::verbose(false));
     } else if (type == "obj") {
-      std::istringstream text(bytes);
-      ok = CGAL::IO::read_OBJ(text, points, polygons, CGAL::parameters::verbose(false));
+      ok = parse_plain_OBJ_text(bytes, points, polygons);
+      if (!ok) { // not plain: CGAL's reader, quirks and all
+        points.clear();
+        polygons.clear();
+        std::istringstream text(bytes);
+        ok = CGAL::IO::read_OBJ(text, points, polygons, CGAL::parameters::verbose(false));
+      }
     } else {
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
       ok = CGAL::IO::read_STL(data, points, polygons, CGAL::parameters::verbose(false));

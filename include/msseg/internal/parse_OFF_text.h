@@ -132,8 +132,8 @@ void read_OFF_vertex_lines(Text_cursor &in, std::size_t nv, std::vector<Point> &
       case Number_kind::nan:
         fail_file("OFF", OFF_item("vertex", v, line) + " has a NaN coordinate");
       case Number_kind::infinite:
-        fail_file("OFF", OFF_item("vertex", v, line) + " has an infinite coordinate ('" + shown +
-                             "')");
+        fail_file("OFF",
+                  OFF_item("vertex", v, line) + " has an infinite coordinate ('" + shown + "')");
       case Number_kind::not_a_number:
         fail_file("OFF", OFF_item("vertex", v, line) + ": '" + shown + "' is not a number");
       case Number_kind::number:
@@ -185,9 +185,8 @@ inline void read_OFF_face_lines(Text_cursor &in, std::size_t nf, std::size_t nv,
                              std::string(words[j].substr(0, 30)) +
                              "' is not a non-negative integer");
       if (index >= nv)
-        fail_file("OFF", OFF_item("face", f, line) + " has vertex index " +
-                             std::to_string(index) + ", out of range (" +
-                             std::to_string(nv) + " vertices)");
+        fail_file("OFF", OFF_item("face", f, line) + " has vertex index " + std::to_string(index) +
+                             ", out of range (" + std::to_string(nv) + " vertices)");
       polygon.push_back(index);
     }
   }

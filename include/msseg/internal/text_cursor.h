@@ -9,9 +9,9 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <charconv>
 #include <cstdlib>
 #include <string>
 #include <string_view>
@@ -59,7 +59,8 @@ inline Number_kind classify_number(const std::string &token, double &value) {
 inline Number_kind classify_number(std::string_view token, double &value) {
   if (!token.empty() && token[0] != '+' &&
       token.find_first_not_of("0123456789.eE+-") == std::string_view::npos) {
-    const std::from_chars_result r = std::from_chars(token.data(), token.data() + token.size(), value);
+    const std::from_chars_result r =
+        std::from_chars(token.data(), token.data() + token.size(), value);
     if (r.ec == std::errc() && r.ptr == token.data() + token.size() && std::isfinite(value))
       return Number_kind::number;
   }

@@ -40,9 +40,9 @@ struct Triangles_around_vertices {
       for (unsigned char c = 0; c < (every_corner ? 3 : 1); ++c) {
         const auto &t = triangles[i];
         const unsigned char k =
-            every_corner ? c
-                         : static_cast<unsigned char>(std::min_element(t.begin(), t.end()) -
-                                                      t.begin());
+            every_corner
+                ? c
+                : static_cast<unsigned char>(std::min_element(t.begin(), t.end()) - t.begin());
         const std::size_t slot = first[t[k] + 1]++;
         triangle[slot] = i;
         corner[slot] = k;
@@ -70,11 +70,11 @@ std::vector<std::size_t> first_triangles_with_same_vertices(std::size_t number_o
     }
     std::sort(others.begin(), others.end());
     for (std::size_t i = 0; i < others.size(); ++i)
-      twin[std::get<2>(others[i])] =
-          i > 0 && std::get<0>(others[i]) == std::get<0>(others[i - 1]) &&
-                  std::get<1>(others[i]) == std::get<1>(others[i - 1])
-              ? twin[std::get<2>(others[i - 1])]
-              : std::get<2>(others[i]);
+      twin[std::get<2>(others[i])] = i > 0 &&
+                                             std::get<0>(others[i]) == std::get<0>(others[i - 1]) &&
+                                             std::get<1>(others[i]) == std::get<1>(others[i - 1])
+                                         ? twin[std::get<2>(others[i - 1])]
+                                         : std::get<2>(others[i]);
   }
   return twin;
 }
@@ -87,7 +87,8 @@ inline bool is_single_fan(std::vector<std::pair<std::size_t, std::size_t>> &by_p
   std::sort(by_next.begin(), by_next.end());
   const std::size_t k = by_previous.size();
   for (std::size_t i = 1; i < k; ++i)
-    if (by_previous[i].first == by_previous[i - 1].first || by_next[i].first == by_next[i - 1].first)
+    if (by_previous[i].first == by_previous[i - 1].first ||
+        by_next[i].first == by_next[i - 1].first)
       return false; // a directed edge met twice: orientation or manifoldness to repair
   // walk forward (the triangle whose previous vertex is our next), then backward
   auto find = [](const std::vector<std::pair<std::size_t, std::size_t>> &sorted, std::size_t key) {
@@ -122,7 +123,8 @@ bool is_oriented_manifold_triangle_soup(std::size_t number_of_vertices,
     by_next.clear();
     for (std::size_t s = around.begin(v); s < around.end(v); ++s) {
       const auto &t = triangles[around.triangle[s]];
-      const std::size_t previous = t[(around.corner[s] + 2) % 3], next = t[(around.corner[s] + 1) % 3];
+      const std::size_t previous = t[(around.corner[s] + 2) % 3],
+                        next = t[(around.corner[s] + 1) % 3];
       by_previous.emplace_back(previous, next);
       by_next.emplace_back(next, previous);
     }

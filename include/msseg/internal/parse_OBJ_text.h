@@ -1,0 +1,120 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Reading OBJ text from memory, for the files CGAL 5.5's `read_OBJ()` reads plainly: `v` lines
+// of three decimal numbers, `f` lines of indices (with optional `/vt/vn` parts) separated by
+// spaces, comments, `vt`, `vn` and grouping lines. It gives the soup that reader gives, an order
+// of magnitude faster (numbers with `std::from_chars`, correctly rounded like the `strtod`
+// behind `operator>>`). Any other line, or a file that reader would refuse, makes it give up,
+// and the caller runs CGAL's reader, whose quirks (an index read by `operator>>` into an int,
+// then `ignore(256, ' ')`) stay where they are.
+#ifndef MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
+#define MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
+
+#include <msseg/internal/text_cursor.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+/// the next white-space delimited word of `line` from `i` on ("" at the end); leaves `i` after it.
+inline std::string_view next_OBJ_word(std::string_view line, std::size_t &i) {
+  while (i < line.size() && is_space(line[i]))
+    ++i;
+  const std::size_t begin = i;
+  while (i < line.size() && !is_space(line[i]))
+    ++i;
+  return line.substr(begin, i - begin);
+}
+
+/// reads the index of the `f` line word `word` as `operator>>` into an int reads it, when the
+/// word is plain: an optional '-', at most 9 digits, then nothing or '/' and at most 254 more
+/// characters (which `ignore(256, ' ')` skips with the space after them).
+inline bool read_plain_OBJ_index(std::string_view word, int &index) {
+  const std::size_t sign = !word.empty() && word[0] == '-' ? 1 : 0;
+  std::size_t k = sign;
+  while (k < word.size() && k - sign < 10 && word[k] >= '0' && word[k] <= '9')
+    ++k;
+  if (k == sign || k - sign > 9 || (k < word.size() && word[k] != '/') || word.size() - k > 254)
+    return false;
+  index = 0;
+  for (std::size_t d = sign; d < k; ++d)
+    index = 10 * index + (word[d] - '0');
+  if (sign)
+    index = -index;
+  return true;
+}
+
+/// reads the words after `f` on `line` (from `i`) into `polygon` as CGAL's reader does, with
+/// `points` vertices read so far; keeps the lowest and highest index met in `lowest`, `highest`.
+/// Returns false when the line is not plain.
+inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_t points,
+                                std::vector<std::size_t> &polygon, int &lowest, int &highest) {
+  for (;;) {
+    const std::string_view word = next_OBJ_word(line, i);
+    if (word.empty())
+      return true;
+    int index = 0;
+    if (!read_plain_OBJ_index(word, index))
+      return false;
+    // the word must end the line or be followed by a space: ignore(256, ' ') skips to one
+    if (i < line.size() && line[i] != ' ') {
+      std::size_t j = i;
+      if (!next_OBJ_word(line, j).empty())
+        return false;
+    }
+    if (index < 1) {
+      polygon.push_back(static_cast<std::size_t>(static_cast<int>(points) + index)); // relative
+      lowest = std::min(lowest, index);
+    } else {
+      polygon.push_back(static_cast<std::size_t>(index - 1));
+      highest = std::max(highest, index - 1);
+    }
+  }
+}
+
+/// reads the plain OBJ text `text` into a polygon soup, as CGAL's `read_OBJ()` would; returns
+/// false, with `points` and `polygons` in any state, when `text` is not plain or that reader
+/// would fail on it.
+template <class Point>
+bool parse_plain_OBJ_text(const std::string &text, std::vector<Point> &points,
+                          std::vector<std::vector<std::size_t>> &polygons) {
+  const std::string_view all(text);
+  int lowest = 1, highest = -1;
+  for (std::size_t begin = 0; begin < all.size();) {
+    std::size_t end = all.find('\n', begin);
+    if (end == std::string_view::npos)
+      end = all.size();
+    const std::string_view line = all.substr(begin, end - begin);
+    begin = end + 1;
+    std::size_t i = 0;
+    const std::string_view keyword = next_OBJ_word(line, i);
+    if (keyword == "v") {
+      double xyz[3] = {0, 0, 0};
+      for (double &c : xyz) {
+        const std::string_view word = next_OBJ_word(line, i);
+        if (word.empty() || word[0] == '+' || classify_number(word, c) != Number_kind::number)
+          return false;
+      }
+      points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    } else if (keyword == "f") {
+      if (!read_plain_OBJ_face(line, i, points.size(), polygons.emplace_back(), lowest, highest))
+        return false;
+    } else if (!(keyword.empty() || keyword[0] == '#' || keyword == "vt" || keyword == "vn" ||
+                 keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" ||
+                 keyword == "mtllib")) {
+      return false;
+    }
+  }
+  const int n = static_cast<int>(points.size());
+  return !points.empty() && !polygons.empty() && highest <= n && lowest >= -n;
+}
+
+} // namespace internal
+} // namespace msseg
+
+#endif // MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
