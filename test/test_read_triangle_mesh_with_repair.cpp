@@ -12,6 +12,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -411,4 +412,67 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_polyhedron) {
   for (auto v : vertices_around_face(halfedge(*f, polyhedron), polyhedron))
     sum.insert(v->point().x() + 2 * v->point().y() + 4 * v->point().z());
   BOOST_CHECK(sum == std::set<double>({1, 2, 4}));
+}
+
+BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_coordinates_read_exactly) {
+  // Decimal forms that 6, 15 or 17 significant digits, or a reader that is not correctly
+  // rounded, get wrong: the compiler's conversion of the same literals is the reference.
+  const std::vector<std::string> text = {"0.1",
+                                         "0.30000000000000004",
+                                         "1.23456789e-7",
+                                         "1000000.123456789",
+                                         "2.2250738585072011e-308",
+                                         "4.9e-324",
+                                         "9007199254740993",
+                                         "1",
+                                         "1e-400",
+                                         "-0.0",
+                                         ".7",
+                                         "123456.7890123e+2"};
+  const std::vector<double> value = {0.1,
+                                     0.30000000000000004,
+                                     1.23456789e-7,
+                                     1000000.123456789,
+                                     2.2250738585072011e-308,
+                                     4.9e-324,
+                                     9007199254740993.0,
+                                     1,
+                                     0,
+                                     -0.0,
+                                     .7,
+                                     123456.7890123e+2};
+  std::string off_vertices, obj_vertices;
+  for (std::size_t v = 0; v < 4; ++v) {
+    const std::string xyz = text[3 * v] + " " + text[3 * v + 1] + " " + text[3 * v + 2] + "\n";
+    off_vertices += xyz;
+    obj_vertices += "v " + xyz;
+  }
+  const std::string obj_faces = "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  // OFF; plain OBJ (msseg's parser); OBJ with a line only CGAL's reader knows ("bevel")
+  for (const Loaded &l : {load("exact.off", "OFF\n4 4 0\n" + off_vertices + tetrahedron_faces),
+                          load("exact.obj", obj_vertices + obj_faces),
+                          load("exact_cgal.obj", "bevel off\n" + obj_vertices + obj_faces)}) {
+    BOOST_REQUIRE_EQUAL(num_vertices(l.mesh), 4u);
+    for (std::size_t v = 0; v < 4; ++v)
+      for (int c = 0; c < 3; ++c) {
+        const double read = l.mesh.point(Mesh::Vertex_index(v))[c];
+        BOOST_TEST_INFO("vertex " << v << " coordinate " << c);
+        BOOST_CHECK(read == value[3 * v + c] &&
+                    std::signbit(read) == std::signbit(value[3 * v + c]));
+      }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_obj_face_read_like_cgal) {
+  // CGAL's reader takes an index, then skips to the next space: "1\t2\t3" is the single index
+  // 1, so that face is degenerate. A faster parser must not read three indices there.
+  const Loaded l = load("tabs.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                    "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1\t4\t3\n");
+  BOOST_CHECK_EQUAL(num_faces(l.mesh), 3u);
+  BOOST_CHECK_EQUAL(l.report.dropped_degenerate_faces, 1u);
+  // with spaces, "/vt/vn" parts and a relative index, the same face is read in full
+  const Loaded full = load("slashes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                          "f 1/1/1 3//2 2\nf 1 2 4\nf 2 3 4\nf -4  4/2 3\r\n");
+  BOOST_CHECK_EQUAL(num_faces(full.mesh), 4u);
+  BOOST_CHECK(full.report.empty());
 }

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Loading real, messy meshes: pick the reader from the format, check the bytes it would trust,
-// read a polygon soup with CGAL and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
+// Loading real, messy meshes: pick the reader from the format, read a polygon soup from the
+// bytes in memory (OFF and plain OBJ with msseg's checking parsers, PLY checked then read by
+// CGAL, STL and other OBJ by CGAL) and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
 // doc/robustness.md lists every repair, every error and every documented result.
 #ifndef MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
 #define MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
@@ -154,8 +155,9 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
 /// repairs). Returns what loading changed; `report.input_face_to_face[k]` is the index, in
 /// `faces(mesh)` order, of the mesh face that carries the label of the k-th face of the file.
 ///
-/// Before CGAL's reader sees them, OFF and PLY bytes are checked (counts against the file
-/// size, every list length, every OFF line); colours, normals and texture coordinates are
+/// OFF is parsed and checked in one pass (counts against the file size, every line), plain
+/// OBJ is parsed as CGAL's reader would read it, and PLY bytes are checked (counts, every list
+/// length) before CGAL's reader sees them; colours, normals and texture coordinates are
 /// ignored; binary, homogeneous and n-dimensional OFF are refused.
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph` whose faces iterate in insertion order
