@@ -127,7 +127,13 @@ inline std::vector<std::size_t> drop_degenerate_polygons(Polygons &polygons,
     }
   std::vector<std::size_t> dropped;
   for (std::size_t i = 0; i < polygons.size(); ++i) {
-    std::vector<std::size_t> sorted(polygons[i]);
+    const std::vector<std::size_t> &p = polygons[i];
+    if (p.size() == 3) { // most polygons: no sorted copy
+      if (p[0] == p[1] || p[1] == p[2] || p[0] == p[2])
+        dropped.push_back(i);
+      continue;
+    }
+    std::vector<std::size_t> sorted(p);
     std::sort(sorted.begin(), sorted.end());
     if (sorted.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
       dropped.push_back(i);
