@@ -46,10 +46,19 @@ inline std::string lower_extension(std::string format) {
   return format;
 }
 
-/// all the bytes of `in`, read in blocks (a character at a time costs a tenth of a second on
-/// a 9 MB file).
+/// all the bytes of `in`, read in blocks into a string reserved to the size when the stream
+/// can tell it (a character at a time cost a tenth of a second on a 9 MB file, and growing
+/// the string as much again).
 inline std::string read_all_bytes(std::istream &in) {
   std::string bytes;
+  const std::istream::pos_type start = in.tellg();
+  if (start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+    const std::istream::pos_type end = in.tellg();
+    if (end != std::istream::pos_type(-1) && end > start)
+      bytes.reserve(static_cast<std::size_t>(end - start));
+    in.seekg(start);
+  }
+  in.clear();
   std::vector<char> block(1 << 16);
   while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
     bytes.append(block.data(), static_cast<std::size_t>(in.gcount()));
