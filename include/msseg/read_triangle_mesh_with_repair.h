@@ -1,16 +1,18 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Loading real, messy meshes: pick the reader from the format, check the bytes it would trust,
-// read a polygon soup with CGAL and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
+// Loading real, messy meshes: pick the reader from the format, read a polygon soup from the
+// bytes in memory (OFF and plain OBJ with msseg's checking parsers, PLY checked then read by
+// CGAL, STL and other OBJ by CGAL) and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
 // doc/robustness.md lists every repair, every error and every documented result.
 #ifndef MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
 #define MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
 
 #include <msseg/Mesh_repair_report.h>
 #include <msseg/input_error.h>
-#include <msseg/internal/check_OFF_bytes.h>
 #include <msseg/internal/check_PLY_bytes.h>
 #include <msseg/internal/explain_reader_failure.h>
+#include <msseg/internal/parse_OBJ_text.h>
+#include <msseg/internal/parse_OFF_text.h>
 #include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <CGAL/IO/OBJ.h>
@@ -44,9 +46,29 @@ inline std::string lower_extension(std::string format) {
   return format;
 }
 
-/// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"),
-/// with the same per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked
-/// bytes. `upper` is the format's name in the messages.
+/// all the bytes of `in`, read in blocks into a string reserved to the size when the stream
+/// can tell it (a character at a time cost a tenth of a second on a 9 MB file, and growing
+/// the string as much again).
+inline std::string read_all_bytes(std::istream &in) {
+  std::string bytes;
+  const std::istream::pos_type start = in.tellg();
+  if (start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+    const std::istream::pos_type end = in.tellg();
+    if (end != std::istream::pos_type(-1) && end > start)
+      bytes.reserve(static_cast<std::size_t>(end - start));
+    in.seekg(start);
+  }
+  in.clear();
+  std::vector<char> block(1 << 16);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
+    bytes.append(block.data(), static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+/// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"):
+/// OFF with msseg's checking parser, plain OBJ with msseg's parser, the rest with the
+/// per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes.
+/// `upper` is the format's name in the messages.
 template <class Point>
 void read_checked_polygon_soup(const std::string &bytes, const std::string &type,
                                const std::string &upper, std::vector<Point> &points,
@@ -54,15 +76,19 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
   bool ok = false;
   try {
     if (type == "off") {
-      std::istringstream text(checked_OFF_text(bytes));
-      ok = CGAL::IO::read_OFF(text, points, polygons, CGAL::parameters::verbose(false));
+      ok = parse_OFF_text(bytes, points, polygons);
     } else if (type == "ply") {
       check_PLY_bytes(bytes);
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
       ok = CGAL::IO::read_PLY(data, points, polygons, CGAL::parameters::verbose(false));
     } else if (type == "obj") {
-      std::istringstream text(bytes);
-      ok = CGAL::IO::read_OBJ(text, points, polygons, CGAL::parameters::verbose(false));
+      ok = parse_plain_OBJ_text(bytes, points, polygons);
+      if (!ok) { // not plain: CGAL's reader, quirks and all
+        points.clear();
+        polygons.clear();
+        std::istringstream text(bytes);
+        ok = CGAL::IO::read_OBJ(text, points, polygons, CGAL::parameters::verbose(false));
+      }
     } else {
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
       ok = CGAL::IO::read_STL(data, points, polygons, CGAL::parameters::verbose(false));
@@ -119,7 +145,7 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
   if (type != "off" && type != "obj" && type != "ply" && type != "stl")
     throw Input_error("unsupported format '" + format.substr(0, 30) +
                       "' (expected off, obj, ply or stl)");
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string bytes = internal::read_all_bytes(in);
   if (bytes.empty())
     throw Input_error("empty file");
   std::string upper = type;
@@ -138,8 +164,9 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
 /// repairs). Returns what loading changed; `report.input_face_to_face[k]` is the index, in
 /// `faces(mesh)` order, of the mesh face that carries the label of the k-th face of the file.
 ///
-/// Before CGAL's reader sees them, OFF and PLY bytes are checked (counts against the file
-/// size, every list length, every OFF line); colours, normals and texture coordinates are
+/// OFF is parsed and checked in one pass (counts against the file size, every line), plain
+/// OBJ is parsed as CGAL's reader would read it, and PLY bytes are checked (counts, every list
+/// length) before CGAL's reader sees them; colours, normals and texture coordinates are
 /// ignored; binary, homogeneous and n-dimensional OFF are refused.
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph` whose faces iterate in insertion order

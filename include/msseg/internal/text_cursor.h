@@ -9,10 +9,13 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace msseg {
@@ -50,8 +53,23 @@ inline Number_kind classify_number(const std::string &token, double &value) {
   return Number_kind::number;
 }
 
+/// `classify_number()` without a copy: tokens made of the characters of decimal numbers alone
+/// are read with `std::from_chars` (correctly rounded, as glibc's `strtod` that `operator>>`
+/// calls); any other token, and any `from_chars` refuses or reads in part, goes the slow way.
+inline Number_kind classify_number(std::string_view token, double &value) {
+  if (!token.empty() && token[0] != '+' &&
+      token.find_first_not_of("0123456789.eE+-") == std::string_view::npos) {
+    const std::from_chars_result r =
+        std::from_chars(token.data(), token.data() + token.size(), value);
+    if (r.ec == std::errc() && r.ptr == token.data() + token.size() && std::isfinite(value))
+      return Number_kind::number;
+  }
+  return classify_number(std::string(token), value);
+}
+
+/// `std::isspace` in the "C" locale, which CGAL's streams use, without a library call.
 inline bool is_space(char c) {
-  return std::isspace(static_cast<unsigned char>(c)) != 0;
+  return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
 /// splits on white space.
