@@ -12,6 +12,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -70,6 +71,28 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_every_step) {
                    "removed 1 duplicate face (same vertices as an earlier face), each labelled "
                    "like its twin",
                    "removed 1 vertex used by no face"}));
+}
+
+BOOST_AUTO_TEST_CASE(a_pentagon_whose_projection_crosses_itself_gets_a_fan) {
+  // Seen along its normal, this non-planar pentagon crosses itself; CGAL 5.5's constrained
+  // triangulation crashed on it. It gets the fan from its first vertex instead.
+  const std::vector<Point> points = {Point(2, 2, 1), Point(1, 1, 1), Point(0, 2, 0), Point(0, 0, 0),
+                                     Point(1, 2, 1)};
+  Mesh mesh;
+  const msseg::Mesh_repair_report report =
+      msseg::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
+  BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
+  BOOST_REQUIRE_EQUAL(num_faces(mesh), 3u);
+  std::vector<std::vector<std::size_t>> triangles;
+  for (auto f : faces(mesh)) {
+    triangles.emplace_back();
+    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
+      triangles.back().push_back(std::size_t(v));
+    std::rotate(triangles.back().begin(),
+                std::min_element(triangles.back().begin(), triangles.back().end()),
+                triangles.back().end());
+  }
+  BOOST_CHECK(triangles == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
 }
 
 BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_vertex_point_map) {

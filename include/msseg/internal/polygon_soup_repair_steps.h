@@ -16,10 +16,13 @@
 #include <msseg/internal/triangles_around_vertices.h>
 
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -148,10 +151,30 @@ inline std::vector<std::size_t> drop_degenerate_polygons(Polygons &polygons,
   return dropped;
 }
 
+/// whether the face `f` of `small`, seen along its normal as CGAL's `triangulate_face()`
+/// projects it, is a simple polygon. CGAL 5.5's constrained triangulation of a face whose
+/// projection crosses itself reads a vertex it never made (a crash), so such faces get a fan.
+/// Quadrilaterals are split without a triangulation, so they always pass.
+template <class Small_mesh>
+bool projects_to_a_simple_polygon(const Small_mesh &small, typename Small_mesh::Face_index f) {
+  using Kernel = typename CGAL::Kernel_traits<typename Small_mesh::Point>::Kernel;
+  if (small.degree(f) <= 4)
+    return true;
+  const typename Kernel::Vector_3 normal =
+      CGAL::Polygon_mesh_processing::compute_face_normal(f, small);
+  if (normal == CGAL::NULL_VECTOR)
+    return false;
+  std::vector<typename Small_mesh::Point> corners;
+  for (auto v : CGAL::vertices_around_face(small.halfedge(f), small))
+    corners.push_back(small.point(v));
+  return CGAL::is_simple_2(corners.begin(), corners.end(),
+                           CGAL::Projection_traits_3<Kernel>(normal));
+}
+
 /// triangulates the polygon `polygon` (distinct indices into `points`, at least 4) with
 /// CGAL's `triangulate_face()` (a constrained Delaunay triangulation in the polygon's
-/// plane), falling back to a fan from the first vertex when that fails (degenerate polygon).
-/// Orientation is kept.
+/// plane), falling back to a fan from the first vertex when that fails or cannot work
+/// (a degenerate polygon, or one whose projection crosses itself). Orientation is kept.
 template <class Point>
 std::vector<Triangle> triangulate_polygon(const std::vector<Point> &points,
                                           const std::vector<std::size_t> &polygon) {
@@ -162,8 +185,8 @@ std::vector<Triangle> triangulate_polygon(const std::vector<Point> &points,
     vertices.push_back(small.add_vertex(points[index]));
   typename Small_mesh::Face_index f = CGAL::Euler::add_face(vertices, small);
   std::vector<Triangle> triangles;
-  if (f != Small_mesh::null_face() && CGAL::Polygon_mesh_processing::triangulate_face(f, small) &&
-      CGAL::is_triangle_mesh(small)) {
+  if (f != Small_mesh::null_face() && projects_to_a_simple_polygon(small, f) &&
+      CGAL::Polygon_mesh_processing::triangulate_face(f, small) && CGAL::is_triangle_mesh(small)) {
     for (typename Small_mesh::Face_index g : small.faces()) {
       Triangle t;
       std::size_t k = 0;
