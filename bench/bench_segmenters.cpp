@@ -8,13 +8,13 @@
 // usage: bench_segmenters MESH [--charts N] [--loop-subdivide K] [--no-vsa] [--no-sdf]
 //                             [--tool MSSEG] [--header]
 #include "mesh_io.h"
-#include "mesh_writers.h"
 #include "peak_memory.h"
 #include "segmentation_methods.h"
 
 #include <msseg/grow_charts.h>
 #include <msseg/mean_shift_face_normals.h>
 
+#include <CGAL/IO/PLY.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -148,7 +148,7 @@ int main(int argc, char **argv) {
       input = (std::filesystem::temp_directory_path() /
                ("bench_segmenters_input_" + std::to_string(getpid()) + ".ply"))
                   .string();
-      msseg_tool::write_mesh(input, mesh, false);
+      CGAL::IO::write_PLY(input, mesh, CGAL::parameters::use_binary_mode(true)); // exact
     }
     whole = run_tool(tool, input, charts);
     if (subdivide > 0)
