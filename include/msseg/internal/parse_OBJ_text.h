@@ -21,16 +21,6 @@
 namespace msseg {
 namespace internal {
 
-/// the next white-space delimited word of `line` from `i` on ("" at the end); leaves `i` after it.
-inline std::string_view next_OBJ_word(std::string_view line, std::size_t &i) {
-  while (i < line.size() && is_space(line[i]))
-    ++i;
-  const std::size_t begin = i;
-  while (i < line.size() && !is_space(line[i]))
-    ++i;
-  return line.substr(begin, i - begin);
-}
-
 /// reads the index of the `f` line word `word` as `operator>>` into an int reads it, when the
 /// word is plain: an optional '-', at most 9 digits, then nothing or '/' and at most 254 more
 /// characters (which `ignore(256, ' ')` skips with the space after them).
@@ -55,7 +45,7 @@ inline bool read_plain_OBJ_index(std::string_view word, int &index) {
 inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_t points,
                                 std::vector<std::size_t> &polygon, int &lowest, int &highest) {
   for (;;) {
-    const std::string_view word = next_OBJ_word(line, i);
+    const std::string_view word = next_word_in(line, i);
     if (word.empty())
       return true;
     int index = 0;
@@ -64,7 +54,7 @@ inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_
     // the word must end the line or be followed by a space: ignore(256, ' ') skips to one
     if (i < line.size() && line[i] != ' ') {
       std::size_t j = i;
-      if (!next_OBJ_word(line, j).empty())
+      if (!next_word_in(line, j).empty())
         return false;
     }
     if (index < 1) {
@@ -92,11 +82,11 @@ bool parse_plain_OBJ_text(const std::string &text, std::vector<Point> &points,
     const std::string_view line = all.substr(begin, end - begin);
     begin = end + 1;
     std::size_t i = 0;
-    const std::string_view keyword = next_OBJ_word(line, i);
+    const std::string_view keyword = next_word_in(line, i);
     if (keyword == "v") {
       double xyz[3] = {0, 0, 0};
       for (double &c : xyz) {
-        const std::string_view word = next_OBJ_word(line, i);
+        const std::string_view word = next_word_in(line, i);
         if (word.empty() || word[0] == '+' || classify_number(word, c) != Number_kind::number)
           return false;
       }

@@ -95,18 +95,7 @@ inline void next_OFF_line(Text_cursor &in, std::size_t k, std::size_t n, const c
   in.pos = end;
   if (!in.at_end())
     in.advance();
-  words.clear();
-  std::size_t i = 0;
-  while (i < rest.size()) {
-    while (i < rest.size() && is_space(rest[i]))
-      ++i;
-    std::size_t j = i;
-    while (j < rest.size() && !is_space(rest[j]))
-      ++j;
-    if (j > i)
-      words.push_back(rest.substr(i, j - i));
-    i = j;
-  }
+  split_word_views(rest, words);
 }
 
 /// the label of the messages about item `k` on line `line`: "vertex 3 (line 7)".

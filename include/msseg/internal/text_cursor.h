@@ -72,21 +72,29 @@ inline bool is_space(char c) {
   return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
+/// the next white-space delimited word of `line` from `i` on ("" at the end); leaves `i` after it.
+inline std::string_view next_word_in(std::string_view line, std::size_t &i) {
+  while (i < line.size() && is_space(line[i]))
+    ++i;
+  const std::size_t begin = i;
+  while (i < line.size() && !is_space(line[i]))
+    ++i;
+  return line.substr(begin, i - begin);
+}
+
+/// splits `line` on white space into `words`, views into `line` (cleared first).
+inline void split_word_views(std::string_view line, std::vector<std::string_view> &words) {
+  words.clear();
+  std::size_t i = 0;
+  for (std::string_view word = next_word_in(line, i); !word.empty(); word = next_word_in(line, i))
+    words.push_back(word);
+}
+
 /// splits on white space.
 inline std::vector<std::string> split_words(const std::string &line) {
-  std::vector<std::string> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_space(line[i]))
-      ++i;
-    std::size_t j = i;
-    while (j < line.size() && !is_space(line[j]))
-      ++j;
-    if (j > i)
-      words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return words;
+  std::vector<std::string_view> views;
+  split_word_views(line, views);
+  return std::vector<std::string>(views.begin(), views.end());
 }
 
 /// a non-negative decimal count of at most 12 digits.
