@@ -57,6 +57,17 @@ endif()
 set(MSSEG_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the extra meshes and the PSB subset (optional)")
 
+# The tool's loading, its runners for CGAL's segmenters and its metric report, compiled once
+# for the tool, the benchmarks and the Python module (position-independent for the module).
+if(MSSEG_BUILD_TOOL OR MSSEG_BUILD_BENCH OR MSSEG_BUILD_PYTHON)
+  find_package(nlohmann_json 3 REQUIRED) # JSON of --stats and --json (Debian: nlohmann-json3-dev)
+  add_library(msseg_tool_common STATIC src/mesh_io.cpp src/segmentation_methods.cpp
+              src/evaluation_report.cpp)
+  set_target_properties(msseg_tool_common PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(msseg_tool_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(msseg_tool_common PUBLIC MSSeg::msseg nlohmann_json::nlohmann_json)
+endif()
 if(MSSEG_BUILD_TOOL)
   add_subdirectory(src)
 endif()

@@ -4,18 +4,16 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
 # NO_EXTRAS: no link-time optimisation, whose serial link takes minutes for no measured gain.
-# The tool's loading and scoring code, so that the module loads, repairs and scores exactly
-# as `msseg segment` and `msseg evaluate` do.
-set(MSSEG_TOOL_SHARED_SOURCES ${PROJECT_SOURCE_DIR}/src/mesh_io.cpp
-                              ${PROJECT_SOURCE_DIR}/src/evaluation_report.cpp)
 pybind11_add_module(msseg_python NO_EXTRAS
   msseg_module.cpp array_conversion.cpp mesh_from_arrays.cpp bind_segmentation.cpp
-  bind_evaluation.cpp ${MSSEG_TOOL_SHARED_SOURCES})
+  bind_evaluation.cpp)
 set_target_properties(msseg_python PROPERTIES OUTPUT_NAME msseg
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(msseg_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(msseg_python PRIVATE MSSeg::msseg)
+# The tool's loading and scoring code, so that the module loads, repairs and scores exactly
+# as `msseg segment` and `msseg evaluate` do.
+target_link_libraries(msseg_python PRIVATE msseg_tool_common)
 target_compile_definitions(msseg_python PRIVATE MSSEG_VERSION="${PROJECT_VERSION}")
 
 if(BUILD_TESTING)

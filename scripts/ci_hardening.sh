@@ -21,12 +21,18 @@ packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-de
 
 echo "== 1/2: test suite under ASan + UBSan (build-asan)"
 sanitize="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-# -O1 keeps the instrumented suite fast enough; NDEBUG as in the Release build. The Python
-# module stays out: an ASan-built extension cannot load into Debian's uninstrumented python3.
+# -O1 keeps the instrumented suite fast enough; NDEBUG as in the Release build. -g1 (line
+# tables only) still puts file and line in every report, and compiles a fifth faster than -g.
+# The Python module stays out: an ASan-built extension cannot load into Debian's
+# uninstrumented python3.
+# The shared-data tests are compiled only when the suite runs them (not excluded by -LE).
+shared_data_tests=ON
+[[ "$ctest_args" == *-LE*shared-data* ]] && shared_data_tests=OFF
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DMSSEG_BUILD_EXAMPLES=OFF -DMSSEG_BUILD_BENCH=OFF -DMSSEG_BUILD_PYTHON=OFF
+  -DMSSEG_BUILD_EXAMPLES=OFF -DMSSEG_BUILD_BENCH=OFF -DMSSEG_BUILD_PYTHON=OFF \
+  -DMSSEG_BUILD_SHARED_DATA_TESTS="$shared_data_tests"
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

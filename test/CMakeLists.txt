@@ -7,10 +7,15 @@ if(TARGET msseg_tool)
   find_package(nlohmann_json 3 REQUIRED) # the tool tests parse the JSON the tool writes
 endif()
 
+# A build whose suite leaves the shared-data tests out (the sanitizer pass) need not compile them.
+option(MSSEG_BUILD_SHARED_DATA_TESTS "Build the tests that read ../shared/data" ON)
 file(GLOB MSSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${MSSEG_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   if(name MATCHES "^test_tool_" AND NOT TARGET msseg_tool)
+    continue()
+  endif()
+  if(name MATCHES "^test_shared_" AND NOT MSSEG_BUILD_SHARED_DATA_TESTS)
     continue()
   endif()
   add_executable(${name} ${source})

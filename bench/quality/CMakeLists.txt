@@ -2,11 +2,8 @@
 # loading, its VSA and SDF runners and its metric report.
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 file(GLOB MSSEG_QUALITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(bench_quality ${MSSEG_QUALITY_SOURCES} ${PROJECT_SOURCE_DIR}/src/mesh_io.cpp
-               ${PROJECT_SOURCE_DIR}/src/segmentation_methods.cpp
-               ${PROJECT_SOURCE_DIR}/src/evaluation_report.cpp)
-target_include_directories(bench_quality PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bench_quality PRIVATE MSSeg::msseg Boost::program_options)
+add_executable(bench_quality ${MSSEG_QUALITY_SOURCES})
+target_link_libraries(bench_quality PRIVATE msseg_tool_common Boost::program_options)
 target_compile_definitions(bench_quality PRIVATE
   MSSEG_BENCH_CGAL_MESHES="${MSSEG_CGAL_DATA_DIR}/meshes"
   MSSEG_BENCH_SHARED_DATA="${MSSEG_SHARED_DATA_DIR}")
