@@ -6,6 +6,7 @@
 #include "shapes.h"
 
 #include <msseg/Chart_growing.h>
+#include <msseg/Crease_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
 
 #include <algorithm>
@@ -209,6 +210,56 @@ BOOST_AUTO_TEST_CASE(partial_phase_2_gives_the_depths_of_a_full_measure) {
       partial.most_interior_faces(graph, labels, seeds);
       full.most_interior_faces(graph, labels, seeds);
       differ += partial.depths() != full.depths();
+    }
+    BOOST_TEST(differ == 0u, differ << " of " << rounds << " rounds differ");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(removing_charts_gives_the_charts_and_depths_of_a_fresh_start) {
+  // Seed repair removes charts: the others keep their order under new indices, and only the
+  // removed charts' faces are grown over again. Charts and depths must equal growing and
+  // measuring from the remaining seeds alone.
+  namespace mi = msseg::internal;
+  for (const Soup &soup : {noisy_octahedron(0.3), cube(6)}) {
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto np = CGAL::parameters::default_values();
+    const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+    const mi::Face_data data = mi::collect_face_data(mesh, np);
+    const auto make_growth = [&] {
+      return mi::Seeded_growth<msseg::Crease_chart_cost>(graph, data.normal, data.centroid,
+                                                         msseg::Crease_chart_cost(), 1e-3);
+    };
+    CGAL::Random random(7);
+    std::size_t rounds = 0, differ = 0;
+    for (; rounds < 8; ++rounds) {
+      std::vector<std::uint32_t> seeds;
+      while (seeds.size() < 12) {
+        const auto f = std::uint32_t(random.get_int(0, int(num_faces(mesh))));
+        if (std::find(seeds.begin(), seeds.end(), f) == seeds.end())
+          seeds.push_back(f);
+      }
+      auto growth = make_growth();
+      growth.grow(graph, seeds);
+      mi::Chart_interiors interiors(graph, data.centroid);
+      interiors.most_interior_faces(graph, growth.labels(), seeds);
+      std::vector<std::uint32_t> kept, new_index(seeds.size(), mi::no_index);
+      for (std::size_t k = 0; k < seeds.size(); ++k)
+        if (k == 0 || random.get_int(0, 3) != 0) { // chart 0 always stays
+          new_index[k] = std::uint32_t(kept.size());
+          kept.push_back(seeds[k]);
+        }
+      growth.remove_charts(graph, new_index, kept);
+      interiors.renumber_charts(new_index);
+      auto fresh = make_growth();
+      fresh.grow(graph, kept);
+      mi::Chart_interiors fresh_interiors(graph, data.centroid);
+      interiors.most_interior_faces(graph, growth.labels(), kept);
+      fresh_interiors.most_interior_faces(graph, fresh.labels(), kept);
+      bool same = interiors.depths() == fresh_interiors.depths();
+      for (std::size_t f = 0; same && f < num_faces(mesh); ++f)
+        same = growth.labels()[f].chart == fresh.labels()[f].chart &&
+               growth.labels()[f].distance == fresh.labels()[f].distance;
+      differ += !same;
     }
     BOOST_TEST(differ == 0u, differ << " of " << rounds << " rounds differ");
   }

@@ -121,8 +121,9 @@ public:
     return true;
   }
 
-  /// removes the seeds of charts whose area is below the minimum chart area and bans their
-  /// faces from new seeds; returns how many were removed. Keeps one seed per component.
+  /// removes the seeds of charts whose area is below the minimum chart area, bans their faces
+  /// from new seeds and lets the other charts grow over them; returns how many were removed.
+  /// Keeps one seed per component.
   std::size_t remove_seeds_that_cannot_grow() {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::vector<double> area(seeds_.size(), 0.);
@@ -132,7 +133,7 @@ public:
     std::vector<bool> drop(seeds_.size(), false);
     for (std::size_t k = 0; k < seeds_.size(); ++k)
       drop[k] = area[k] < minimum_chart_area_;
-    std::vector<std::uint32_t> kept;
+    std::vector<std::uint32_t> kept, new_index(seeds_.size(), internal::no_index);
     std::size_t removed = 0;
     for (std::size_t k = 0; k < seeds_.size(); ++k) {
       // Never leave a connected component without a chart: an all-small one keeps its seed.
@@ -143,14 +144,15 @@ public:
             banned_[f] = true;
       } else {
         drop[k] = false;
+        new_index[k] = std::uint32_t(kept.size());
         kept.push_back(seeds_[k]);
       }
     }
     if (removed) {
       seeds_ = kept;
       removed_seeds_ += removed;
-      growth_.invalidate(); // chart indices changed
-      interiors_.invalidate();
+      growth_.remove_charts(graph_, new_index, seeds_);
+      interiors_.renumber_charts(new_index);
     }
     return removed;
   }
@@ -174,9 +176,8 @@ public:
     regrow();
     // At most N_c repairs in all, so that a mesh full of tiny noisy features cannot keep
     // trading seeds until the iteration limit.
-    if (!literal_ && seeds_.size() == target_ && removed_seeds_ < target_ &&
-        remove_seeds_that_cannot_grow() > 0)
-      grow();
+    if (!literal_ && seeds_.size() == target_ && removed_seeds_ < target_)
+      remove_seeds_that_cannot_grow();
     const bool seeding = seeds_.size() < target_;
     if (seeding && !add_farthest_seed())
       target_ = seeds_.size(); // every face is a seed or banned: no more charts are possible

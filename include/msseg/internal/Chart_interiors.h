@@ -47,7 +47,7 @@ struct Chart_depth_less {
 /// mesh border.
 ///
 /// Between calls, `depth_[f]` is that distance for each face's chart at the last call,
-/// `measured_chart_[f]` (empty: nothing measured, or chart indices changed since). The next
+/// `measured_chart_[f]` (empty: nothing measured yet, or forgotten by `invalidate()`). The next
 /// call then measures again only what the faces that changed chart can change: their own
 /// depths, and those reached through them or through a face that is no longer on a boundary
 /// (the subtrees of the shortest-path forest that `parent` links). The depths are the
@@ -86,7 +86,16 @@ public:
     return best;
   }
 
-  /// forgets the last measure: the next call measures every chart (chart indices changed).
+  /// renumbers the charts of the last measure after charts were removed: chart k becomes
+  /// `new_index[k]` (`no_index` if removed), so the next call measures again only the faces
+  /// that changed chart, as after any other change.
+  void renumber_charts(const std::vector<std::uint32_t> &new_index) {
+    for (std::uint32_t &chart : measured_chart_)
+      if (chart != no_index)
+        chart = chart < new_index.size() ? new_index[chart] : no_index;
+  }
+
+  /// forgets the last measure: the next call measures every chart.
   void invalidate() { measured_chart_.clear(); }
 
   /// each face's depth at the last call, as `depths()[f].value`.

@@ -20,7 +20,8 @@ namespace internal {
 /// `cost` plus `epsilon`.
 ///
 /// Between calls, `labels()` holds the charts grown from `grown_seeds_` (empty: none yet, or
-/// chart indices changed since). `update()` then regrows only what can change.
+/// forgotten by `invalidate()`). `update()` and `remove_charts()` then regrow only what can
+/// change.
 template <class Cost> class Seeded_growth {
 public:
   Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,
@@ -86,7 +87,34 @@ public:
     grown_seeds_ = seeds;
   }
 
-  /// forgets the last growth: the next `update()` grows anew (chart indices changed).
+  /// makes `labels()` those of `grow(graph, seeds)` after charts were removed: chart k of the
+  /// last growth becomes `new_index[k]` (`no_index` if removed; the kept ones in their order),
+  /// and `seeds` are the kept seeds. The kept labels stay the smallest (distance, chart) over
+  /// the seeds that remain, so only the removed charts' faces are cleared and grown into from
+  /// the faces beside them. Chart-dependent costs regrow fully.
+  void remove_charts(const Face_graph &graph, const std::vector<std::uint32_t> &new_index,
+                     const std::vector<std::uint32_t> &seeds) {
+    if (is_chart_dependent_cost<Cost>::value || grown_seeds_.size() != new_index.size()) {
+      grow(graph, seeds);
+      return;
+    }
+    std::vector<std::uint32_t> cleared;
+    for (std::uint32_t f = 0; f < label_.size(); ++f) {
+      if (label_[f].chart == no_index)
+        continue;
+      label_[f].chart = new_index[label_[f].chart];
+      if (label_[f].chart == no_index) {
+        label_[f] = unreached_label;
+        cleared.push_back(f);
+      }
+    }
+    std::vector<std::uint32_t> sources;
+    append_faces_beside(graph, cleared, sources);
+    relax(graph, sources);
+    grown_seeds_ = seeds;
+  }
+
+  /// forgets the last growth: the next `update()` grows anew.
   void invalidate() { grown_seeds_.clear(); }
 
   const std::vector<Chart_label> &labels() const { return label_; }
