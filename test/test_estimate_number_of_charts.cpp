@@ -109,11 +109,90 @@ BOOST_AUTO_TEST_CASE(patch_areas_count_while_each_holds_its_share_of_the_mean_ch
   BOOST_TEST(msseg::internal::count_significant_patches({1, 97, 1, 1}, 0.1, e) == 1u);
 }
 
+BOOST_AUTO_TEST_CASE(patches_count_when_deep_and_large_enough) {
+  // Areas 40, 30, 20, 5, 5 of 100 and depths 3, 3, 0.5, 2, 1: with least depth 1 and least area
+  // 5, the patch of depth 0.5 is left out, the other four count; with least area 10, three.
+  msseg::Chart_count_estimate e;
+  const std::vector<double> area = {40, 30, 20, 5, 5}, depth = {3, 3, 0.5, 2, 1};
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 1., 5., e) == 4u);
+  BOOST_TEST(e.smallest_counted_share == 0.05);
+  BOOST_TEST(e.largest_uncounted_share == 0.2);
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 1., 10., e) == 2u);
+  BOOST_TEST(e.smallest_counted_share == 0.3);
+  // No patch deep enough: none counts (the estimate then falls back on the areas alone).
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 4., 0., e) == 0u);
+  BOOST_TEST(e.smallest_counted_share == 0.);
+  BOOST_TEST(e.largest_uncounted_share == 0.4);
+}
+
+/// the faces of `make_plane(n)` whose centroid lies at x below `width` cells: a strip along
+/// the border x = 0.
+std::vector<std::uint32_t> strip_labels(const Mesh &plane, int n, int width) {
+  std::vector<std::uint32_t> label;
+  for (auto f : plane.faces()) {
+    double x = 0;
+    for (auto v : vertices_around_face(halfedge(f, plane), plane))
+      x += plane.point(v).x() / 3;
+    label.push_back(x < double(width) / n ? 1u : 0u);
+  }
+  return label;
+}
+
+BOOST_AUTO_TEST_CASE(a_patch_depth_is_its_distance_from_the_other_patches) {
+  // A strip `width` cells wide along the border x = 0 of a unit plane of n x n cells: the mesh
+  // border is not a patch boundary, so the strip's deepest face is on it, d = `width` cells
+  // from the other patch; the rest's deepest is d = n - width cells away, at x = 1. Paths
+  // through the centroids are no shorter than the straight line, less the third of a cell by
+  // which a centroid sits inside its cell, and cross a column of cells in two steps, of sqrt 2
+  // / 3 and sqrt 5 / 3 cells (1.22 in all): the depth is within [d - 1, 1.22 d] cells.
+  const int n = 24;
+  const Mesh plane = smoothing_shapes::make_plane(n);
+  const auto data = msseg::internal::collect_face_data(plane, CGAL::parameters::default_values());
+  const auto graph = msseg::internal::build_face_graph(plane, CGAL::parameters::default_values());
+  for (int width : {2, 6}) {
+    const auto depth = msseg::internal::patch_depths(graph, data, strip_labels(plane, n, width), 2);
+    const double cell = 1. / n;
+    for (const auto &[patch, d] : {std::make_pair(1, width), std::make_pair(0, n - width)}) {
+      BOOST_TEST(depth[patch] >= (d - 1) * cell, "width " << width << " patch " << patch);
+      BOOST_TEST(depth[patch] <= 1.22 * d * cell, "width " << width << " patch " << patch);
+    }
+  }
+  // One patch: no boundary, infinitely deep.
+  const auto whole = msseg::internal::patch_depths(
+      graph, data, std::vector<std::uint32_t>(num_faces(plane), 0u), 1);
+  BOOST_TEST(std::isinf(whole[0]));
+}
+
+BOOST_AUTO_TEST_CASE(a_strip_narrower_than_the_window_is_no_chart) {
+  // The plane above, its strip given a normal 45 degrees off (0.77 from the rest, over h_n =
+  // 0.3) that turns concavely across the boundary, so steps 1 and 2 keep two patches. With h_g
+  // three cells, a strip two cells wide has no face whose window lies inside it: one chart,
+  // though it holds 8 % of the area (the share rule alone would count it). Six cells wide it
+  // has: two charts.
+  const int n = 24;
+  const Mesh plane = smoothing_shapes::make_plane(n);
+  for (int width : {2, 6}) {
+    const std::vector<std::uint32_t> strip = strip_labels(plane, n, width);
+    std::vector<smoothing_shapes::Vector> normal;
+    for (std::uint32_t s : strip)
+      normal.push_back(s ? smoothing_shapes::Vector(std::sqrt(0.5), 0, std::sqrt(0.5))
+                         : smoothing_shapes::Vector(0, 0, 1));
+    const auto e = msseg::estimate_number_of_charts(
+        plane, boost::make_iterator_property_map(normal.begin(), get(CGAL::face_index, plane)), 50,
+        mp::normal_bandwidth(0.3, mp::geometric_bandwidth(3. / n)));
+    BOOST_TEST(e.patches == 2u, "width " << width);
+    BOOST_TEST(e.number_of_charts == (width == 2 ? 1u : 2u), "width " << width);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
   const Mesh cube = smoothing_shapes::make_cube(8);
   BOOST_TEST(automatic_count(cube) == 6u);
   BOOST_TEST(automatic_count(make_sphere(10)) == 1u);
   BOOST_TEST(automatic_count(smoothing_shapes::make_plane(16)) == 1u);
+  // A cube of 4 x 4 cells a face: its faces are 0.5 deep, below h_g (3 mean edges, 0.85), so
+  // no face's window fits in a patch; the areas alone decide: six sixths.
+  BOOST_TEST(automatic_count(smoothing_shapes::make_cube(4)) == 6u);
 
   // The statistics say why: the cube's filtered normals form six patches of one sixth each,
   // bounded where the normals differ by sqrt 2, above the threshold h_n.
@@ -146,10 +225,11 @@ BOOST_AUTO_TEST_CASE(a_smooth_concave_waist_keeps_two_lobes_apart) {
 
 BOOST_AUTO_TEST_CASE(noisy_polyhedra_have_their_face_count) {
   // Noise of a fifth of an edge tilts face normals by about 10 degrees; mean shift brings each
-  // face back to its plane's mode, and the planes meet at 70 (octahedron) or 90 degrees.
+  // face back to its plane's mode, and the planes meet at 70 (octahedron) or 90 degrees. The
+  // steps' unit faces are 10 cells wide: half a unit deep, over h_g (3 mean edges, 0.34).
   shapes::Soup octahedron = shapes::subdivided_octahedron(16);
   shapes::add_noise(octahedron, 0.2 * shapes::mean_edge_length(octahedron), 1);
-  shapes::Soup steps = shapes::steps(4);
+  shapes::Soup steps = shapes::steps(10);
   shapes::add_noise(steps, 0.2 * shapes::mean_edge_length(steps), 2);
   for (const auto &[soup, faces] : {std::make_pair(&octahedron, 8), std::make_pair(&steps, 10)}) {
     const auto sm = shapes::to_mesh<shapes::Surface_mesh>(*soup);
@@ -188,18 +268,20 @@ BOOST_AUTO_TEST_CASE(the_upper_bound_is_respected_and_the_count_is_thread_indepe
 
 BOOST_AUTO_TEST_CASE(a_larger_patch_share_gives_fewer_charts) {
   // The clean L-block of three unit voxels has 8 planar faces of areas 3, 3, 2, 2, 1, 1, 1, 1
-  // (14 in all). Share 0.5: eight charts have a mean of 1.75, and the smallest face, 1, is
-  // above half of it. Share 0.6: k x (k-th largest area) is at most 8, below 0.6 x 14 = 8.4,
-  // for every k, so no patch stands out: one chart.
-  const auto mesh = shapes::to_mesh<shapes::Surface_mesh>(shapes::l_block(4));
+  // (14 in all), each half a unit deep, over h_g (3 mean edges, 0.3 at 12 cells a unit). At
+  // most 8 charts have a mean area of 1.75: share 0.5 asks 0.875, and all eight count; share
+  // 0.6 asks 1.05, and the four unit faces are left out.
+  const auto mesh = shapes::to_mesh<shapes::Surface_mesh>(shapes::l_block(12));
   msseg::Segmentation_statistics fine, coarse;
-  automatic_charts(mesh, 50, fine, mp::minimum_patch_share(0.5));
-  automatic_charts(mesh, 50, coarse, mp::minimum_patch_share(0.6));
+  automatic_charts(mesh, 8, fine, mp::minimum_patch_share(0.5));
+  automatic_charts(mesh, 8, coarse, mp::minimum_patch_share(0.6));
   BOOST_TEST(fine.charts == 8u);
   BOOST_TEST(fine.chart_count.smallest_counted_share == 1. / 14,
              boost::test_tools::tolerance(1e-9));
-  BOOST_TEST(coarse.charts == 1u);
+  BOOST_TEST(coarse.charts == 4u);
   BOOST_TEST(coarse.chart_count.patches == 8u);
+  BOOST_TEST(coarse.chart_count.largest_uncounted_share == 1. / 14,
+             boost::test_tools::tolerance(1e-9));
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters_are_refused) {

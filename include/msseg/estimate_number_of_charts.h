@@ -2,6 +2,7 @@
 #ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 #define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 
+#include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/mean_shift_face_normals.h>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -27,8 +29,9 @@ namespace msseg {
 struct Chart_count_defaults {
   /// the upper bound `msseg segment --charts auto` uses without `--max-charts`.
   static constexpr std::size_t maximum_number_of_charts = 50;
-  /// a patch counts when its area is at least this share of the mean chart area: stage 2's
-  /// own limit below which a chart loses its seed (`Chart_growing_defaults`).
+  /// a patch counts only if its area is at least this share of the mean chart area of the
+  /// most charts allowed: stage 2's own limit below which a chart loses its seed
+  /// (`Chart_growing_defaults`), at its lowest.
   static constexpr double minimum_patch_share = 0.1;
 };
 
@@ -47,6 +50,56 @@ inline std::size_t count_significant_patches(std::vector<double> area, double sh
   estimate.smallest_counted_share = k > 0 && total > 0 ? area[k - 1] / total : 0.;
   estimate.largest_uncounted_share = k < area.size() && total > 0 ? area[k] / total : 0.;
   return std::max<std::size_t>(1, k);
+}
+
+/// the depth of every patch of `patch` (labels in [0, `count`)): the largest distance, inside
+/// the patch, from a face centroid to the patch's boundary, along paths through face centroids.
+/// A face beside another patch starts at half the distance to that neighbour's centroid, where
+/// their shared edge lies; a patch with no boundary has infinite depth.
+inline std::vector<double> patch_depths(const Face_graph &graph, const Face_data &data,
+                                        const std::vector<std::uint32_t> &patch,
+                                        std::size_t count) {
+  std::vector<double> distance(data.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> boundary;
+  for (std::uint32_t f = 0; f < data.size(); ++f)
+    for (auto e : make_iterator_range(out_edges(f, graph))) {
+      const std::uint32_t g = target(e, graph);
+      if (patch[g] != patch[f])
+        distance[f] = std::min(distance[f], 0.5 * (data.centroid[f] - data.centroid[g]).norm());
+    }
+  for (std::uint32_t f = 0; f < data.size(); ++f)
+    if (distance[f] < std::numeric_limits<double>::infinity())
+      boundary.push_back(f);
+  dijkstra_growth<Settling_order::by_value_then_face>(
+      graph, boundary, distance, std::less<double>(),
+      [&](double d, std::uint32_t u, std::uint32_t v, std::size_t) {
+        return d + (data.centroid[u] - data.centroid[v]).norm();
+      },
+      [&](std::uint32_t u, std::uint32_t v) { return patch[u] == patch[v]; }, [](std::uint32_t) {});
+  std::vector<double> depth(count, 0.);
+  for (std::size_t f = 0; f < data.size(); ++f)
+    depth[patch[f]] = std::max(depth[patch[f]], distance[f]);
+  return depth;
+}
+
+/// the number of patches that are at least `least_depth` deep and `least_area` large; fills
+/// the shares of `estimate`, the largest left out among all patches.
+inline std::size_t count_patches_with_interior(const std::vector<double> &area,
+                                               const std::vector<double> &depth, double least_depth,
+                                               double least_area, Chart_count_estimate &estimate) {
+  const double total = std::accumulate(area.begin(), area.end(), 0.);
+  std::size_t k = 0;
+  double smallest = total, largest_left = 0;
+  for (std::size_t i = 0; i < area.size(); ++i)
+    if (depth[i] >= least_depth && area[i] >= least_area) {
+      ++k;
+      smallest = std::min(smallest, area[i]);
+    } else {
+      largest_left = std::max(largest_left, area[i]);
+    }
+  estimate.smallest_counted_share = k > 0 && total > 0 ? smallest / total : 0.;
+  estimate.largest_uncounted_share = total > 0 ? largest_left / total : 0.;
+  return k;
 }
 
 /// +1 if the raw normals of `data` point away from its area centroid on the whole (outwards,
@@ -129,9 +182,15 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 /// patch. Two adjacent patches are then joined where the input bends smoothly and convexly
 /// between them: a boundary at least h_g long, the median difference of the raw normals
 /// across it below h_n too, and the filtered normals turning convexly. The count is the
-/// largest k such that the k largest patches each hold at least `minimum_patch_share` times
-/// the mean chart area of k charts, the share below which stage 2 takes a chart's seed away;
-/// at least 1 and at most `maximum`. `doc/manual.md` gives the reasons and the measurements.
+/// number of patches with an interior at stage 1's scale: a face at least h_g from the other
+/// patches, so that its window (the ball of radius h_g about its centroid) lies in the patch;
+/// a narrower patch is a transition between its neighbours (a fillet, a bevel), not a region
+/// of its own. A patch must also hold `minimum_patch_share` times the mean chart area of
+/// `maximum` charts, below which stage 2 takes a chart's seed away whatever the count. On a
+/// mesh so coarse that no patch has such a face, the count is instead the largest k such that
+/// the k largest patches each hold `minimum_patch_share` times the mean chart area of k
+/// charts. The count is at least 1 and at most `maximum`. `doc/manual.md` gives the reasons and the
+/// measurements.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
@@ -145,7 +204,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{minimum_patch_share}
 ///     \cgalParamDescription{the smallest patch that counts, as a share of the mean chart
-///       area; smaller gives more and finer charts (`msseg::parameters`)}
+///       area of `maximum` charts; smaller gives more and finer charts (`msseg::parameters`)}
 ///     \cgalParamType{`double`, in (0, 1]}
 ///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd
@@ -157,7 +216,8 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geometric_bandwidth}
 ///     \cgalParamDescription{stage 1's h_g, relative to the longest edge of the bounding box:
-///       patch boundaries shorter than it are not joined (`msseg::parameters`)}
+///       patch boundaries shorter than it are not joined, and a patch counts only with a face
+///       this far from the other patches (`msseg::parameters`)}
 ///     \cgalParamType{`double`, positive and finite}
 ///     \cgalParamDefault{3 times the mean edge length}
 ///   \cgalParamNEnd
@@ -217,7 +277,16 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
   std::vector<double> area(estimate.patches, 0.);
   for (std::size_t f = 0; f < data.size(); ++f)
     area[patch[f]] += data.area[f];
-  estimate.counted_patches = internal::count_significant_patches(area, share, estimate);
+  // A chart needs a face whose stage-1 window, the ball of radius h_g about its centroid, lies
+  // in its patch; and stage 2 takes the seed of a chart below `share` of the mean chart area,
+  // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
+  // in a patch, the depths say nothing, and the areas alone decide.
+  const double total = std::accumulate(area.begin(), area.end(), 0.);
+  estimate.counted_patches = internal::count_patches_with_interior(
+      area, internal::patch_depths(graph, data, patch, estimate.patches), h_g,
+      share * total / double(maximum), estimate);
+  if (estimate.counted_patches == 0)
+    estimate.counted_patches = internal::count_significant_patches(area, share, estimate);
   estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
   return estimate;
 }
