@@ -96,8 +96,8 @@ po::options_description growth_options(Growth_settings &g) {
       ("max-charts", po::value(&g.max_charts)->default_value(g.max_charts),
        "with --charts auto: the most charts it may choose")
       ("patch-share", po::value(&g.patch_share)->default_value(g.patch_share, to_text(g.patch_share)),
-       "with --charts auto: the smallest patch that counts as a chart, a share of the mean "
-       "chart area in (0, 1]; smaller gives more, finer charts")
+       "with --charts auto: the smallest patch that counts as a chart, a share in (0, 1] of "
+       "the mean chart area of --max-charts charts; smaller gives more, finer charts")
       ("distance", po::value(&g.distance)->default_value(g.distance),
        "chart distance: crease-concavity (creases beyond the noise, then concave turning), "
        "feature (the paper's eq. 3; the default under --literal), crease (squared normal "

@@ -89,7 +89,8 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_patch_share}
 ///     \cgalParamDescription{with `automatic_number_of_charts`: the smallest patch that counts
-///       as a chart, a share of the mean chart area (`msseg::parameters`)}
+///       as a chart, a share of the mean chart area of `number_of_charts` charts
+///       (`msseg::parameters`)}
 ///     \cgalParamType{`double`, in (0, 1]}
 ///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd

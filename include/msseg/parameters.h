@@ -85,8 +85,8 @@ MSSEG_ADD_NAMED_PARAMETER(face_mode_map)
 /// `true` makes the number of charts an upper bound and finds the count itself:
 /// `grow_charts()`, `segment_mesh()` (see `estimate_number_of_charts()`).
 MSSEG_ADD_NAMED_PARAMETER(automatic_number_of_charts)
-/// the smallest feature patch that counts as a chart, a share of the mean chart area:
-/// `estimate_number_of_charts()`.
+/// the smallest feature patch that counts as a chart, a share of the mean chart area of the most
+/// charts allowed: `estimate_number_of_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
 
 #undef MSSEG_ADD_NAMED_PARAMETER

@@ -81,8 +81,8 @@ namespace msseg {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_patch_share}
 ///     \cgalParamDescription{with `automatic_number_of_charts`: the smallest patch that counts
-///       as a chart, a share of the mean chart area; smaller gives more, finer charts
-///       (`msseg::parameters`)}
+///       as a chart, a share of the mean chart area of `number_of_charts` charts; smaller
+///       gives more, finer charts (`msseg::parameters`)}
 ///     \cgalParamType{`double`, in (0, 1]}
 ///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd
