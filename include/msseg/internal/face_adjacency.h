@@ -27,7 +27,7 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   const std::size_t n = num_faces(g);
   // The neighbours are bucketed by face index (a counting sort), so only each row of at most
-  // three needs sorting: a third of the time of sorting all arcs, for the same arcs.
+  // three needs sorting: a fifth of the time of sorting all arcs on igea, for the same arcs.
   std::vector<std::size_t> row_start(n + 1, 0);
   const auto for_each_neighbour = [&](auto visit) {
     for (auto f : faces(g))
