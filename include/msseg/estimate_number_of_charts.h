@@ -61,16 +61,17 @@ inline std::vector<double> patch_depths(const Face_graph &graph, const Face_data
                                         std::size_t count) {
   std::vector<double> distance(data.size(), std::numeric_limits<double>::infinity());
   std::vector<std::uint32_t> boundary;
-  for (std::uint32_t f = 0; f < data.size(); ++f)
+  for (std::uint32_t f = 0; f < data.size(); ++f) {
     for (auto e : make_iterator_range(out_edges(f, graph))) {
       const std::uint32_t g = target(e, graph);
       if (patch[g] != patch[f])
         distance[f] = std::min(distance[f], 0.5 * (data.centroid[f] - data.centroid[g]).norm());
     }
-  for (std::uint32_t f = 0; f < data.size(); ++f)
     if (distance[f] < std::numeric_limits<double>::infinity())
       boundary.push_back(f);
-  dijkstra_growth<Settling_order::by_value_then_face>(
+  }
+  // A static cost: the depths are the shortest over all paths, whatever the settling order.
+  dijkstra_growth<Settling_order::by_value>(
       graph, boundary, distance, std::less<double>(),
       [&](double d, std::uint32_t u, std::uint32_t v, std::size_t) {
         return d + (data.centroid[u] - data.centroid[v]).norm();

@@ -33,8 +33,7 @@ struct Chart_count_estimate {
   std::size_t counted_patches = 0;  ///< patches large enough to be a chart (before the bound)
   std::size_t maximum = 0;          ///< the upper bound
   double feature_threshold = 0;     ///< |n_i - n_j| at or above which an edge bounds patches
-  double minimum_patch_share =
-      0; ///< of the mean chart area of `maximum` charts, for a patch to count
+  double minimum_patch_share = 0;   ///< of the mean area of `maximum` charts, for a patch to count
   double smallest_counted_share = 0;  ///< the smallest counted patch, a share of the surface
   double largest_uncounted_share = 0; ///< the largest patch left out, a share of the surface
 };

@@ -26,30 +26,24 @@ template <class FaceGraph, class NamedParameters>
 Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   const std::size_t n = num_faces(g);
-  // The neighbours are bucketed by face index (a counting sort), so only each row of at most
-  // three needs sorting: a fifth of the time of sorting all arcs on igea, for the same arcs.
-  std::vector<std::size_t> row_start(n + 1, 0);
-  const auto for_each_neighbour = [&](auto visit) {
-    for (auto f : faces(g))
-      for (auto h : halfedges_around_face(halfedge(f, g), g))
-        if (!is_border(opposite(h, g), g))
-          visit(std::uint32_t(get(fim, f)), std::uint32_t(get(fim, face(opposite(h, g), g))));
-  };
-  for_each_neighbour([&](std::uint32_t from, std::uint32_t) { ++row_start[from + 1]; });
-  for (std::size_t i = 0; i < n; ++i)
-    row_start[i + 1] += row_start[i];
-  std::vector<std::uint32_t> neighbour(row_start[n]);
-  std::vector<std::size_t> filled(row_start.begin(), row_start.end() - 1);
-  for_each_neighbour([&](std::uint32_t from, std::uint32_t to) { neighbour[filled[from]++] = to; });
+  // Faces visited in index order, each row sorted: the arcs come out sorted, with no sort of
+  // them all (a fifth of the time on igea, for the same arcs).
+  std::vector<typename boost::graph_traits<FaceGraph>::face_descriptor> face_of(n);
+  for (auto f : faces(g))
+    face_of[get(fim, f)] = f;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
-  arcs.reserve(neighbour.size());
+  arcs.reserve(3 * n);
+  std::vector<std::uint32_t> row;
   for (std::uint32_t i = 0; i < n; ++i) {
-    auto first = neighbour.begin() + std::ptrdiff_t(row_start[i]);
-    auto last = neighbour.begin() + std::ptrdiff_t(row_start[i + 1]);
-    std::sort(first, last);
-    for (auto j = first; j != last; ++j)
-      if (j == first || *j != *(j - 1)) // two faces sharing two edges are joined once
-        arcs.emplace_back(i, *j);
+    row.clear();
+    for (auto h : halfedges_around_face(halfedge(face_of[i], g), g))
+      if (!is_border(opposite(h, g), g))
+        row.push_back(std::uint32_t(get(fim, face(opposite(h, g), g))));
+    std::sort(row.begin(), row.end());
+    // two faces sharing two edges are joined once
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    for (std::uint32_t j : row)
+      arcs.emplace_back(i, j);
   }
   return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(n));
 }
