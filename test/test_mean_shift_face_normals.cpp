@@ -4,8 +4,10 @@
 
 #include "shapes.h"
 
+#include <msseg/internal/window_groups.h>
 #include <msseg/mean_shift_face_normals.h>
 
+#include <CGAL/Random.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
@@ -266,4 +268,83 @@ BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
   BOOST_TEST(stats.pruned_faces >= 6u);
   for (auto f : faces(copy))
     BOOST_TEST(angle_degrees(normals[f], Vector(0, 0, 1)) < 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(a_shared_query_gives_every_window_its_own_query) {
+  Soup soup = subdivided_octahedron(12);
+  add_noise(soup, 0.3, 5);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  const msseg::internal::Face_data data =
+      msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+  const double h = 0.1 * data.longest_bbox_edge, radius = 1.25 * h, cover = 0.5 * h;
+  const msseg::internal::Mean_shift_engine engine(data, h, 0.5, false);
+  msseg::internal::Mean_shift_engine::Sample_region region;
+  std::vector<std::uint32_t> shared, own;
+  CGAL::Random random(17);
+  std::size_t answered = 0, refused = 0;
+  for (std::size_t i = 0; i < data.size(); i += 7) {
+    engine.gather_region(data.centroid[i], cover, radius, region);
+    for (int k = 0; k < 8; ++k) {
+      // Points up to 1.5 covers away: the region must answer exactly within its cover only.
+      const msseg::internal::Vector3 offset(random.get_double(-1, 1), random.get_double(-1, 1),
+                                            random.get_double(-1, 1));
+      const msseg::internal::Vector3 p = data.centroid[i] + offset.normalized() * 1.5 * cover *
+                                                                random.get_double(0, 1);
+      engine.neighbours(p, own, radius);
+      if (engine.neighbours_in(region, p, radius, shared)) {
+        BOOST_TEST(shared == own); // the same samples, in the same order
+        ++answered;
+      } else {
+        BOOST_TEST((p - data.centroid[i]).norm() > cover);
+        ++refused;
+      }
+    }
+  }
+  BOOST_TEST(answered > 100);
+  BOOST_TEST(refused > 100);
+}
+
+BOOST_AUTO_TEST_CASE(a_sample_on_the_window_border_is_outside_as_in_cgal) {
+  // Centroids on the x axis at exact distances: the one at exactly the radius is left out.
+  msseg::internal::Face_data data;
+  for (double x : {0., 0.5, 1., 2.}) {
+    data.centroid.emplace_back(x, 0., 0.);
+    data.normal.emplace_back(0., 0., 1.);
+    data.area.push_back(1.);
+    data.degenerate.push_back(false);
+  }
+  const msseg::internal::Mean_shift_engine engine(data, 1., 0.5, false);
+  msseg::internal::Mean_shift_engine::Sample_region region;
+  engine.gather_region(msseg::internal::Vector3(0.5, 0., 0.), 0.5, 1., region);
+  std::vector<std::uint32_t> shared, own;
+  BOOST_TEST(engine.neighbours_in(region, msseg::internal::Vector3::Zero(), 1., shared));
+  engine.neighbours(msseg::internal::Vector3::Zero(), own, 1.);
+  std::sort(shared.begin(), shared.end());
+  BOOST_TEST(shared == (std::vector<std::uint32_t>{0, 1}));
+  std::sort(own.begin(), own.end());
+  BOOST_TEST(own == shared);
+}
+
+BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
+  Soup soup = subdivided_octahedron(8);
+  add_noise(soup, 0.3, 2);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  const msseg::internal::Face_data data =
+      msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+  const double side = 0.15 * data.longest_bbox_edge;
+  const msseg::internal::Window_groups groups(data, side);
+  std::vector<int> seen(data.size(), 0);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto &group = groups.group(g);
+    for (std::uint32_t f : groups.faces(g)) {
+      ++seen[f];
+      BOOST_TEST((data.centroid[f] - group.center).norm() <= group.radius);
+    }
+    // The centre of a bounding box inside one cell is within half the cell's diagonal.
+    BOOST_TEST(group.radius <= side * std::sqrt(3.) / 2 * (1 + 1e-12));
+  }
+  for (std::size_t f = 0; f < data.size(); ++f)
+    BOOST_TEST(seen[f] == (data.degenerate[f] ? 0 : 1));
+  // 8 faces of about side x side each, so at least a few cells per face of the octahedron.
+  BOOST_TEST(groups.size() > 8u);
 }

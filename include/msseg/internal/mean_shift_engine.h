@@ -68,6 +68,56 @@ public:
                                                   radius > 0 ? radius : h_g_, 0., tree_->traits()));
   }
 
+  /// The samples of one k-d tree query around `center`, kept so that the windows of points
+  /// within `cover` of `center` are found by filtering it rather than by querying the tree.
+  struct Sample_region {
+    Vector3 center = Vector3::Zero();
+    double cover = -1; // negative: holds nothing yet
+    std::vector<std::uint32_t> index;
+    std::vector<Point> point;
+  };
+
+  /// fills `region` with every sample that a window of `radius` centred within `cover` of
+  /// `center` can hold, in the k-d tree's order.
+  void gather_region(const Vector3 &center, double cover, double radius,
+                     Sample_region &region) const {
+    region.center = center;
+    region.cover = cover;
+    region.index.clear();
+    // The slack absorbs the rounding of the two distances that the triangle inequality adds.
+    tree_->search(std::back_inserter(region.index),
+                  Sphere(Point(center.x(), center.y(), center.z()),
+                         (cover + radius) * (1 + 1e-9), 0., tree_->traits()));
+    region.point.resize(region.index.size());
+    for (std::size_t k = 0; k < region.index.size(); ++k)
+      region.point[k] = points_[region.index[k]];
+  }
+
+  /// the samples of `region` strictly within `radius` of `p`, into `out` (cleared first);
+  /// returns false, leaving `out` alone, when `p` is beyond the region's cover. Any region
+  /// covering `p` gives the same samples in the same order: a subsequence of the tree's order
+  /// chosen by one distance test, which is CGAL's `Fuzzy_sphere` test written out.
+  bool neighbours_in(const Sample_region &region, const Vector3 &p, double radius,
+                     std::vector<std::uint32_t> &out) const {
+    if (!((p - region.center).norm() <= region.cover))
+      return false;
+    const double squared_radius = radius * radius;
+    const std::size_t m = region.index.size();
+    out.resize(m);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const Point &x = region.point[k];
+      const double dx = p.x() - x.x(), dy = p.y() - x.y(), dz = p.z() - x.z();
+      double d = dx * dx;
+      d += dy * dy;
+      d += dz * dz;
+      out[kept] = region.index[k];
+      kept += d < squared_radius;
+    }
+    out.resize(kept);
+    return true;
+  }
+
   /// The samples of one k-d tree query, gathered for the iterations as float columns
   /// px py pz nx ny nz, then two scratch columns. Centroids are stored as (c - anchor) / h_g,
   /// so float precision and range follow the window, not where the mesh sits or its units.

@@ -8,6 +8,9 @@
 
 #include <boost/pending/disjoint_sets.hpp>
 #include <boost/property_map/property_map.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -18,6 +21,22 @@
 namespace msseg {
 namespace internal {
 
+/// Boost's disjoint sets over the points 0..n-1, each its own set at first.
+class Point_sets {
+public:
+  explicit Point_sets(std::size_t n) : rank_(n, 0), parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t(0));
+  }
+  auto sets() {
+    const boost::identity_property_map identity;
+    return boost::disjoint_sets(boost::make_iterator_property_map(rank_.begin(), identity),
+                                boost::make_iterator_property_map(parent_.begin(), identity));
+  }
+
+private:
+  std::vector<std::size_t> rank_, parent_;
+};
+
 /// groups converged points into modes: two points belong to one mode when a chain of points
 /// links them, each step closer than `tolerance * h_g` in position and `tolerance * h_n` in
 /// normal. Chaining is what makes a plane one mode: the density over its centroids is flat,
@@ -26,14 +45,6 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
                                                 const std::vector<bool> &degenerate, double h_g,
                                                 double h_n, double tolerance) {
   const std::size_t n = modes.size();
-  std::vector<std::size_t> rank(n), parent(n);
-  auto rank_map = boost::make_iterator_property_map(rank.begin(), boost::identity_property_map());
-  auto parent_map =
-      boost::make_iterator_property_map(parent.begin(), boost::identity_property_map());
-  boost::disjoint_sets<decltype(rank_map), decltype(parent_map)> sets(rank_map, parent_map);
-  for (std::size_t i = 0; i < n; ++i)
-    sets.make_set(i);
-
   Face_data positions; // reuse the engine's k-d tree over the converged positions
   positions.centroid.reserve(n);
   positions.normal.reserve(n);
@@ -43,16 +54,30 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
   }
   positions.degenerate = degenerate;
   const double link_g = tolerance * h_g, link_n = tolerance * h_n;
-  Mean_shift_engine index(positions, link_g, link_n, true);
-  std::vector<std::uint32_t> near;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (degenerate[i])
-      continue;
-    index.neighbours(modes[i].p, near);
-    for (std::uint32_t j : near)
-      if (j > i && (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
-        sets.union_set(i, j);
-  }
+  const Mean_shift_engine index(positions, link_g, link_n, true);
+  // Each thread links the points it queries in sets of its own; the modes are the connected
+  // components of all the links together, which merging the sets gives whatever the split.
+  tbb::enumerable_thread_specific<Point_sets> thread_sets([n] { return Point_sets(n); });
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(n), 1024),
+                    [&](const auto &range) {
+                      auto local = thread_sets.local().sets();
+                      std::vector<std::uint32_t> &near = buffers.local();
+                      for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
+                        if (degenerate[i])
+                          continue;
+                        index.neighbours(modes[i].p, near);
+                        for (std::uint32_t j : near)
+                          if (j > i &&
+                              (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
+                            local.union_set(i, j);
+                      }
+                    });
+  Point_sets merged(n);
+  auto sets = merged.sets();
+  for (Point_sets &local : thread_sets)
+    for (std::size_t i = 0; i < n; ++i)
+      sets.union_set(i, local.sets().find_set(i));
   std::vector<std::uint32_t> id(n, ~std::uint32_t(0)), root_id(n, ~std::uint32_t(0));
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -4,6 +4,7 @@
 
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
+#include <msseg/internal/window_groups.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -53,48 +54,67 @@ inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, dou
   // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
   // 0.4 and 0.5 on fandisk, camel, mannequin-devil and igea.
   constexpr double cache_slack = 0.25;
-  {
-    const Mean_shift_engine engine(data, h_g, h_n, literal);
-    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
-    tbb::enumerable_thread_specific<Mean_shift_engine::Samples> sample_buffers;
-    // Each face is independent, so the result does not depend on the thread count.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto &range) {
-      std::vector<std::uint32_t> &near = buffers.local();
-      Mean_shift_engine::Samples &samples = sample_buffers.local();
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        Feature y{data.centroid[i], data.normal[i]};
-        if (data.degenerate[i]) {
-          modes[i] = y;
-          continue;
-        }
-        // One k-d tree query serves while the point stays within the slack of where it was
-        // asked: every sample within h_g of it is then within the wider query radius.
-        const double reach = (1. + cache_slack) * h_g;
-        Vector3 anchor = y.p;
-        engine.neighbours(anchor, near, reach);
-        engine.gather(anchor, near, samples);
-        unsigned int it = 0;
-        while (it < max_iterations) {
-          if ((y.p - anchor).norm() > cache_slack * h_g) {
-            anchor = y.p;
-            engine.neighbours(anchor, near, reach);
+  const double reach = (1. + cache_slack) * h_g;
+  // Nearby faces share k-d tree queries: the faces of a grid cell of side h_g share one that
+  // also covers their points' first moves, and a face whose point leaves it queries for
+  // itself, covering its next h_g of travel. Each region holds about 3 windows' samples;
+  // cells of 0.75-1 h_g and covers of 0.25-1 h_g measured alike (igea, camel, mannequin,
+  // crank), and answered 2.14 queries per face on igea at about two thirds of the cost.
+  const Window_groups groups(data, h_g);
+  const double group_cover = 0.5 * h_g, face_cover = h_g;
+  const Mean_shift_engine engine(data, h_g, h_n, literal);
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
+  tbb::enumerable_thread_specific<Mean_shift_engine::Samples> sample_buffers;
+  tbb::enumerable_thread_specific<Mean_shift_engine::Sample_region> group_regions, face_regions;
+  // Each face's window does not depend on its group (see `neighbours_in`), so neither does the
+  // result on the grouping or the thread count.
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, groups.size(), 16), [&](const auto &range) {
+        std::vector<std::uint32_t> &near = buffers.local();
+        Mean_shift_engine::Samples &samples = sample_buffers.local();
+        Mean_shift_engine::Sample_region &group_region = group_regions.local();
+        Mean_shift_engine::Sample_region &face_region = face_regions.local();
+        for (std::size_t g = range.begin(); g != range.end(); ++g) {
+          const Window_groups::Group &group = groups.group(g);
+          engine.gather_region(group.center, group.radius + group_cover, reach, group_region);
+          face_region.cover = -1;
+          // One k-d tree query serves while the point stays within the slack of where it was
+          // asked: every sample within h_g of it is then within the wider window.
+          const auto gather_at = [&](const Vector3 &anchor) {
+            if (!engine.neighbours_in(group_region, anchor, reach, near) &&
+                !engine.neighbours_in(face_region, anchor, reach, near)) {
+              engine.gather_region(anchor, face_cover, reach, face_region);
+              engine.neighbours_in(face_region, anchor, reach, near);
+            }
             engine.gather(anchor, near, samples);
+          };
+          for (const std::uint32_t i : groups.faces(g)) {
+            Feature y{data.centroid[i], data.normal[i]};
+            Vector3 anchor = y.p;
+            gather_at(anchor);
+            unsigned int it = 0;
+            while (it < max_iterations) {
+              if ((y.p - anchor).norm() > cache_slack * h_g) {
+                anchor = y.p;
+                gather_at(anchor);
+              }
+              visited[i] += std::size_t(samples.size);
+              const Feature before = y;
+              ++it;
+              if (!engine.step(y, samples))
+                break;
+              if ((y.p - before.p).norm() < tolerance * h_g &&
+                  (y.q - before.q).norm() < tolerance * h_n)
+                break;
+            }
+            iterations[i] = it;
+            modes[i] = y;
           }
-          visited[i] += std::size_t(samples.size);
-          const Feature before = y;
-          ++it;
-          if (!engine.step(y, samples))
-            break;
-          if ((y.p - before.p).norm() < tolerance * h_g &&
-              (y.q - before.q).norm() < tolerance * h_n)
-            break;
         }
-        iterations[i] = it;
-        modes[i] = y;
-      }
-    });
-  }
-
+      });
+  for (std::size_t i = 0; i < n; ++i)
+    if (data.degenerate[i])
+      modes[i] = Feature{data.centroid[i], data.normal[i]};
   return out;
 }
 
