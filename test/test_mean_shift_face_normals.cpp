@@ -288,8 +288,8 @@ BOOST_AUTO_TEST_CASE(a_shared_query_gives_every_window_its_own_query) {
       // Points up to 1.5 covers away: the region must answer exactly within its cover only.
       const msseg::internal::Vector3 offset(random.get_double(-1, 1), random.get_double(-1, 1),
                                             random.get_double(-1, 1));
-      const msseg::internal::Vector3 p = data.centroid[i] + offset.normalized() * 1.5 * cover *
-                                                                random.get_double(0, 1);
+      const msseg::internal::Vector3 p =
+          data.centroid[i] + offset.normalized() * 1.5 * cover * random.get_double(0, 1);
       engine.neighbours(p, own, radius);
       if (engine.neighbours_in(region, p, radius, shared)) {
         BOOST_TEST(shared == own); // the same samples, in the same order

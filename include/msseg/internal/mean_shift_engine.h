@@ -86,8 +86,8 @@ public:
     region.index.clear();
     // The slack absorbs the rounding of the two distances that the triangle inequality adds.
     tree_->search(std::back_inserter(region.index),
-                  Sphere(Point(center.x(), center.y(), center.z()),
-                         (cover + radius) * (1 + 1e-9), 0., tree_->traits()));
+                  Sphere(Point(center.x(), center.y(), center.z()), (cover + radius) * (1 + 1e-9),
+                         0., tree_->traits()));
     region.point.resize(region.index.size());
     for (std::size_t k = 0; k < region.index.size(); ++k)
       region.point[k] = points_[region.index[k]];

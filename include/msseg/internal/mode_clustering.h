@@ -68,8 +68,7 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
                           continue;
                         index.neighbours(modes[i].p, near);
                         for (std::uint32_t j : near)
-                          if (j > i &&
-                              (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
+                          if (j > i && (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
                             local.union_set(i, j);
                       }
                     });

@@ -68,50 +68,49 @@ inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, dou
   tbb::enumerable_thread_specific<Mean_shift_engine::Sample_region> group_regions, face_regions;
   // Each face's window does not depend on its group (see `neighbours_in`), so neither does the
   // result on the grouping or the thread count.
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, groups.size(), 16), [&](const auto &range) {
-        std::vector<std::uint32_t> &near = buffers.local();
-        Mean_shift_engine::Samples &samples = sample_buffers.local();
-        Mean_shift_engine::Sample_region &group_region = group_regions.local();
-        Mean_shift_engine::Sample_region &face_region = face_regions.local();
-        for (std::size_t g = range.begin(); g != range.end(); ++g) {
-          const Window_groups::Group &group = groups.group(g);
-          engine.gather_region(group.center, group.radius + group_cover, reach, group_region);
-          face_region.cover = -1;
-          // One k-d tree query serves while the point stays within the slack of where it was
-          // asked: every sample within h_g of it is then within the wider window.
-          const auto gather_at = [&](const Vector3 &anchor) {
-            if (!engine.neighbours_in(group_region, anchor, reach, near) &&
-                !engine.neighbours_in(face_region, anchor, reach, near)) {
-              engine.gather_region(anchor, face_cover, reach, face_region);
-              engine.neighbours_in(face_region, anchor, reach, near);
-            }
-            engine.gather(anchor, near, samples);
-          };
-          for (const std::uint32_t i : groups.faces(g)) {
-            Feature y{data.centroid[i], data.normal[i]};
-            Vector3 anchor = y.p;
-            gather_at(anchor);
-            unsigned int it = 0;
-            while (it < max_iterations) {
-              if ((y.p - anchor).norm() > cache_slack * h_g) {
-                anchor = y.p;
-                gather_at(anchor);
-              }
-              visited[i] += std::size_t(samples.size);
-              const Feature before = y;
-              ++it;
-              if (!engine.step(y, samples))
-                break;
-              if ((y.p - before.p).norm() < tolerance * h_g &&
-                  (y.q - before.q).norm() < tolerance * h_n)
-                break;
-            }
-            iterations[i] = it;
-            modes[i] = y;
-          }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.size(), 16), [&](const auto &range) {
+    std::vector<std::uint32_t> &near = buffers.local();
+    Mean_shift_engine::Samples &samples = sample_buffers.local();
+    Mean_shift_engine::Sample_region &group_region = group_regions.local();
+    Mean_shift_engine::Sample_region &face_region = face_regions.local();
+    for (std::size_t g = range.begin(); g != range.end(); ++g) {
+      const Window_groups::Group &group = groups.group(g);
+      engine.gather_region(group.center, group.radius + group_cover, reach, group_region);
+      face_region.cover = -1;
+      // One k-d tree query serves while the point stays within the slack of where it was
+      // asked: every sample within h_g of it is then within the wider window.
+      const auto gather_at = [&](const Vector3 &anchor) {
+        if (!engine.neighbours_in(group_region, anchor, reach, near) &&
+            !engine.neighbours_in(face_region, anchor, reach, near)) {
+          engine.gather_region(anchor, face_cover, reach, face_region);
+          engine.neighbours_in(face_region, anchor, reach, near);
         }
-      });
+        engine.gather(anchor, near, samples);
+      };
+      for (const std::uint32_t i : groups.faces(g)) {
+        Feature y{data.centroid[i], data.normal[i]};
+        Vector3 anchor = y.p;
+        gather_at(anchor);
+        unsigned int it = 0;
+        while (it < max_iterations) {
+          if ((y.p - anchor).norm() > cache_slack * h_g) {
+            anchor = y.p;
+            gather_at(anchor);
+          }
+          visited[i] += std::size_t(samples.size);
+          const Feature before = y;
+          ++it;
+          if (!engine.step(y, samples))
+            break;
+          if ((y.p - before.p).norm() < tolerance * h_g &&
+              (y.q - before.q).norm() < tolerance * h_n)
+            break;
+        }
+        iterations[i] = it;
+        modes[i] = y;
+      }
+    }
+  });
   for (std::size_t i = 0; i < n; ++i)
     if (data.degenerate[i])
       modes[i] = Feature{data.centroid[i], data.normal[i]};
