@@ -52,6 +52,15 @@ Vector face_normal(const Soup &soup, std::size_t t) {
                              soup.points[tri[2]] - soup.points[tri[0]]);
 }
 
+// the face data of an octahedron subdivided n times per edge, with vertex noise of 0.3
+// mean edges drawn from `seed`.
+msseg::internal::Face_data noisy_octahedron_faces(int n, unsigned int seed) {
+  Soup soup = subdivided_octahedron(n);
+  add_noise(soup, 0.3, seed);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  return msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(noisy_plane_filters_to_the_plane_normal) {
@@ -131,11 +140,7 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_has_eight_dominant_modes) {
 }
 
 BOOST_AUTO_TEST_CASE(density_never_decreases_along_an_iteration) {
-  Soup soup = subdivided_octahedron(10);
-  add_noise(soup, 0.3, 3);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  const msseg::internal::Face_data data =
-      msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+  const msseg::internal::Face_data data = noisy_octahedron_faces(10, 3);
   const msseg::internal::Mean_shift_engine engine(data, 0.2 * data.longest_bbox_edge, 0.5, false);
   std::vector<std::uint32_t> near, scratch;
   msseg::internal::Mean_shift_engine::Samples samples;
@@ -271,11 +276,7 @@ BOOST_AUTO_TEST_CASE(a_small_spike_takes_the_normal_of_the_plane_around_it) {
 }
 
 BOOST_AUTO_TEST_CASE(a_shared_query_gives_every_window_its_own_query) {
-  Soup soup = subdivided_octahedron(12);
-  add_noise(soup, 0.3, 5);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  const msseg::internal::Face_data data =
-      msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+  const msseg::internal::Face_data data = noisy_octahedron_faces(12, 5);
   const double h = 0.1 * data.longest_bbox_edge, radius = 1.25 * h, cover = 0.5 * h;
   const msseg::internal::Mean_shift_engine engine(data, h, 0.5, false);
   msseg::internal::Mean_shift_engine::Sample_region region;
@@ -326,11 +327,7 @@ BOOST_AUTO_TEST_CASE(a_sample_on_the_window_border_is_outside_as_in_cgal) {
 }
 
 BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
-  Soup soup = subdivided_octahedron(8);
-  add_noise(soup, 0.3, 2);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  const msseg::internal::Face_data data =
-      msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values());
+  const msseg::internal::Face_data data = noisy_octahedron_faces(8, 2);
   const double side = 0.15 * data.longest_bbox_edge;
   const msseg::internal::Window_groups groups(data, side);
   std::vector<int> seen(data.size(), 0);
