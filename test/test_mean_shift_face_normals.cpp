@@ -9,6 +9,7 @@
 
 #include <CGAL/Random.h>
 #include <CGAL/boost/graph/properties.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -344,4 +345,17 @@ BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
     BOOST_TEST(seen[f] == (data.degenerate[f] ? 0 : 1));
   // 8 faces of about side x side each, so at least a few cells per face of the octahedron.
   BOOST_TEST(groups.size() > 8u);
+}
+
+BOOST_AUTO_TEST_CASE(modes_do_not_depend_on_how_many_parts_link_them) {
+  Soup soup = subdivided_octahedron(16);
+  add_noise(soup, 0.3, 4);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  // Mode clustering splits the points into one part per thread, up to 8.
+  std::size_t modes_one = 0, modes_eight = 0;
+  std::vector<Vector> one, eight;
+  tbb::task_arena(1).execute([&] { one = filtered(mesh, &modes_one); });
+  tbb::task_arena(8).execute([&] { eight = filtered(mesh, &modes_eight); });
+  BOOST_TEST(modes_one == modes_eight);
+  BOOST_TEST(one == eight, boost::test_tools::per_element());
 }

@@ -84,7 +84,7 @@ public:
     region.center = center;
     region.cover = cover;
     region.index.clear();
-    // The slack absorbs the rounding of the two distances that the triangle inequality adds.
+    // The factor absorbs the rounding of the distances that the triangle inequality adds up.
     tree_->search(std::back_inserter(region.index),
                   Sphere(Point(center.x(), center.y(), center.z()), (cover + radius) * (1 + 1e-9),
                          0., tree_->traits()));

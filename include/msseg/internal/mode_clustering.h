@@ -8,9 +8,8 @@
 
 #include <boost/pending/disjoint_sets.hpp>
 #include <boost/property_map/property_map.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -25,7 +24,7 @@ namespace internal {
 class Point_sets {
 public:
   explicit Point_sets(std::size_t n) : rank_(n, 0), parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), std::size_t(0));
+    std::iota(parent_.begin(), parent_.end(), std::uint32_t(0));
   }
   auto sets() {
     const boost::identity_property_map identity;
@@ -34,7 +33,8 @@ public:
   }
 
 private:
-  std::vector<std::size_t> rank_, parent_;
+  std::vector<unsigned char> rank_; // union by rank keeps ranks below 32
+  std::vector<std::uint32_t> parent_;
 };
 
 /// groups converged points into modes: two points belong to one mode when a chain of points
@@ -55,34 +55,42 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
   positions.degenerate = degenerate;
   const double link_g = tolerance * h_g, link_n = tolerance * h_n;
   const Mean_shift_engine index(positions, link_g, link_n, true);
-  // Each thread links the points it queries in sets of its own; the modes are the connected
-  // components of all the links together, which merging the sets gives whatever the split.
-  tbb::enumerable_thread_specific<Point_sets> thread_sets([n] { return Point_sets(n); });
-  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(n), 1024),
-                    [&](const auto &range) {
-                      auto local = thread_sets.local().sets();
-                      std::vector<std::uint32_t> &near = buffers.local();
-                      for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
-                        if (degenerate[i])
-                          continue;
-                        index.neighbours(modes[i].p, near);
-                        for (std::uint32_t j : near)
-                          if (j > i && (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
-                            local.union_set(i, j);
-                      }
-                    });
+  // Each part links the points it queries in sets of its own; the modes are the connected
+  // components of all the links together, which merging the parts' sets gives whatever the
+  // split. Parts, not threads, own the sets, so that memory stays bounded on many cores;
+  // blocks of points are dealt to the parts in turn, as dense modes come in runs of faces.
+  constexpr std::uint32_t block = 1024;
+  const std::size_t parts =
+      std::size_t(std::max(1, std::min(tbb::this_task_arena::max_concurrency(), 8)));
+  std::vector<Point_sets> part_sets(parts, Point_sets(0));
+  tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
+    part_sets[part] = Point_sets(n);
+    auto local = part_sets[part].sets();
+    std::vector<std::uint32_t> near;
+    for (std::size_t first = part * block; first < n; first += parts * block)
+      for (std::uint32_t i = std::uint32_t(first); i < std::min<std::size_t>(first + block, n);
+           ++i) {
+        if (degenerate[i])
+          continue;
+        index.neighbours(modes[i].p, near);
+        for (std::uint32_t j : near)
+          if (j > i && (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
+            local.union_set(i, j);
+      }
+  });
   Point_sets merged(n);
   auto sets = merged.sets();
-  for (Point_sets &local : thread_sets)
-    for (std::size_t i = 0; i < n; ++i)
-      sets.union_set(i, local.sets().find_set(i));
+  for (Point_sets &part : part_sets) {
+    auto local = part.sets();
+    for (std::uint32_t i = 0; i < n; ++i)
+      sets.union_set(i, local.find_set(i));
+  }
   std::vector<std::uint32_t> id(n, ~std::uint32_t(0)), root_id(n, ~std::uint32_t(0));
   std::uint32_t next = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = 0; i < n; ++i) {
     if (degenerate[i])
       continue;
-    const std::size_t r = sets.find_set(i);
+    const std::uint32_t r = sets.find_set(i);
     if (root_id[r] == ~std::uint32_t(0))
       root_id[r] = next++;
     id[i] = root_id[r];

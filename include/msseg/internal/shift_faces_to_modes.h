@@ -57,9 +57,8 @@ inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, dou
   const double reach = (1. + cache_slack) * h_g;
   // Nearby faces share k-d tree queries: the faces of a grid cell of side h_g share one that
   // also covers their points' first moves, and a face whose point leaves it queries for
-  // itself, covering its next h_g of travel. Each region holds about 3 windows' samples;
-  // cells of 0.75-1 h_g and covers of 0.25-1 h_g measured alike (igea, camel, mannequin,
-  // crank), and answered 2.14 queries per face on igea at about two thirds of the cost.
+  // itself, covering its next h_g of travel. Covers of 0.25-1 h_g measured alike; cells of
+  // 0.5 h_g and less were slower (doc/performance.md).
   const Window_groups groups(data, h_g);
   const double group_cover = 0.5 * h_g, face_cover = h_g;
   const Mean_shift_engine engine(data, h_g, h_n, literal);
