@@ -343,7 +343,7 @@ BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
   }
   for (std::size_t f = 0; f < data.size(); ++f)
     BOOST_TEST(seen[f] == (data.degenerate[f] ? 0 : 1));
-  // 8 faces of about side x side each, so at least a few cells per face of the octahedron.
+  // Each of the octahedron's 8 faces is several cells wide, so it spans several groups.
   BOOST_TEST(groups.size() > 8u);
 }
 
