@@ -78,10 +78,10 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
             local.union_set(i, j);
       }
   });
-  Point_sets merged(n);
-  auto sets = merged.sets();
-  for (Point_sets &part : part_sets) {
-    auto local = part.sets();
+  // The other parts' links are merged into the first part's sets.
+  auto sets = part_sets[0].sets();
+  for (std::size_t part = 1; part < parts; ++part) {
+    auto local = part_sets[part].sets();
     for (std::uint32_t i = 0; i < n; ++i)
       sets.union_set(i, local.find_set(i));
   }

@@ -4,6 +4,7 @@
 
 #include <msseg/internal/face_data.h>
 
+#include <Eigen/Geometry>
 #include <boost/range/iterator_range.hpp>
 #include <tbb/parallel_sort.h>
 
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <utility>
 #include <vector>
 
@@ -38,14 +38,13 @@ public:
   /// groups the faces of `data` by cells of side `cell_side` (enlarged when the mesh would
   /// need more than 2^21 cells along an axis).
   Window_groups(const Face_data &data, double cell_side) {
-    Vector3 lo = Vector3::Constant(HUGE_VAL), hi = Vector3::Constant(-HUGE_VAL);
+    Eigen::AlignedBox3d box;
     for (std::size_t i = 0; i < data.size(); ++i)
-      if (!data.degenerate[i]) {
-        lo = lo.cwiseMin(data.centroid[i]);
-        hi = hi.cwiseMax(data.centroid[i]);
-      }
+      if (!data.degenerate[i])
+        box.extend(data.centroid[i]);
+    const Vector3 lo = box.min();
     constexpr std::uint64_t cells_per_axis = std::uint64_t(1) << 21;
-    const double side = std::max(cell_side, (hi - lo).maxCoeff() / double(cells_per_axis - 1));
+    const double side = std::max(cell_side, box.sizes().maxCoeff() / double(cells_per_axis - 1));
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
     keyed.reserve(data.size());
     for (std::uint32_t i = 0; i < data.size(); ++i) {
@@ -69,13 +68,11 @@ public:
     start_.push_back(faces_.size());
     groups_.resize(start_.size() - 1);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-      Vector3 box_lo = Vector3::Constant(HUGE_VAL), box_hi = Vector3::Constant(-HUGE_VAL);
-      for (std::uint32_t i : faces(g)) {
-        box_lo = box_lo.cwiseMin(data.centroid[i]);
-        box_hi = box_hi.cwiseMax(data.centroid[i]);
-      }
+      Eigen::AlignedBox3d group_box;
+      for (std::uint32_t i : faces(g))
+        group_box.extend(data.centroid[i]);
       Group &group = groups_[g];
-      group.center = (box_lo + box_hi) / 2;
+      group.center = group_box.center();
       group.radius = 0;
       for (std::uint32_t i : faces(g))
         group.radius = std::max(group.radius, (data.centroid[i] - group.center).norm());
