@@ -1,6 +1,7 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(PNG REQUIRED)
-# Offscreen OpenGL for `msseg render` (Debian: libosmesa6-dev); libOSMesa carries the GL entry points.
+# Offscreen OpenGL for `msseg render` (Debian: libosmesa6-dev); libOSMesa carries the GL entry
+# points. The tool loads it only to render (osmesa_library.h), so it is found here, not linked.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 # One file per subcommand; main.cpp dispatches.
@@ -13,5 +14,5 @@ add_executable(msseg_tool ${MSSEG_TOOL_SOURCES})
 set_target_properties(msseg_tool PROPERTIES OUTPUT_NAME msseg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(msseg_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OSMESA_INCLUDE_DIR})
 target_link_libraries(msseg_tool PRIVATE msseg_tool_common Boost::program_options PNG::PNG
-                      ${OSMESA_LIBRARY})
+                      ${CMAKE_DL_LIBS})
 install(TARGETS msseg_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,9 +3,7 @@
 
 #include "chart_colors.h"
 
-#include <GL/osmesa.h>
-// osmesa.h includes GL/gl.h; the gl* entry points come from libOSMesa itself, so the tool must
-// link libOSMesa and not libGL (whose dispatch would not see the OSMesa context).
+#include "osmesa_library.h"
 
 #include <png.h>
 
@@ -94,16 +92,16 @@ public:
     const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                               OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
     // clang-format on
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = osmesa().OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr)
       throw std::runtime_error("cannot create an OSMesa (off-screen OpenGL) context");
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      OSMesaDestroyContext(context_);
+    if (!osmesa().OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+      osmesa().OSMesaDestroyContext(context_);
       throw std::runtime_error("cannot bind a " + std::to_string(width) + "x" +
                                std::to_string(height) + " OSMesa buffer");
     }
   }
-  ~Offscreen_context() { OSMesaDestroyContext(context_); }
+  ~Offscreen_context() { osmesa().OSMesaDestroyContext(context_); }
   Offscreen_context(const Offscreen_context &) = delete;
   Offscreen_context &operator=(const Offscreen_context &) = delete;
 
@@ -308,20 +306,21 @@ void set_view(const View_layout &layout, int i, const Flat_mesh &flat,
               const Render_options &options, int ss) {
   const Frame &fr = layout.frames[std::size_t(i)];
   const int w = layout.width(i, options.width);
-  glViewport(layout.column_width * i * ss, 0, w * ss, options.height * ss);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
+  osmesa().glViewport(layout.column_width * i * ss, 0, w * ss, options.height * ss);
+  osmesa().glMatrixMode(GL_PROJECTION);
+  osmesa().glLoadIdentity();
   const auto &box = layout.extents[std::size_t(i)];
   const double cx = (box[0] + box[1]) / 2, cy = (box[2] + box[3]) / 2;
   const double hx = w / (2 * layout.pixels_per_unit),
                hy = options.height / (2 * layout.pixels_per_unit);
   const double cz = dot(fr.z, flat.centre);
-  glOrtho(cx - hx, cx + hx, cy - hy, cy + hy, -cz - 1.01 * flat.radius, -cz + 1.01 * flat.radius);
-  glMatrixMode(GL_MODELVIEW);
+  osmesa().glOrtho(cx - hx, cx + hx, cy - hy, cy + hy, -cz - 1.01 * flat.radius,
+                   -cz + 1.01 * flat.radius);
+  osmesa().glMatrixMode(GL_MODELVIEW);
   // World to eye: the rows of the frame (OpenGL wants column-major).
   const double m[16] = {fr.x[0], fr.y[0], fr.z[0], 0, fr.x[1], fr.y[1], fr.z[1], 0,
                         fr.x[2], fr.y[2], fr.z[2], 0, 0,       0,       0,       1};
-  glLoadMatrixd(m);
+  osmesa().glLoadMatrixd(m);
 }
 
 /// the colour of each of the three vertices of every face, shaded for the view `fr`.
@@ -358,25 +357,26 @@ std::vector<double> silhouette_lines(const Mesh &mesh, const Flat_mesh &flat, co
 
 void draw_triangles(const Flat_mesh &flat, const std::vector<unsigned char> &triangle_rgb) {
   // Faces pushed back a little so that lines on them pass the depth test.
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.f, 1.f);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_DOUBLE, 0, flat.triangle_xyz.data());
-  glColorPointer(3, GL_UNSIGNED_BYTE, 0, triangle_rgb.data());
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(flat.triangle_xyz.size() / 3));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  osmesa().glEnable(GL_POLYGON_OFFSET_FILL);
+  osmesa().glPolygonOffset(1.f, 1.f);
+  osmesa().glEnableClientState(GL_COLOR_ARRAY);
+  osmesa().glVertexPointer(3, GL_DOUBLE, 0, flat.triangle_xyz.data());
+  osmesa().glColorPointer(3, GL_UNSIGNED_BYTE, 0, triangle_rgb.data());
+  osmesa().glDrawArrays(GL_TRIANGLES, 0, GLsizei(flat.triangle_xyz.size() / 3));
+  osmesa().glDisableClientState(GL_COLOR_ARRAY);
+  osmesa().glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void draw_lines(const std::vector<const std::vector<double> *> &all_lines,
                 const Render_options &options, int ss) {
-  glLineWidth(float(std::max(1.0, options.line_width * ss)));
-  glColor3ub(options.line_color.red(), options.line_color.green(), options.line_color.blue());
+  osmesa().glLineWidth(float(std::max(1.0, options.line_width * ss)));
+  osmesa().glColor3ub(options.line_color.red(), options.line_color.green(),
+                      options.line_color.blue());
   for (const std::vector<double> *lines : all_lines) {
     if (lines->empty())
       continue;
-    glVertexPointer(3, GL_DOUBLE, 0, lines->data());
-    glDrawArrays(GL_LINES, 0, GLsizei(lines->size() / 3));
+    osmesa().glVertexPointer(3, GL_DOUBLE, 0, lines->data());
+    osmesa().glDrawArrays(GL_LINES, 0, GLsizei(lines->size() / 3));
   }
 }
 
@@ -415,15 +415,15 @@ Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face
                                                : std::vector<double>();
   const View_layout layout = layout_views(mesh, options, flat.radius);
 
-  glClearColor(options.background.red() / 255.f, options.background.green() / 255.f,
-               options.background.blue() / 255.f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_LIGHTING); // shading is computed here per face: exact, two-sided Lambert
-  glDisable(GL_CULL_FACE);
-  glShadeModel(GL_FLAT);
-  glEnableClientState(GL_VERTEX_ARRAY);
+  osmesa().glClearColor(options.background.red() / 255.f, options.background.green() / 255.f,
+                        options.background.blue() / 255.f, 1.f);
+  osmesa().glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  osmesa().glEnable(GL_DEPTH_TEST);
+  osmesa().glDepthFunc(GL_LEQUAL);
+  osmesa().glDisable(GL_LIGHTING); // shading is computed here per face: exact, two-sided Lambert
+  osmesa().glDisable(GL_CULL_FACE);
+  osmesa().glShadeModel(GL_FLAT);
+  osmesa().glEnableClientState(GL_VERTEX_ARRAY);
 
   std::vector<unsigned char> triangle_rgb(9 * num_faces(mesh));
   for (int i = 0; i < int(layout.frames.size()); ++i) {
@@ -435,8 +435,8 @@ Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face
         options.silhouette ? silhouette_lines(mesh, flat, fr) : std::vector<double>();
     draw_lines({&boundary_xyz, &silhouette_xyz}, options, ss);
   }
-  glFinish();
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+  osmesa().glFinish();
+  if (const GLenum error = osmesa().glGetError(); error != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
   return downsampled(context.pixels(), options.width, options.height, ss);
 }
