@@ -62,7 +62,7 @@ set(MSSEG_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 if(MSSEG_BUILD_TOOL OR MSSEG_BUILD_BENCH OR MSSEG_BUILD_PYTHON)
   find_package(nlohmann_json 3 REQUIRED) # JSON of --stats and --json (Debian: nlohmann-json3-dev)
   add_library(msseg_tool_common STATIC src/mesh_io.cpp src/segmentation_methods.cpp
-              src/evaluation_report.cpp)
+              src/evaluation_report.cpp src/allocator_setup.cpp)
   set_target_properties(msseg_tool_common PROPERTIES POSITION_INDEPENDENT_CODE ON
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(msseg_tool_common PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -7,6 +7,7 @@
 //
 // usage: bench_segmenters MESH [--charts N] [--loop-subdivide K] [--no-vsa] [--no-sdf]
 //                             [--tool MSSEG] [--header]
+#include "allocator_setup.h"
 #include "mesh_io.h"
 #include "peak_memory.h"
 #include "segmentation_methods.h"
@@ -100,6 +101,8 @@ std::string ratio(bool measured, double value) {
 } // namespace
 
 int main(int argc, char **argv) {
+  // VSA, SDF and the tool all run under the tool's allocator settings.
+  msseg_tool::restart_with_malloc_tunables(argv);
   if (argc < 2) {
     std::cerr << "usage: bench_segmenters MESH [--charts N] [--loop-subdivide K] [--no-vsa] "
                  "[--no-sdf] [--tool MSSEG] [--header]\n";

@@ -1,4 +1,5 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include "allocator_setup.h"
 #include "commands.h"
 #include "exit_codes.h"
 
@@ -36,6 +37,7 @@ void print_usage(std::ostream &out) {
 } // namespace
 
 int main(int argc, char **argv) {
+  msseg_tool::restart_with_malloc_tunables(argv);
   if (argc < 2) {
     print_usage(std::cerr);
     return msseg_tool::exit_usage;

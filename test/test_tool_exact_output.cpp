@@ -96,3 +96,20 @@ BOOST_AUTO_TEST_CASE(smooth_without_fitting_writes_every_coordinate_exactly) {
   BOOST_TEST(header_of(box.out("binary.ply")).find("format binary_little_endian") !=
              std::string::npos);
 }
+
+// The tool restarts itself under glibc malloc tunables (src/allocator_setup.h) unless
+// GLIBC_TUNABLES is set. Memory placement must not reach the output: a read of uninitialised
+// or freed memory would differ between the two heaps.
+BOOST_AUTO_TEST_CASE(the_allocator_settings_do_not_change_the_output) {
+  tool_test::Sandbox box("test_tool_exact_output_allocator");
+  const std::string input = MSSEG_CGAL_DATA_DIR "/meshes/fandisk.off";
+  const std::string options = " --charts 12 --threads 2 --quiet";
+  const tool_test::Run tuned = box.run("segment", input + " -o " + box.out("tuned.ply") + options);
+  const tool_test::Run plain =
+      box.run("segment", input + " -o " + box.out("plain.ply") + options, 600, "GLIBC_TUNABLES=");
+  BOOST_TEST_REQUIRE(tuned.status == 0, tuned.err);
+  BOOST_TEST_REQUIRE(plain.status == 0, plain.err);
+  const std::string bytes = tool_test::Sandbox::read(box.out("tuned.ply"));
+  BOOST_TEST(bytes.size() > 100000u); // fandisk's 12,946 faces, not an empty file
+  BOOST_TEST((bytes == tool_test::Sandbox::read(box.out("plain.ply"))));
+}

@@ -70,12 +70,14 @@ public:
   }
 
   /// runs `msseg SUBCOMMAND ARGUMENTS` under timeout(1), killed after `seconds`, with stdin
-  /// empty and stdout and stderr captured through the output folder.
-  Run run(const std::string &subcommand, const std::string &arguments, int seconds = 600) const {
+  /// empty, stdout and stderr captured through the output folder, and `environment`
+  /// (`NAME=VALUE ...`) added to the environment.
+  Run run(const std::string &subcommand, const std::string &arguments, int seconds = 600,
+          const std::string &environment = "") const {
     const std::string out_file = out("stdout.txt"), err_file = out("stderr.txt");
-    const std::string command = "timeout -k 5 " + std::to_string(seconds) + " '" + MSSEG_TOOL_PATH +
-                                "' " + subcommand + " " + arguments + " >'" + out_file + "' 2>'" +
-                                err_file + "' </dev/null";
+    const std::string command = "env " + environment + " timeout -k 5 " + std::to_string(seconds) +
+                                " '" + MSSEG_TOOL_PATH + "' " + subcommand + " " + arguments +
+                                " >'" + out_file + "' 2>'" + err_file + "' </dev/null";
     const int raw = std::system(command.c_str());
     Run result;
     result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
