@@ -28,8 +28,8 @@ struct Chart_cost_edge {
 ///
 /// A model is one of two kinds:
 /// - **static**: `double operator()(const Chart_cost_edge&) const`. The cost depends on the two
-///   faces only; it is computed once per edge, and a Lloyd iteration regrows only the charts
-///   whose seed moved.
+///   faces only; it is computed once per edge, on several threads at once (so the call must
+///   not change shared state), and a Lloyd iteration regrows only the charts whose seed moved.
 /// - **chart-dependent**: a nested type `Chart_state`, `Chart_state empty_chart() const`,
 ///   `void add_face(Chart_state&, const Eigen::Vector3d& normal) const` (called when a face
 ///   joins the chart) and `double operator()(const Chart_state&, const Chart_cost_edge&) const`.

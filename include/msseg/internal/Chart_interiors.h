@@ -56,9 +56,9 @@ class Chart_interiors {
 public:
   Chart_interiors(const Face_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
       : step_(num_edges(graph)), depth_(num_vertices(graph), unmeasured) {
-    for (auto e : make_iterator_range(edges(graph)))
-      step_[boost::get(boost::edge_index, graph, e)] =
-          (centroid[source(e, graph)] - centroid[target(e, graph)]).norm();
+    for_each_arc_in_parallel(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
+      step_[e] = (centroid[u] - centroid[v]).norm();
+    });
   }
 
   /// the most interior face of each chart of `labels`; chart k keeps `seeds[k]` unless a face

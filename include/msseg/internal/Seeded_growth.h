@@ -34,9 +34,9 @@ public:
     });
     if constexpr (!is_chart_dependent_cost<Cost>::value) {
       static_weight_.resize(num_edges(graph));
-      for (auto e : make_iterator_range(edges(graph)))
-        static_weight_[boost::get(boost::edge_index, graph, e)] =
-            cost_(edge(source(e, graph), target(e, graph))) + epsilon_;
+      for_each_arc_in_parallel(graph, [this](std::uint32_t u, std::uint32_t v, std::size_t e) {
+        static_weight_[e] = cost_(edge(u, v)) + epsilon_;
+      });
     }
   }
 

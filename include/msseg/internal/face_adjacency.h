@@ -7,6 +7,9 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +49,18 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
       arcs.emplace_back(i, j);
   }
   return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(n));
+}
+
+/// calls `visit(u, v, edge_index)` on every arc u -> v of `graph`, the faces shared out among
+/// the threads: `visit` must be safe to call concurrently (writing per-arc results by index
+/// is). Iterating face by face reads the rows in order, which Boost's `edges()` does not.
+template <class Visit> void for_each_arc_in_parallel(const Face_graph &graph, Visit visit) {
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(num_vertices(graph)), 4096),
+                    [&](const tbb::blocked_range<std::uint32_t> &faces) {
+                      for (std::uint32_t u = faces.begin(); u != faces.end(); ++u)
+                        for (auto e : make_iterator_range(out_edges(u, graph)))
+                          visit(u, target(e, graph), boost::get(boost::edge_index, graph, e));
+                    });
 }
 
 /// labels the edge-connected components of the faces for which `same(i, j)` holds across
