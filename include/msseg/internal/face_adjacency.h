@@ -51,9 +51,9 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(n));
 }
 
-/// calls `visit(u, v, edge_index)` on every arc u -> v of `graph`, the faces shared out among
-/// the threads: `visit` must be safe to call concurrently (writing per-arc results by index
-/// is). Iterating face by face reads the rows in order, which Boost's `edges()` does not.
+/// calls `visit(u, v, edge_index)` on every arc u -> v of `graph`, with the faces shared out
+/// among the threads: `visit` must be safe to call concurrently (writing per-arc results by
+/// index is).
 template <class Visit> void for_each_arc_in_parallel(const Face_graph &graph, Visit visit) {
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(num_vertices(graph)), 4096),
                     [&](const tbb::blocked_range<std::uint32_t> &faces) {
