@@ -9,7 +9,7 @@ namespace msseg_tool {
 ///   on request (`madvise` mode): a first touch then faults once per 2 MiB, not per 4 KiB;
 /// - `mmap_threshold` at its largest (32 MiB), `trim_threshold` and `top_pad` high: blocks
 ///   freed between stages stay in the heap and are reused instead of mapped and faulted anew.
-/// On igea, page faults took a third of reading and a tenth of the whole process
+/// On igea, page faults took more than half of reading and a tenth of the whole process
 /// (`doc/performance.md`).
 inline constexpr const char *malloc_tunables =
     "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:"
