@@ -8,12 +8,19 @@
 #include <msseg/Chart_growing.h>
 #include <msseg/Crease_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
+#include <msseg/internal/concurrent_growth.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Random.h>
+
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
 #include <queue>
+#include <set>
 #include <vector>
 
 using namespace shapes;
@@ -126,6 +133,116 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
                  differ << " of " << compared << " iterations differ, literal " << literal);
       BOOST_TEST(compared >= 11u);
     }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(threads_growing_parts_of_the_charts_give_the_labels_of_one_dijkstra) {
+  // Phase 1 on several threads: each grows some charts into the one label array. Whatever part
+  // a chart is in and however the threads interleave, every face must get the (distance,
+  // chart) of one Dijkstra from all seeds, to the bit: on a clean cube, whose grid is full of
+  // equal distances between charts, and on a noisy octahedron.
+  namespace in = msseg::internal;
+  std::size_t compared = 0, differ = 0;
+  for (const Soup &soup : {noisy_octahedron(0.3), cube(12)}) {
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto np = CGAL::parameters::default_values();
+    const in::Face_data data = in::collect_face_data(mesh, np);
+    const in::Face_graph graph = in::build_face_graph(mesh, np);
+    std::vector<double> weight(num_edges(graph));
+    in::for_each_arc_in_parallel(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
+      weight[e] = (data.normal[u] - data.normal[v]).norm() + 1e-5;
+    });
+    CGAL::Random random(7);
+    for (int trial = 0; trial < 12; ++trial) {
+      std::vector<std::uint32_t> seeds;
+      while (seeds.size() < 16) {
+        const auto f = std::uint32_t(random.get_int(0, int(data.size())));
+        if (std::find(seeds.begin(), seeds.end(), f) == seeds.end())
+          seeds.push_back(f);
+      }
+      std::vector<in::Chart_label> one(data.size(), in::unreached_label);
+      for (std::uint32_t k = 0; k < seeds.size(); ++k)
+        one[seeds[k]] = in::Chart_label{0., k};
+      std::vector<in::Chart_label> several = one;
+      if (!in::can_grow_concurrently(several)) {
+        BOOST_TEST_MESSAGE("skipped: no 16-byte compare-and-swap on this processor");
+        return;
+      }
+      in::dijkstra_growth<in::Settling_order::by_value>(
+          graph, seeds, one, in::Chart_label_less(),
+          [&](const in::Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
+            return in::Chart_label{l.distance + weight[e], l.chart};
+          },
+          [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {});
+      // Parts as Phase 1 cuts them, or charts dealt out at random.
+      const std::size_t parts = 2 + std::size_t(trial % 3);
+      std::vector<std::vector<std::uint32_t>> part =
+          in::split_sources_by_chart(seeds, several, data.centroid, {}, parts);
+      if (trial % 2 == 1) {
+        part.assign(parts, {});
+        for (std::uint32_t s : seeds)
+          part[std::size_t(random.get_int(0, int(parts)))].push_back(s);
+      }
+      in::grow_parts_concurrently(graph, part, several, weight);
+      for (std::size_t f = 0; f < data.size(); ++f)
+        differ += one[f].distance != several[f].distance || one[f].chart != several[f].chart;
+      ++compared;
+    }
+  }
+  BOOST_TEST(compared == 24u);
+  BOOST_TEST(differ == 0u, differ << " face labels differ over " << compared << " growths");
+}
+
+BOOST_AUTO_TEST_CASE(a_mesh_large_enough_for_threads_grows_the_same_charts_on_one_and_two) {
+  // 141,512 faces, above `concurrent_growth_minimum`, so that with two threads the full and
+  // partial regrowths of these iterations run on both.
+  Soup soup = subdivided_octahedron(133);
+  add_noise(soup, 0.3, 2005);
+  Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  BOOST_TEST_REQUIRE(num_faces(mesh) >=
+                     msseg::internal::Seeded_growth<
+                         msseg::Crease_and_concavity_chart_cost>::concurrent_growth_minimum);
+  auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
+  for (auto f : faces(mesh))
+    normals[f] = CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
+  std::vector<std::vector<std::size_t>> charts;
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    Growth growth(mesh, normals);
+    growth.initialize(10);
+    for (int i = 0; i < 8 && growth.step(); ++i) {
+    }
+    growth.regrow();
+    charts.push_back(charts_of(growth, mesh));
+  }
+  BOOST_TEST((charts[0] == charts[1]));
+}
+
+BOOST_AUTO_TEST_CASE(charts_split_into_parts_stay_whole_and_balanced) {
+  // Eight charts of 10 x 10 cells tile a 40 x 20 grid, each with the same sources. Two parts
+  // must take the four charts on either side of the cut across the longer side, x = 20, all
+  // of a chart's sources in one part.
+  namespace in = msseg::internal;
+  std::vector<in::Chart_label> label;
+  std::vector<Eigen::Vector3d> centroid;
+  std::vector<std::uint32_t> sources;
+  for (int x = 0; x < 40; ++x)
+    for (int y = 0; y < 20; ++y) {
+      const std::uint32_t chart = std::uint32_t((x / 10) * 2 + y / 10);
+      if (x % 10 == 5 || y % 10 == 5)
+        sources.push_back(std::uint32_t(label.size()));
+      label.push_back(in::Chart_label{1., chart});
+      centroid.push_back(Eigen::Vector3d(x + 0.5, y + 0.5, 0.));
+    }
+  const auto part = in::split_sources_by_chart(sources, label, centroid, {}, 2);
+  BOOST_TEST_REQUIRE(part.size() == 2u);
+  for (std::size_t p = 0; p < 2; ++p) {
+    std::set<std::uint32_t> charts;
+    for (std::uint32_t s : part[p]) {
+      charts.insert(label[s].chart);
+      BOOST_TEST((centroid[s].x() < 20.) == (p == 0)); // the cut runs across x, the long side
+    }
+    BOOST_TEST(charts.size() == 4u);
   }
 }
 

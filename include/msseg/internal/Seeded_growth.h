@@ -4,12 +4,17 @@
 
 #include <msseg/chart_cost.h>
 #include <msseg/internal/chart_label.h>
+#include <msseg/internal/concurrent_growth.h>
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 
 #include <Eigen/Core>
 
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -21,9 +26,15 @@ namespace internal {
 ///
 /// Between calls, `labels()` holds the charts grown from `grown_seeds_` (empty: none yet, or
 /// forgotten by `invalidate()`). `update()` and `remove_charts()` then regrow only what can
-/// change.
+/// change. With a static cost and enough faces to grow, the charts are split into one part
+/// per thread, grown at once into the same labels (`internal/concurrent_growth.h`): the labels
+/// are those of one Dijkstra, whatever the thread count.
 template <class Cost> class Seeded_growth {
 public:
+  /// the fewest faces to grow (cleared faces and sources) for which Phase 1 runs on several
+  /// threads: below it, on stanford-bunny (69k faces) and crank (100k), they gained nothing.
+  static constexpr std::size_t concurrent_growth_minimum = 131072;
+
   Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,
                 std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon)
       : normal_(std::move(normals)), centroid_(std::move(centroids)), cost_(std::move(cost)),
@@ -48,7 +59,9 @@ public:
     if constexpr (is_chart_dependent_cost<Cost>::value)
       grow_chart_dependent(graph, seeds);
     else
-      relax(graph, seeds);
+      relax(graph, seeds,
+            std::vector<std::size_t>(seeds.size(),
+                                     label_.size() / std::max<std::size_t>(1, seeds.size())));
     grown_seeds_ = seeds;
   }
 
@@ -69,9 +82,11 @@ public:
       any_moved = any_moved || moved[k];
     }
     std::vector<std::uint32_t> cleared;
+    std::vector<std::size_t> cleared_of(seeds.size(), 0);
     if (any_moved)
       for (std::uint32_t f = 0; f < label_.size(); ++f)
         if (label_[f].chart != no_index && moved[label_[f].chart]) {
+          ++cleared_of[label_[f].chart];
           label_[f] = unreached_label;
           cleared.push_back(f);
         }
@@ -83,7 +98,7 @@ public:
       sources.push_back(seeds[k]);
     }
     append_faces_beside(graph, cleared, sources);
-    relax(graph, sources);
+    relax(graph, sources, cleared_of);
     grown_seeds_ = seeds;
   }
 
@@ -110,7 +125,10 @@ public:
     }
     std::vector<std::uint32_t> sources;
     append_faces_beside(graph, cleared, sources);
-    relax(graph, sources);
+    // The removed charts' faces are not counted as the work of the charts that take them
+    // over: this regrowth, at most N_c times a run, stays on one thread unless its sources
+    // alone reach `concurrent_growth_minimum`.
+    relax(graph, sources, std::vector<std::size_t>(seeds.size(), 0));
     grown_seeds_ = seeds;
   }
 
@@ -125,7 +143,21 @@ private:
     return Chart_cost_edge{normal_[from], normal_[to], centroid_[from], centroid_[to]};
   }
 
-  void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources) {
+  // One Dijkstra from `sources`; or, with enough faces to grow and several threads, one per
+  // part of the charts on each thread, which gives the same labels (`grow_parts_concurrently()`).
+  // `cleared_of[k]` is how many faces of chart k were cleared for it to grow back.
+  void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+             const std::vector<std::size_t> &cleared_of) {
+    const std::size_t threads = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t work = std::accumulate(cleared_of.begin(), cleared_of.end(), sources.size());
+    if (threads > 1 && work >= concurrent_growth_minimum && can_grow_concurrently(label_)) {
+      const std::vector<std::vector<std::uint32_t>> parts =
+          split_sources_by_chart(sources, label_, centroid_, cleared_of, threads);
+      if (parts.size() > 1) {
+        grow_parts_concurrently(graph, parts, label_, static_weight_);
+        return;
+      }
+    }
     dijkstra_growth<Settling_order::by_value>(
         graph, sources, label_, Chart_label_less(),
         [this](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {

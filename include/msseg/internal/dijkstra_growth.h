@@ -28,6 +28,19 @@ enum class Settling_order {
   by_value
 };
 
+/// How `dijkstra_growth()` reads and lowers the values: as the only thread that writes them.
+struct Exclusive_values {
+  template <class Value> const Value &load(const Value &slot) const { return slot; }
+  /// sets `slot` to `candidate` if that is less; returns whether it did.
+  template <class Value, class Less>
+  bool lower(Value &slot, const Value &candidate, Less less) const {
+    if (!less(candidate, slot))
+      return false;
+    slot = candidate;
+    return true;
+  }
+};
+
 inline double distance_of(double value) {
   return value;
 }
@@ -52,11 +65,13 @@ inline double distance_of(const Chart_label &label) {
 ///
 /// The queue keeps (value, face) entries and skips outdated ones: keeping the keys in the
 /// queue saves the cache misses of an indexed heap, and it needs no shared state, so
-/// disjoint regions can grow concurrently.
-template <Settling_order order, class Value, class Less, class Extend, class Follow, class Settle>
+/// disjoint regions can grow concurrently. `store` reads and lowers the values
+/// (`Exclusive_values`; threads that share the values use `Shared_chart_labels`).
+template <Settling_order order, class Value, class Less, class Extend, class Follow, class Settle,
+          class Store = Exclusive_values>
 void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
                      std::vector<Value> &values, Less less, Extend extend, Follow follow,
-                     Settle settle) {
+                     Settle settle, Store store = Store()) {
   using Entry = std::pair<Value, std::uint32_t>;
   const auto later = [less](const Entry &a, const Entry &b) {
     return less(b.first, a.first) || (!less(a.first, b.first) && b.second < a.second);
@@ -77,7 +92,7 @@ void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &
   unique_sources.erase(std::unique(unique_sources.begin(), unique_sources.end()),
                        unique_sources.end());
   for (std::uint32_t s : unique_sources)
-    queue.push(Entry(values[s], s));
+    queue.push(Entry(store.load(values[s]), s));
   while (!queue.empty()) {
     Entry top;
     if constexpr (order == Settling_order::by_value_then_face) {
@@ -87,7 +102,7 @@ void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &
       top = queue.pop();
     }
     const std::uint32_t u = top.second;
-    if (less(values[u], top.first))
+    if (less(store.load(values[u]), top.first))
       continue; // outdated: u was reached more cheaply since
     settle(u);
     for (auto e : make_iterator_range(out_edges(u, graph))) {
@@ -95,10 +110,8 @@ void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &
       if (!follow(u, v))
         continue;
       const Value candidate = extend(top.first, u, v, boost::get(boost::edge_index, graph, e));
-      if (less(candidate, values[v])) {
-        values[v] = candidate;
+      if (store.lower(values[v], candidate, less))
         queue.push(Entry(candidate, v));
-      }
     }
   }
 }
