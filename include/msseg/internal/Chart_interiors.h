@@ -150,11 +150,14 @@ private:
   }
 
   void measure_changes(const Face_graph &graph, const std::vector<Chart_label> &labels) {
+    const std::uint32_t n = std::uint32_t(labels.size());
     std::vector<char> stale(labels.size(), 0);
     std::vector<std::uint32_t> checked; // faces that changed chart, and their neighbours
-    for (std::uint32_t f = 0; f < labels.size(); ++f) {
-      if (measured_chart_[f] == labels[f].chart)
-        continue;
+    for (std::uint32_t f :
+         find_in_face_order(n, [&](std::uint32_t f, std::vector<std::uint32_t> &changed) {
+           if (measured_chart_[f] != labels[f].chart)
+             changed.push_back(f);
+         })) {
       mark_stale(graph, f, stale);
       checked.push_back(f);
       for (auto e : make_iterator_range(out_edges(f, graph)))
@@ -173,15 +176,17 @@ private:
       }
     }
     // The faces beside stale ones pass their still exact depths on.
-    for (std::uint32_t f = 0; f < labels.size(); ++f) {
-      if (!stale[f] || labels[f].chart == no_index)
-        continue;
-      for (auto e : make_iterator_range(out_edges(f, graph))) {
-        const std::uint32_t g = target(e, graph);
-        if (!stale[g] && labels[g].chart == labels[f].chart && depth_[g].parent != no_index)
-          sources.push_back(g);
-      }
-    }
+    const std::vector<std::uint32_t> beside_stale =
+        find_in_face_order(n, [&](std::uint32_t f, std::vector<std::uint32_t> &found) {
+          if (!stale[f] || labels[f].chart == no_index)
+            return;
+          for (auto e : make_iterator_range(out_edges(f, graph))) {
+            const std::uint32_t g = target(e, graph);
+            if (!stale[g] && labels[g].chart == labels[f].chart && depth_[g].parent != no_index)
+              found.push_back(g);
+          }
+        });
+    sources.insert(sources.end(), beside_stale.begin(), beside_stale.end());
     std::vector<std::vector<std::uint32_t>> sources_of(chart_count(labels));
     for (std::uint32_t f : sources)
       sources_of[labels[f].chart].push_back(f);

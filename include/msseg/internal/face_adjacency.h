@@ -63,6 +63,23 @@ template <class Visit> void for_each_arc_in_parallel(const Face_graph &graph, Vi
                     });
 }
 
+/// calls `find(f, found)` for every face f in [0, `n`) with the faces shared out among the
+/// threads, `find` appending to `found` what it finds at f; returns everything found, in the
+/// order of one loop over the faces. `find` may read shared state, not change it.
+template <class Find> std::vector<std::uint32_t> find_in_face_order(std::uint32_t n, Find find) {
+  constexpr std::uint32_t block = 16384;
+  std::vector<std::vector<std::uint32_t>> found_in((n + block - 1) / block);
+  tbb::parallel_for(std::size_t(0), found_in.size(), [&](std::size_t b) {
+    const std::uint32_t end = std::uint32_t(std::min<std::size_t>(n, (b + 1) * block));
+    for (std::uint32_t f = std::uint32_t(b * block); f < end; ++f)
+      find(f, found_in[b]);
+  });
+  std::vector<std::uint32_t> found;
+  for (const std::vector<std::uint32_t> &part : found_in)
+    found.insert(found.end(), part.begin(), part.end());
+  return found;
+}
+
 /// labels the edge-connected components of the faces for which `same(i, j)` holds across
 /// each edge; returns the number of components. Labels follow the lowest face index.
 template <class Same>
