@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -148,7 +149,11 @@ private:
   // `cleared_of[k]` is how many faces of chart k were cleared for it to grow back.
   void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
              const std::vector<std::size_t> &cleared_of) {
-    const std::size_t threads = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    // A `tbb::global_control` limit (`--threads`) does not show in the arena's concurrency;
+    // more parts than threads would run one after the other, each undoing the last.
+    const std::size_t threads =
+        std::min(std::size_t(std::max(1, tbb::this_task_arena::max_concurrency())),
+                 tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
     const std::size_t work = std::accumulate(cleared_of.begin(), cleared_of.end(), sources.size());
     if (threads > 1 && work >= concurrent_growth_minimum && can_grow_concurrently(label_)) {
       const std::vector<std::vector<std::uint32_t>> parts =
