@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -39,14 +40,17 @@ inline bool can_grow_concurrently(const std::vector<Chart_label> &labels) {
   return has_cmpxchg16b && reinterpret_cast<std::uintptr_t>(labels.data()) % 16 == 0;
 }
 
-/// a label as another thread may be writing it: each 8-byte half is read atomically, so a
-/// torn pair is possible, and `lower_label()` then fails and returns the stored label.
+/// a label as another thread may be lowering it, read as two atomic 8-byte words: the
+/// distance, then (acquire keeps the order) the chart. Labels only decrease, so a pair torn
+/// between two writes is never below the label stored when the chart is read: not lowering
+/// a label because of it is right, and `lower_label()` against it fails and returns the
+/// stored label.
 inline Chart_label load_label(const Chart_label &slot) {
   using Word = std::uint64_t __attribute__((may_alias));
   static_assert(sizeof(Chart_label) == 2 * sizeof(Word), "a label is two words");
   const Word *words = reinterpret_cast<const Word *>(&slot);
-  const Word halves[2] = {__atomic_load_n(words, __ATOMIC_RELAXED),
-                          __atomic_load_n(words + 1, __ATOMIC_RELAXED)};
+  const Word distance = __atomic_load_n(words, __ATOMIC_ACQUIRE);
+  const Word halves[2] = {distance, __atomic_load_n(words + 1, __ATOMIC_RELAXED)};
   Chart_label label;
   std::memcpy(static_cast<void *>(&label), halves, sizeof label);
   return label;
@@ -83,11 +87,12 @@ inline bool can_grow_concurrently(const std::vector<Chart_label> &) {
 /// How `dijkstra_growth()` reads and lowers chart labels that other threads lower at once.
 ///
 /// Threads that each grow some of the charts into one label array then give each face the
-/// smallest (distance, chart) over all their sources, whatever their speeds: every label
-/// written is that of a real path, a label is only ever lowered (by compare-and-swap), and
-/// the thread that lowered a face's label relaxes its edges with it. So the labels are those
-/// of one Dijkstra from all sources, to the bit; a thread that gets ahead of the others only
-/// does work that they undo.
+/// smallest (distance, chart) over all their sources, whatever their speeds: no label
+/// written is below that of a real path through the same chart (a torn read is never below
+/// the stored label), a label is only ever lowered (by compare-and-swap), and the thread that
+/// lowered a face's label relaxes its edges with it. So the labels are those of one Dijkstra
+/// from all sources, to the bit; a thread that gets ahead of the others only does work that
+/// they undo.
 struct Shared_chart_labels {
 #if MSSEG_HAS_CONCURRENT_GROWTH
   Chart_label load(const Chart_label &slot) const {
@@ -114,6 +119,7 @@ split_sources_by_chart(const std::vector<std::uint32_t> &sources,
                        const std::vector<Chart_label> &labels,
                        const std::vector<Eigen::Vector3d> &centroid,
                        const std::vector<std::size_t> &cleared_of, std::size_t parts) {
+  parts = std::max<std::size_t>(1, parts);
   std::vector<std::uint32_t> charts;
   for (std::uint32_t s : sources)
     charts.push_back(labels[s].chart);
@@ -150,7 +156,7 @@ split_sources_by_chart(const std::vector<std::uint32_t> &sources,
     part_of[k] = std::uint32_t(std::min(parts - 1, std::size_t(middle)));
     before += work[k];
   }
-  std::vector<std::vector<std::uint32_t>> part(std::max<std::size_t>(1, parts));
+  std::vector<std::vector<std::uint32_t>> part(parts);
   for (std::uint32_t s : sources)
     part[part_of[labels[s].chart]].push_back(s);
   part.erase(std::remove_if(part.begin(), part.end(),
