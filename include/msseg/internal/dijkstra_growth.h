@@ -49,7 +49,7 @@ inline double distance_of(const Chart_label &label) {
 }
 
 /// Dijkstra over the face graph from `sources`, whose entries in `values` are set; the one
-/// growth engine of Phase 1 (full and partial) and Phase 2.
+/// growth engine of Phase 1 (full, partial and on several threads) and Phase 2.
 ///
 /// It goes only where it lowers a value, so on a mesh already labelled it revisits just the
 /// faces whose value changes (Boost's `dijkstra_shortest_paths_no_init` visits every face it
@@ -61,7 +61,8 @@ inline double distance_of(const Chart_label &label) {
 /// - `follow(u, v)`: whether the edge may be used;
 /// - `settle(u)`: called when `u`'s value is final, once per face for positive edge costs
 ///   under `Settling_order::by_value_then_face` (under `by_value`, a face whose value ties
-///   with another's may settle again when that tie lowers it).
+///   with another's may settle again when that tie lowers it; with a shared `store`, in
+///   each thread that lowered it).
 ///
 /// The queue keeps (value, face) entries and skips outdated ones: keeping the keys in the
 /// queue saves the cache misses of an indexed heap, and it needs no shared state, so
