@@ -163,12 +163,7 @@ private:
         return;
       }
     }
-    dijkstra_growth<Settling_order::by_value>(
-        graph, sources, label_, Chart_label_less(),
-        [this](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
-          return Chart_label{l.distance + static_weight_[e], l.chart};
-        },
-        [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {});
+    grow_with_weights(graph, sources, label_, static_weight_);
   }
 
   // A face joins its chart's state once it is settled; costs are read at relaxation.

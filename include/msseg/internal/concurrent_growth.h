@@ -165,22 +165,29 @@ split_sources_by_chart(const std::vector<std::uint32_t> &sources,
   return part;
 }
 
-/// Phase 1 for a static cost, `weight` holding the cost plus epsilon of every edge: grows
-/// every part of `parts` on its own thread into `labels` (`Shared_chart_labels`). Only where
-/// `can_grow_concurrently(labels)`.
+/// Phase 1 for a static cost, `weight` holding the cost plus epsilon of every edge: grows the
+/// charts of `labels` from `sources`, reading and lowering labels through `store`.
+template <class Store = Exclusive_values>
+void grow_with_weights(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+                       std::vector<Chart_label> &labels, const std::vector<double> &weight,
+                       Store store = Store()) {
+  dijkstra_growth<Settling_order::by_value>(
+      graph, sources, labels, Chart_label_less(),
+      [&weight](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
+        return Chart_label{l.distance + weight[e], l.chart};
+      },
+      [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {}, store);
+}
+
+/// `grow_with_weights()` for every part of `parts` on its own thread, into the same `labels`
+/// (`Shared_chart_labels`). Only where `can_grow_concurrently(labels)`.
 inline void grow_parts_concurrently(const Face_graph &graph,
                                     const std::vector<std::vector<std::uint32_t>> &parts,
                                     std::vector<Chart_label> &labels,
                                     const std::vector<double> &weight) {
 #if MSSEG_HAS_CONCURRENT_GROWTH
   tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t p) {
-    dijkstra_growth<Settling_order::by_value>(
-        graph, parts[p], labels, Chart_label_less(),
-        [&weight](const Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
-          return Chart_label{l.distance + weight[e], l.chart};
-        },
-        [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {},
-        Shared_chart_labels());
+    grow_with_weights(graph, parts[p], labels, weight, Shared_chart_labels());
   });
 #else
   (void)graph, (void)parts, (void)labels, (void)weight;
