@@ -59,8 +59,10 @@ po::options_description visible_options(quality::Options &o, std::string &method
       "threads", po::value<int>(&threads)->default_value(0),
       "TBB threads (0: all cores)")("quick", "one case per family (a smoke run)")(
       "psb-limit", po::value<std::size_t>(&o.psb_limit)->default_value(0),
-      "run only the first K PSB models (0: all)")("output,o", po::value<std::string>(&output),
-                                                  "write the Markdown tables to FILE");
+      "run only the first K PSB models (0: all)")(
+      "random-seeds", po::value<unsigned>(&o.random_seeds)->default_value(1),
+      "score our methods as the mean over stage 2's random seeds 0 to K-1 (VSA and SDF run "
+      "once)")("output,o", po::value<std::string>(&output), "write the Markdown tables to FILE");
   return visible;
 }
 
@@ -94,7 +96,13 @@ int main(int argc, char **argv) {
     if (threads > 0)
       limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     std::size_t(threads));
+    if (options.random_seeds == 0)
+      throw std::invalid_argument("--random-seeds must be at least 1");
     std::ostringstream markdown;
+    if (options.random_seeds > 1)
+      markdown << "Each score of ours below is the mean over stage 2's random seeds 0 to "
+               << options.random_seeds - 1 << " (`--random-seeds " << options.random_seeds
+               << "`); VSA and SDF run once. The PSB means are over models and seeds.\n\n";
     for (const std::string &family : chosen)
       markdown << quality::to_markdown(quality::run_family(family, options));
     if (output.empty()) {

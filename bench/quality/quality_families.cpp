@@ -29,14 +29,18 @@ std::string fraction_text(double x) {
   return format_score(x, 2);
 }
 
-// Labels from `method`, or none (and a line on stderr) when it throws.
+// Labels from `method` with `random_seed`, or none (and a line on stderr) when it throws.
 std::optional<std::vector<std::size_t>> try_method(const std::string &method, const Mesh &mesh,
-                                                   std::size_t charts, const std::string &name) {
+                                                   std::size_t charts, const std::string &name,
+                                                   unsigned random_seed) {
   CGAL::Real_timer timer;
   timer.start();
   try {
-    auto labels = run_quality_method(method, mesh, charts, std::max<std::size_t>(2, charts));
-    std::cerr << "  " << name << " " << method << ": " << timer.time() << " s\n";
+    auto labels =
+        run_quality_method(method, mesh, charts, std::max<std::size_t>(2, charts), random_seed);
+    std::cerr << "  " << name << " " << method
+              << (random_seed > 0 ? ", seed " + std::to_string(random_seed) : "") << ": "
+              << timer.time() << " s\n";
     return labels;
   } catch (const std::exception &e) {
     std::cerr << "  " << name << " " << method << " failed: " << e.what() << "\n";
@@ -44,7 +48,24 @@ std::optional<std::vector<std::size_t>> try_method(const std::string &method, co
   }
 }
 
-// The scores of one case per method, and the charts auto-count found.
+// The mean of `score(seed)` over the random seeds `method` takes (`Options::random_seeds`);
+// none if a run failed.
+std::optional<double>
+mean_over_random_seeds(const Options &options, const std::string &method,
+                       const std::function<std::optional<double>(unsigned)> &score) {
+  const unsigned seeds = takes_random_seed(method) ? std::max(1u, options.random_seeds) : 1u;
+  double sum = 0;
+  for (unsigned seed = 0; seed < seeds; ++seed) {
+    const std::optional<double> s = score(seed);
+    if (!s)
+      return std::nullopt;
+    sum += *s;
+  }
+  return sum / double(seeds);
+}
+
+// The scores of one case per method, and the charts auto-count found (with seed 0; the
+// count does not depend on the seed).
 struct Case_scores {
   std::vector<std::optional<double>> scores;
   std::optional<std::size_t> found;
@@ -54,13 +75,16 @@ Case_scores matched_area_per_method(const Options &options, const Mesh &mesh,
                                     const std::vector<std::size_t> &reference, std::size_t charts,
                                     const std::string &name) {
   Case_scores out;
-  for (const std::string &method : options.methods) {
-    const auto labels = try_method(method, mesh, charts, name);
-    out.scores.push_back(labels ? std::optional<double>(matched_area(mesh, reference, *labels))
-                                : std::nullopt);
-    if (labels && method == "auto-count")
-      out.found = *std::max_element(labels->begin(), labels->end()) + 1;
-  }
+  for (const std::string &method : options.methods)
+    out.scores.push_back(
+        mean_over_random_seeds(options, method, [&](unsigned seed) -> std::optional<double> {
+          const auto labels = try_method(method, mesh, charts, name, seed);
+          if (!labels)
+            return std::nullopt;
+          if (seed == 0 && method == "auto-count")
+            out.found = *std::max_element(labels->begin(), labels->end()) + 1;
+          return matched_area(mesh, reference, *labels);
+        }));
   return out;
 }
 
@@ -190,20 +214,20 @@ Table resolution_family(const Options &options) {
     std::cerr << name << " (resolution)\n";
     std::vector<std::optional<double>> scores;
     std::optional<std::size_t> found; // auto-count's charts on the split mesh
-    for (const std::string &method : options.methods) {
-      const auto coarse_labels = try_method(method, part.clean, part.charts, name);
-      const auto fine_labels = try_method(method, fine, part.charts, name + " split");
-      if (fine_labels && method == "auto-count")
-        found = *std::max_element(fine_labels->begin(), fine_labels->end()) + 1;
-      if (!coarse_labels || !fine_labels) {
-        scores.push_back(std::nullopt);
-        continue;
-      }
-      std::vector<std::size_t> inherited(parent.size());
-      for (std::size_t f = 0; f < parent.size(); ++f)
-        inherited[f] = (*coarse_labels)[parent[f]];
-      scores.push_back(matched_area(fine, inherited, *fine_labels));
-    }
+    for (const std::string &method : options.methods)
+      scores.push_back(
+          mean_over_random_seeds(options, method, [&](unsigned seed) -> std::optional<double> {
+            const auto coarse_labels = try_method(method, part.clean, part.charts, name, seed);
+            const auto fine_labels = try_method(method, fine, part.charts, name + " split", seed);
+            if (seed == 0 && fine_labels && method == "auto-count")
+              found = *std::max_element(fine_labels->begin(), fine_labels->end()) + 1;
+            if (!coarse_labels || !fine_labels)
+              return std::nullopt;
+            std::vector<std::size_t> inherited(parent.size());
+            for (std::size_t f = 0; f < parent.size(); ++f)
+              inherited[f] = (*coarse_labels)[parent[f]];
+            return matched_area(fine, inherited, *fine_labels);
+          }));
     table.add("resolution", name, num_faces(fine), part.charts, scores, found);
   }
   return table.table();

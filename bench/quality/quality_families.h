@@ -18,6 +18,9 @@ struct Options {
   std::string cgal_meshes;   ///< CGAL's data/meshes folder
   std::string shared_data;   ///< the folder with meshes/ and psb/; may not exist
   std::size_t psb_limit = 0; ///< the first K PSB models only; 0 for all
+  /// each of our scores is the mean over stage 2's random seeds 0 to K - 1 (VSA and SDF run
+  /// once): single runs differ by more between seeds than small changes move them.
+  unsigned random_seeds = 1;
 };
 
 /// the family names in run order: polyhedra, cad, fandisk, psb, resolution, stage1.

@@ -73,25 +73,31 @@ std::vector<std::string> parse_quality_methods(const std::string &list) {
   return methods;
 }
 
+bool takes_random_seed(const std::string &name) {
+  return name != "vsa" && name != "sdf";
+}
+
 std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,
-                                            std::size_t charts, std::size_t sdf_clusters) {
+                                            std::size_t charts, std::size_t sdf_clusters,
+                                            unsigned random_seed) {
+  const auto seed = CGAL::parameters::random_seed(random_seed);
   if (name == "default")
-    return segment(mesh, charts, CGAL::parameters::default_values());
+    return segment(mesh, charts, seed);
   if (name == "auto-count")
     return segment(mesh, msseg::Chart_count_defaults::maximum_number_of_charts,
-                   mp::automatic_number_of_charts(true));
+                   mp::automatic_number_of_charts(true, seed));
   if (name == "feature")
-    return segment(mesh, charts, mp::chart_cost(msseg::Feature_sensitive_chart_cost()));
+    return segment(mesh, charts, mp::chart_cost(msseg::Feature_sensitive_chart_cost(), seed));
   if (name == "crease")
-    return segment(mesh, charts, mp::chart_cost(msseg::Crease_chart_cost()));
+    return segment(mesh, charts, mp::chart_cost(msseg::Crease_chart_cost(), seed));
   if (name == "mcgim")
-    return segment(mesh, charts, mp::chart_cost(msseg::Mcgim_chart_cost()));
+    return segment(mesh, charts, mp::chart_cost(msseg::Mcgim_chart_cost(), seed));
   if (name == "auto")
-    return segment(mesh, charts, mp::chart_cost(msseg::Automatic_chart_cost()));
+    return segment(mesh, charts, mp::chart_cost(msseg::Automatic_chart_cost(), seed));
   if (name == "literal")
-    return segment(mesh, charts, mp::literal(true));
+    return segment(mesh, charts, mp::literal(true, seed));
   if (name == "no-mean-shift")
-    return segment(mesh, charts, mp::use_mean_shift(false));
+    return segment(mesh, charts, mp::use_mean_shift(false, seed));
   msseg_tool::Method_settings settings;
   settings.charts = charts;
   settings.sdf_clusters = sdf_clusters;

@@ -24,10 +24,15 @@ std::string quality_method_descriptions();
 /// naming an unknown method.
 std::vector<std::string> parse_quality_methods(const std::string &list);
 
+/// whether method `name` draws on a random seed (ours: stage 2's first seed); VSA and SDF
+/// as run here do not.
+bool takes_random_seed(const std::string &name);
+
 /// the labels per face of `mesh` that method `name` gives for `charts` charts (SDF takes
-/// `sdf_clusters` clusters instead); throws what the method throws.
+/// `sdf_clusters` clusters instead), ours with `random_seed`; throws what the method throws.
 std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,
-                                            std::size_t charts, std::size_t sdf_clusters);
+                                            std::size_t charts, std::size_t sdf_clusters,
+                                            unsigned random_seed = 0);
 
 } // namespace quality
 

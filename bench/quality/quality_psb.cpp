@@ -64,26 +64,28 @@ std::vector<std::vector<std::size_t>> human_segmentations(const fs::path &root, 
   }
 }
 
-// Sums of 1-RI, HD, GCE, LCE and CD (over the models where CD is defined), and the ratios of
-// the segment count to the humans' (nSeg-ByModel).
+// Sums of 1-RI, HD, GCE, LCE and CD (over the runs where CD is defined), and the ratios of
+// the segment count to the humans' (nSeg-ByModel), over every run of every model.
 struct Metric_sums {
-  std::size_t models = 0, cd_models = 0;
+  std::size_t models = 0, runs = 0, cd_runs = 0;
   double one_minus_ri = 0, hd = 0, gce = 0, lce = 0, cd = 0;
   std::vector<double> count_ratios;
-  void add(const msseg::Segmentation_metrics &m, std::size_t segments, std::size_t human) {
+  void add(const msseg::Segmentation_metrics &m, std::size_t segments, std::size_t human,
+           bool first_run_of_model) {
     count_ratios.push_back(double(segments) / double(human));
-    ++models;
+    models += first_run_of_model;
+    ++runs;
     one_minus_ri += 1 - m.rand_index;
     hd += m.hamming.distance;
     gce += m.consistency.gce;
     lce += m.consistency.lce;
     if (m.cut_discrepancy) {
       cd += *m.cut_discrepancy;
-      ++cd_models;
+      ++cd_runs;
     }
   }
   std::vector<std::string> row(const std::string &method) const {
-    const double n = double(models);
+    const double n = double(runs);
     std::vector<double> ratios = count_ratios;
     std::sort(ratios.begin(), ratios.end());
     const std::size_t m = ratios.size();
@@ -94,7 +96,7 @@ struct Metric_sums {
             format_score(hd / n),
             format_score(gce / n),
             format_score(lce / n),
-            cd_models ? format_score(cd / double(cd_models)) : "n/a",
+            cd_runs ? format_score(cd / double(cd_runs)) : "n/a",
             format_score(median, 2)};
   }
 };
@@ -115,7 +117,7 @@ Table psb_family(const Options &options) {
   table.note = "The first " + std::to_string(ids.size()) +
                " models by id of SHARED/psb; N from nSeg-ByModel.txt; each segmentation scored "
                "against every human one of its model (msseg/metrics/segmentation_metrics.h), "
-               "means over models (CD over models where defined); SDF with 5 clusters; "
+               "means over models (CD over the runs where defined); SDF with 5 clusters; "
                "N / nSeg = the median over models of the segments found over nSeg (auto-count "
                "is not given nSeg).";
   std::map<std::string, Metric_sums> sums;
@@ -130,13 +132,19 @@ Table psb_family(const Options &options) {
     if (references.empty())
       continue;
     for (const std::string &method : options.methods) {
-      CGAL::Real_timer timer;
-      timer.start();
-      const auto labels = run_quality_method(method, loaded.mesh, counts[id - 1], psb_sdf_clusters);
-      std::cerr << "  " << id << " " << method << ": " << timer.time() << " s\n";
-      const std::size_t segments = std::set<std::size_t>(labels.begin(), labels.end()).size();
-      sums[method].add(msseg_tool::mean_against(loaded.mesh, labels, references), segments,
-                       counts[id - 1]);
+      const unsigned seeds = takes_random_seed(method) ? std::max(1u, options.random_seeds) : 1u;
+      for (unsigned seed = 0; seed < seeds; ++seed) {
+        CGAL::Real_timer timer;
+        timer.start();
+        const auto labels =
+            run_quality_method(method, loaded.mesh, counts[id - 1], psb_sdf_clusters, seed);
+        std::cerr << "  " << id << " " << method
+                  << (seed > 0 ? ", seed " + std::to_string(seed) : "") << ": " << timer.time()
+                  << " s\n";
+        const std::size_t segments = std::set<std::size_t>(labels.begin(), labels.end()).size();
+        sums[method].add(msseg_tool::mean_against(loaded.mesh, labels, references), segments,
+                         counts[id - 1], seed == 0);
+      }
     }
   }
   for (const std::string &method : options.methods)
