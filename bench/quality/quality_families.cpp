@@ -53,7 +53,7 @@ std::optional<std::vector<std::size_t>> try_method(const std::string &method, co
 std::optional<double>
 mean_over_random_seeds(const Options &options, const std::string &method,
                        const std::function<std::optional<double>(unsigned)> &score) {
-  const unsigned seeds = takes_random_seed(method) ? std::max(1u, options.random_seeds) : 1u;
+  const unsigned seeds = random_seeds_of(method, options.random_seeds);
   double sum = 0;
   for (unsigned seed = 0; seed < seeds; ++seed) {
     const std::optional<double> s = score(seed);

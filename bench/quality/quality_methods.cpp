@@ -73,8 +73,8 @@ std::vector<std::string> parse_quality_methods(const std::string &list) {
   return methods;
 }
 
-bool takes_random_seed(const std::string &name) {
-  return name != "vsa" && name != "sdf";
+unsigned random_seeds_of(const std::string &name, unsigned wanted) {
+  return name == "vsa" || name == "sdf" ? 1u : wanted;
 }
 
 std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,

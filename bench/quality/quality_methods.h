@@ -24,9 +24,9 @@ std::string quality_method_descriptions();
 /// naming an unknown method.
 std::vector<std::string> parse_quality_methods(const std::string &list);
 
-/// whether method `name` draws on a random seed (ours: stage 2's first seed); VSA and SDF
-/// as run here do not.
-bool takes_random_seed(const std::string &name);
+/// how many runs method `name` gets when `wanted` random seeds are asked for: `wanted` for
+/// ours (stage 2's first seed), 1 for VSA and SDF, which as run here take no seed.
+unsigned random_seeds_of(const std::string &name, unsigned wanted);
 
 /// the labels per face of `mesh` that method `name` gives for `charts` charts (SDF takes
 /// `sdf_clusters` clusters instead), ours with `random_seed`; throws what the method throws.

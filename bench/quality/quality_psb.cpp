@@ -132,7 +132,7 @@ Table psb_family(const Options &options) {
     if (references.empty())
       continue;
     for (const std::string &method : options.methods) {
-      const unsigned seeds = takes_random_seed(method) ? std::max(1u, options.random_seeds) : 1u;
+      const unsigned seeds = random_seeds_of(method, options.random_seeds);
       for (unsigned seed = 0; seed < seeds; ++seed) {
         CGAL::Real_timer timer;
         timer.start();
