@@ -184,6 +184,7 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
     d["chart_count"] =
         py::dict("chosen"_a = c.number_of_charts, "maximum"_a = c.maximum, "jumps"_a = c.jumps,
                  "patches"_a = c.patches, "counted_patches"_a = c.counted_patches,
+                 "narrow_crease_patches"_a = c.narrow_crease_patches,
                  "feature_threshold"_a = c.feature_threshold,
                  "minimum_patch_share"_a = c.minimum_patch_share,
                  "smallest_counted_share"_a = c.smallest_counted_share,

@@ -100,6 +100,7 @@ nlohmann::ordered_json chart_count_json(const msseg::Chart_count_estimate &c) {
           {"jumps", c.jumps},
           {"patches", c.patches},
           {"counted_patches", c.counted_patches},
+          {"narrow_crease_patches", c.narrow_crease_patches},
           {"feature_threshold", c.feature_threshold},
           {"minimum_patch_share", c.minimum_patch_share},
           {"smallest_counted_share", c.smallest_counted_share},

@@ -12,6 +12,8 @@
 #include <msseg/estimate_number_of_charts.h>
 #include <msseg/segment_mesh.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
 #include <boost/property_map/property_map.hpp>
 
 #include <tbb/global_control.h>
@@ -114,15 +116,29 @@ BOOST_AUTO_TEST_CASE(patches_count_when_deep_and_large_enough) {
   // 5, the patch of depth 0.5 is left out, the other four count; with least area 10, three.
   msseg::Chart_count_estimate e;
   const std::vector<double> area = {40, 30, 20, 5, 5}, depth = {3, 3, 0.5, 2, 1};
-  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 1., 5., e) == 4u);
+  const std::vector<char> no_crease(5, 0);
+  const msseg::internal::Least_patch_depth one{1., 1.};
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, no_crease, one, 5., e) ==
+             4u);
   BOOST_TEST(e.smallest_counted_share == 0.05);
   BOOST_TEST(e.largest_uncounted_share == 0.2);
-  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 1., 10., e) == 2u);
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, no_crease, one, 10., e) ==
+             2u);
   BOOST_TEST(e.smallest_counted_share == 0.3);
   // No patch deep enough: none counts (the estimate then falls back on the areas alone).
-  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, 4., 0., e) == 0u);
+  const msseg::internal::Least_patch_depth four{4., 4.};
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, no_crease, four, 0., e) ==
+             0u);
   BOOST_TEST(e.smallest_counted_share == 0.);
   BOOST_TEST(e.largest_uncounted_share == 0.4);
+  // The patch of depth 0.5 bounded by creases counts from depth 0.4 on, the others need 1.
+  const std::vector<char> third_creased = {0, 0, 1, 0, 0};
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, third_creased, {1., 0.4}, 5.,
+                                                          e) == 5u);
+  BOOST_TEST(e.narrow_crease_patches == 1u);
+  BOOST_TEST(msseg::internal::count_patches_with_interior(area, depth, third_creased, {1., 0.6}, 5.,
+                                                          e) == 4u);
+  BOOST_TEST(e.narrow_crease_patches == 0u);
 }
 
 /// the faces of `make_plane(n)` whose centroid lies at x below `width` cells: a strip along
@@ -185,14 +201,53 @@ BOOST_AUTO_TEST_CASE(a_strip_narrower_than_the_window_is_no_chart) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_narrow_face_between_creases_is_a_chart) {
+  // A slab of 6 x 6 x 1 unit voxels, 4 x 4 cells a unit square: its four sides are a unit (4
+  // cells) high, so their deepest faces are about half a unit from the top and bottom, under
+  // h_g (3 mean edges, 0.85 units): no window fits in a side. But every edge around a side is
+  // a 90-degree crease of the input, raw normals sqrt 2 apart, over h_n: each side counts, as
+  // it is more than a mean edge (0.28) deep, and the slab has its 6 faces. Noise of a fifth of
+  // an edge tilts a few boundary edges, under a tenth of them. The faces of `make_plane`'s
+  // strip above have one raw normal: there the narrow patch stays out.
+  std::set<std::array<int, 3>> voxels;
+  for (int x = 0; x < 6; ++x)
+    for (int y = 0; y < 6; ++y)
+      voxels.insert({x, y, 0});
+  for (double noise : {0., 0.2}) {
+    shapes::Soup slab = shapes::voxel_solid(voxels, 4);
+    if (noise > 0)
+      shapes::add_noise(slab, noise * shapes::mean_edge_length(slab), 3);
+    msseg::Segmentation_statistics stats;
+    automatic_charts(shapes::to_mesh<shapes::Surface_mesh>(slab), 50, stats,
+                     CGAL::parameters::default_values());
+    BOOST_TEST(stats.charts == 6u, "noise " << noise);
+    BOOST_TEST(stats.chart_count.narrow_crease_patches == 4u, "noise " << noise);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
   const Mesh cube = smoothing_shapes::make_cube(8);
   BOOST_TEST(automatic_count(cube) == 6u);
   BOOST_TEST(automatic_count(make_sphere(10)) == 1u);
   BOOST_TEST(automatic_count(smoothing_shapes::make_plane(16)) == 1u);
   // A cube of 4 x 4 cells a face: its faces are 0.5 deep, below h_g (3 mean edges, 0.85), so
-  // no face's window fits in a patch; the areas alone decide: six sixths.
-  BOOST_TEST(automatic_count(smoothing_shapes::make_cube(4)) == 6u);
+  // no face's window fits in a patch, but creases bound each all along, and each is more than
+  // a mean edge (0.28) deep: six.
+  msseg::Segmentation_statistics coarse;
+  automatic_charts(smoothing_shapes::make_cube(4), 50, coarse, CGAL::parameters::default_values());
+  BOOST_TEST(coarse.charts == 6u);
+  BOOST_TEST(coarse.chart_count.narrow_crease_patches == 6u);
+  // At 2 x 2 cells (stage 1's window then covers the cube, so its exact normals are given) no
+  // face is a mean edge (0.57) deep: the depths say nothing, and the areas alone decide: six
+  // sixths.
+  const Mesh tiny = smoothing_shapes::make_cube(2);
+  std::vector<smoothing_shapes::Vector> exact;
+  for (auto f : faces(tiny))
+    exact.push_back(CGAL::Polygon_mesh_processing::compute_face_normal(f, tiny));
+  const auto e = msseg::estimate_number_of_charts(
+      tiny, boost::make_iterator_property_map(exact.begin(), get(CGAL::face_index, tiny)), 50);
+  BOOST_TEST(e.number_of_charts == 6u);
+  BOOST_TEST(e.narrow_crease_patches == 0u);
 
   // The statistics say why: the cube's filtered normals form six patches of one sixth each,
   // bounded where the normals differ by sqrt 2, above the threshold h_n.

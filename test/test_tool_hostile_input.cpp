@@ -314,6 +314,9 @@ BOOST_AUTO_TEST_CASE(automatic_chart_count) {
   BOOST_TEST(json["parameters"]["max_charts"].get<double>() == 50);
   BOOST_TEST(json["chart_count"]["chosen"].get<double>() == 8);
   BOOST_TEST(json["chart_count"]["patches"].get<double>() == 8);
+  // A face's inradius, 0.41, is under h_g (3 mean edges, 0.71): each face counts as a patch
+  // that creases bound all along.
+  BOOST_TEST(json["chart_count"]["narrow_crease_patches"].get<double>() == 8);
   BOOST_TEST(json["chart_count"]["smallest_counted_share"].get<double>() == 0.125,
              boost::test_tools::tolerance(1e-9));
   BOOST_TEST(json["chart_count"]["feature_threshold"].get<double>() == 0.3);

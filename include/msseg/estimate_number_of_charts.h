@@ -33,6 +33,9 @@ struct Chart_count_defaults {
   /// most charts allowed: stage 2's own limit below which a chart loses its seed
   /// (`Chart_growing_defaults`), at its lowest.
   static constexpr double minimum_patch_share = 0.1;
+  /// a patch narrower than h_g counts when at least this share of its boundary edges are
+  /// creases of the input (raw normals at least h_n apart).
+  static constexpr double crease_boundary_share = 0.95;
 };
 
 namespace internal {
@@ -83,21 +86,61 @@ inline std::vector<double> patch_depths(const Face_graph &graph, const Face_data
   return depth;
 }
 
-/// the number of patches that are at least `least_depth` deep and `least_area` large; fills
-/// the shares of `estimate`, the largest left out among all patches.
+/// for each patch of `patch` (labels in [0, `count`)), whether its boundary is a crease of the
+/// input: at least `least_share` of the edges between it and other patches join faces whose
+/// *raw* normals differ by at least `threshold` (the mesh border and degenerate faces aside).
+inline std::vector<char> crease_bounded_patches(const Face_graph &graph, const Face_data &data,
+                                                const std::vector<std::uint32_t> &patch,
+                                                std::size_t count, double threshold,
+                                                double least_share) {
+  std::vector<std::size_t> boundary(count, 0), crease(count, 0);
+  const double threshold2 = threshold * threshold;
+  for (std::uint32_t f = 0; f < data.size(); ++f) {
+    if (data.degenerate[f])
+      continue;
+    for (auto e : make_iterator_range(out_edges(f, graph))) {
+      const std::uint32_t g = target(e, graph);
+      if (patch[g] == patch[f] || data.degenerate[g])
+        continue;
+      ++boundary[patch[f]];
+      crease[patch[f]] += (data.normal[f] - data.normal[g]).squaredNorm() >= threshold2;
+    }
+  }
+  std::vector<char> bounded(count, 0);
+  for (std::size_t k = 0; k < count; ++k)
+    bounded[k] = boundary[k] > 0 && double(crease[k]) >= least_share * double(boundary[k]);
+  return bounded;
+}
+
+/// The depths a patch needs to count.
+struct Least_patch_depth {
+  double any = 0;            ///< for every patch: stage 1's window fits (h_g)
+  double crease_bounded = 0; ///< for a patch whose boundary is a crease of the input
+};
+
+/// the number of patches at least `least_area` large and `least.any` deep, or
+/// `least.crease_bounded` deep where `crease_bounded[i]`; fills the shares of `estimate`, the
+/// largest left out among all patches, and its count of crease-bounded narrow patches.
 inline std::size_t count_patches_with_interior(const std::vector<double> &area,
-                                               const std::vector<double> &depth, double least_depth,
-                                               double least_area, Chart_count_estimate &estimate) {
+                                               const std::vector<double> &depth,
+                                               const std::vector<char> &crease_bounded,
+                                               Least_patch_depth least, double least_area,
+                                               Chart_count_estimate &estimate) {
   const double total = std::accumulate(area.begin(), area.end(), 0.);
   std::size_t k = 0;
   double smallest = total, largest_left = 0;
-  for (std::size_t i = 0; i < area.size(); ++i)
-    if (depth[i] >= least_depth && area[i] >= least_area) {
+  estimate.narrow_crease_patches = 0;
+  for (std::size_t i = 0; i < area.size(); ++i) {
+    const bool deep = depth[i] >= least.any;
+    if (area[i] >= least_area &&
+        (deep || (crease_bounded[i] && depth[i] >= least.crease_bounded))) {
       ++k;
+      estimate.narrow_crease_patches += !deep;
       smallest = std::min(smallest, area[i]);
     } else {
       largest_left = std::max(largest_left, area[i]);
     }
+  }
   estimate.smallest_counted_share = k > 0 && total > 0 ? smallest / total : 0.;
   estimate.largest_uncounted_share = total > 0 ? largest_left / total : 0.;
   return k;
@@ -185,13 +228,15 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 /// across it below h_n too, and the filtered normals turning convexly. The count is the
 /// number of patches with an interior at stage 1's scale: a face at least h_g from the other
 /// patches, so that its window (the ball of radius h_g about its centroid) lies in the patch;
-/// a narrower patch is a transition between its neighbours (a fillet, a bevel), not a region
-/// of its own. A patch must also hold `minimum_patch_share` times the mean chart area of
-/// `maximum` charts, below which stage 2 takes a chart's seed away whatever the count. On a
-/// mesh so coarse that no patch has such a face, the count is instead the largest k such that
-/// the k largest patches each hold `minimum_patch_share` times the mean chart area of k
-/// charts. The count is at least 1 and at most `maximum`. `doc/manual.md` gives the reasons and the
-/// measurements.
+/// a narrower patch is a transition between its neighbours (a fillet, a seam between modes),
+/// not a region of its own, unless creases of the input bound it nearly all along (at least
+/// `Chart_count_defaults::crease_boundary_share` of its boundary edges join raw normals h_n or
+/// more apart) and it is at least a mean edge deep: a gear's tooth land, a bevel. A patch must also
+/// hold `minimum_patch_share` times the mean chart area of `maximum` charts, below which stage 2
+/// takes a chart's seed away whatever the count. On a mesh so coarse that no patch has such a face,
+/// the count is instead the largest k such that the k largest patches each hold
+/// `minimum_patch_share` times the mean chart area of k charts. The count is at least 1 and at most
+/// `maximum`. `doc/manual.md` gives the reasons and the measurements.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
@@ -283,9 +328,16 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
   // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
   // in a patch, the depths say nothing, and the areas alone decide.
   const double total = std::accumulate(area.begin(), area.end(), 0.);
+  // A narrower patch still counts when its boundary is a crease of the input nearly all
+  // along (a gear's tooth land, a bevel between creases): the input itself, not stage 1's
+  // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
+  // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
+  const std::vector<char> crease_bounded = internal::crease_bounded_patches(
+      graph, data, patch, estimate.patches, h_n, Chart_count_defaults::crease_boundary_share);
   estimate.counted_patches = internal::count_patches_with_interior(
-      area, internal::patch_depths(graph, data, patch, estimate.patches), h_g,
-      share * total / double(maximum), estimate);
+      area, internal::patch_depths(graph, data, patch, estimate.patches), crease_bounded,
+      internal::Least_patch_depth{h_g, data.mean_edge_length}, share * total / double(maximum),
+      estimate);
   if (estimate.counted_patches == 0)
     estimate.counted_patches = internal::count_significant_patches(area, share, estimate);
   estimate.number_of_charts = std::min(estimate.counted_patches, maximum);

@@ -31,10 +31,12 @@ struct Chart_count_estimate {
   std::size_t jumps = 0;            ///< patches bounded by the jumps of the normal field, all sizes
   std::size_t patches = 0;          ///< those patches once smooth boundaries are joined, all sizes
   std::size_t counted_patches = 0;  ///< patches large enough to be a chart (before the bound)
-  std::size_t maximum = 0;          ///< the upper bound
-  double feature_threshold = 0;     ///< |n_i - n_j| at or above which an edge bounds patches
-  double minimum_patch_share = 0;   ///< of the mean area of `maximum` charts, for a patch to count
-  double smallest_counted_share = 0;  ///< the smallest counted patch, a share of the surface
+  /// of those, the patches narrower than h_g that count as their boundary is a crease
+  std::size_t narrow_crease_patches = 0;
+  std::size_t maximum = 0;           ///< the upper bound
+  double feature_threshold = 0;      ///< |n_i - n_j| at or above which an edge bounds patches
+  double minimum_patch_share = 0;    ///< of the mean area of `maximum` charts, for a patch to count
+  double smallest_counted_share = 0; ///< the smallest counted patch, a share of the surface
   double largest_uncounted_share = 0; ///< the largest patch left out, a share of the surface
 };
 

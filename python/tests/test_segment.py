@@ -128,7 +128,7 @@ def test_automatic_chart_count_gives_the_tools_labels(tool, fandisk, fandisk_pat
                                           return_stats=True)
     np.testing.assert_array_equal(file_order(labels, report), expected)
     assert py_stats["charts"] == stats["charts"] == stats["chart_count"]["chosen"]
-    for key in ("maximum", "jumps", "patches", "counted_patches"):
+    for key in ("maximum", "jumps", "patches", "counted_patches", "narrow_crease_patches"):
         assert py_stats["chart_count"][key] == stats["chart_count"][key], key
     with pytest.raises(ValueError, match="minimum_patch_share"):
         msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True, minimum_patch_share=0)
