@@ -207,8 +207,9 @@ BOOST_AUTO_TEST_CASE(a_narrow_face_between_creases_is_a_chart) {
   // h_g (3 mean edges, 0.85 units): no window fits in a side. But every edge around a side is
   // a 90-degree crease of the input, raw normals sqrt 2 apart, over h_n: each side counts, as
   // it is more than a mean edge (0.28) deep, and the slab has its 6 faces. Noise of a fifth of
-  // an edge tilts a few boundary edges, under a tenth of them. The faces of `make_plane`'s
-  // strip above have one raw normal: there the narrow patch stays out.
+  // an edge leaves the sides' boundary edges creases, raw normals over h_n apart (the rule lets
+  // one in twenty not be). The faces of `make_plane`'s strip above have one raw normal: there
+  // the narrow patch stays out.
   std::set<std::array<int, 3>> voxels;
   for (int x = 0; x < 6; ++x)
     for (int y = 0; y < 6; ++y)
