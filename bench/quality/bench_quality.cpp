@@ -46,8 +46,34 @@ std::string all_of(const std::vector<std::string> &names) {
   return list;
 }
 
+// "3,4,5" -> {3, 4, 5}: distinct seeds, in the order given.
+std::vector<unsigned> parse_noise_seeds(const std::string &list) {
+  std::vector<unsigned> seeds;
+  std::istringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t end = 0;
+    unsigned long seed = 0;
+    try {
+      seed = std::stoul(item, &end);
+    } catch (const std::exception &) {
+      end = 0;
+    }
+    if (item.empty() || end != item.size() || item[0] == '-' || seed > 1000000)
+      throw std::invalid_argument("--noise-seeds: '" + item +
+                                  "' is not a seed from 0 to 1000000");
+    if (std::find(seeds.begin(), seeds.end(), unsigned(seed)) != seeds.end())
+      throw std::invalid_argument("--noise-seeds: seed " + item + " given twice");
+    seeds.push_back(unsigned(seed));
+  }
+  if (seeds.empty())
+    throw std::invalid_argument("--noise-seeds: no seed given");
+  return seeds;
+}
+
 po::options_description visible_options(quality::Options &o, std::string &methods,
-                                        std::string &families, std::string &output, int &threads) {
+                                        std::string &families, std::string &noise_seeds,
+                                        std::string &output, int &threads) {
   po::options_description visible("options");
   visible.add_options()("help,h", "print this help and exit")(
       "cgal-data", po::value<std::string>(&o.cgal_meshes)->default_value(o.cgal_meshes),
@@ -62,7 +88,9 @@ po::options_description visible_options(quality::Options &o, std::string &method
       "run only the first K PSB models (0: all)")(
       "random-seeds", po::value<unsigned>(&o.random_seeds)->default_value(1),
       "score our methods as the mean over stage 2's random seeds 0 to K-1 (VSA and SDF run "
-      "once)")("output,o", po::value<std::string>(&output), "write the Markdown tables to FILE");
+      "once)")("noise-seeds", po::value<std::string>(&noise_seeds)->default_value(noise_seeds),
+               "comma-separated seeds of the CAD parts' vertex noise (1,2 are the cases tuned "
+               "on; others are held out)")("output,o", po::value<std::string>(&output), "write the Markdown tables to FILE");
   return visible;
 }
 
@@ -73,11 +101,11 @@ int main(int argc, char **argv) {
   options.cgal_meshes = MSSEG_BENCH_CGAL_MESHES;
   options.shared_data = MSSEG_BENCH_SHARED_DATA;
   std::string methods = all_of(quality::quality_method_names());
-  std::string families = all_of(quality::family_names()), output;
+  std::string families = all_of(quality::family_names()), output, noise_seeds = "1,2";
   int threads = 0;
   try {
     const po::options_description visible =
-        visible_options(options, methods, families, output, threads);
+        visible_options(options, methods, families, noise_seeds, output, threads);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, visible), vm);
     if (vm.count("help")) {
@@ -89,6 +117,7 @@ int main(int argc, char **argv) {
     po::notify(vm);
     options.quick = vm.count("quick") > 0;
     options.methods = quality::parse_quality_methods(methods);
+    options.cad_noise_seeds = parse_noise_seeds(noise_seeds);
     const std::vector<std::string> chosen = parse_families(families);
     if (threads < 0)
       throw std::invalid_argument("--threads must be 0 or more");

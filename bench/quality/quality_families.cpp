@@ -21,12 +21,19 @@ namespace {
 
 const double polyhedron_noise[] = {0.15, 0.3, 0.5};
 const double cad_noise[] = {0.2, 0.4};
-const unsigned cad_seeds[] = {1, 2};
 // Reference patches under this share of the area do not count in N.
 const double least_counted_patch = 0.005;
 
 std::string fraction_text(double x) {
   return format_score(x, 2);
+}
+
+// "1 and 2", "3, 4 and 5".
+std::string seeds_text(const std::vector<unsigned> &seeds) {
+  std::string text;
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == seeds.size() ? " and " : ", ") + std::to_string(seeds[i]);
+  return text;
 }
 
 // Labels from `method` with `random_seed`, or none (and a line on stderr) when it throws.
@@ -144,13 +151,14 @@ Table cad_family(const Options &options) {
                     "CGAL's meshes remeshed to about 12,000 faces with their 25-degree sharp "
                     "edges constrained; reference = crease patches of the clean remeshed part "
                     "(25-degree flood fill); N = the patches of at least 0.5% of the area "
-                    "(smaller ones stay in the reference, unmatched); noise seeds 1 and 2.",
+                    "(smaller ones stay in the reference, unmatched); noise seeds " +
+                        seeds_text(options.cad_noise_seeds) + ".",
                     options.methods);
   for (const std::string &name : chosen_parts(options)) {
     const Cad_part part = prepare_part(options, name);
     for (double noise : cad_noise)
-      for (unsigned seed : cad_seeds) {
-        if (options.quick && (noise != cad_noise[0] || seed != cad_seeds[0]))
+      for (unsigned seed : options.cad_noise_seeds) {
+        if (options.quick && (noise != cad_noise[0] || seed != options.cad_noise_seeds[0]))
           continue;
         Mesh noisy = part.clean;
         add_vertex_noise(noisy, noise, seed);

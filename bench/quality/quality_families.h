@@ -21,6 +21,9 @@ struct Options {
   /// each of our scores is the mean over stage 2's random seeds 0 to K - 1 (VSA and SDF run
   /// once): single runs differ by more between seeds than small changes move them.
   unsigned random_seeds = 1;
+  /// the seeds of the CAD parts' vertex noise: 1 and 2 are the cases tuned on, others are
+  /// held out.
+  std::vector<unsigned> cad_noise_seeds = {1, 2};
 };
 
 /// the family names in run order: polyhedra, cad, fandisk, psb, resolution, stage1.
