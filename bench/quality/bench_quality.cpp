@@ -60,8 +60,7 @@ std::vector<unsigned> parse_noise_seeds(const std::string &list) {
       end = 0;
     }
     if (item.empty() || end != item.size() || item[0] == '-' || seed > 1000000)
-      throw std::invalid_argument("--noise-seeds: '" + item +
-                                  "' is not a seed from 0 to 1000000");
+      throw std::invalid_argument("--noise-seeds: '" + item + "' is not a seed from 0 to 1000000");
     if (std::find(seeds.begin(), seeds.end(), unsigned(seed)) != seeds.end())
       throw std::invalid_argument("--noise-seeds: seed " + item + " given twice");
     seeds.push_back(unsigned(seed));
@@ -90,7 +89,8 @@ po::options_description visible_options(quality::Options &o, std::string &method
       "score our methods as the mean over stage 2's random seeds 0 to K-1 (VSA and SDF run "
       "once)")("noise-seeds", po::value<std::string>(&noise_seeds)->default_value(noise_seeds),
                "comma-separated seeds of the CAD parts' vertex noise (1,2 are the cases tuned "
-               "on; others are held out)")("output,o", po::value<std::string>(&output), "write the Markdown tables to FILE");
+               "on; others are held out)")("output,o", po::value<std::string>(&output),
+                                           "write the Markdown tables to FILE");
   return visible;
 }
 
