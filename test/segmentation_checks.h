@@ -59,6 +59,39 @@ inline double matched_area(const Surface_mesh &mesh, const std::vector<std::size
   return matched / total;
 }
 
+/// for each true face, the largest intersection over union, by area, of its faces with the
+/// faces of one chart: 1 when a chart is exactly that face.
+inline std::vector<double> best_overlap_per_true_face(const Surface_mesh &mesh,
+                                                      const std::vector<std::size_t> &chart,
+                                                      const std::vector<int> &truth) {
+  std::map<std::pair<std::size_t, int>, double> overlap;
+  std::map<std::size_t, double> chart_area;
+  std::map<int, double> truth_area;
+  for (auto f : faces(mesh)) {
+    const double a = CGAL::Polygon_mesh_processing::face_area(f, mesh);
+    overlap[{chart[f], truth[f]}] += a;
+    chart_area[chart[f]] += a;
+    truth_area[truth[f]] += a;
+  }
+  std::vector<double> best(truth_area.empty() ? 0 : truth_area.rbegin()->first + 1, 0.);
+  for (const auto &[pair, shared] : overlap) {
+    const double iou = shared / (chart_area[pair.first] + truth_area[pair.second] - shared);
+    best[pair.second] = std::max(best[pair.second], iou);
+  }
+  return best;
+}
+
+/// the number of faces of the smallest chart.
+inline std::size_t smallest_chart(const std::vector<std::size_t> &chart) {
+  std::map<std::size_t, std::size_t> size;
+  for (std::size_t c : chart)
+    ++size[c];
+  std::size_t smallest = chart.size();
+  for (const auto &[c, n] : size)
+    smallest = std::min(smallest, n);
+  return smallest;
+}
+
 /// true when every chart id in [0, count) is used and each chart is edge-connected.
 inline bool charts_are_contiguous_and_connected(const Surface_mesh &mesh,
                                                 const std::vector<std::size_t> &chart,

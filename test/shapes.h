@@ -234,6 +234,61 @@ inline Soup capped_cylinder(int around, int along, int rings) {
   return soup;
 }
 
+/// A point (r, z) of a profile in the half plane r >= 0, revolved about the z axis.
+struct Profile_point {
+  double r, z;
+};
+
+/// the closed solid of revolution of the polyline `profile`, which starts and ends on the axis
+/// (r = 0) and runs so that the solid lies to its left in the (r, z) half plane, seen with r to
+/// the right and z upwards, e.g. {0, 0} -> {1, 0} -> {1, 2} -> {0, 2}. Segment s (from point s to
+/// s + 1) is true face s; it is cut into rows about `edge` long and `around` steps around.
+inline Soup revolved_profile(const std::vector<Profile_point> &profile, int around, double edge) {
+  Soup soup;
+  std::vector<std::vector<std::size_t>> ring_of_point;
+  const auto ring = [&](double r, double z) {
+    std::vector<std::size_t> ring;
+    if (r <= 0) {
+      soup.points.emplace_back(0., 0., z);
+      ring.push_back(soup.points.size() - 1);
+      return ring;
+    }
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * CGAL_PI * i / around;
+      soup.points.emplace_back(r * std::cos(a), r * std::sin(a), z);
+      ring.push_back(soup.points.size() - 1);
+    }
+    return ring;
+  };
+  std::vector<std::size_t> previous = ring(profile[0].r, profile[0].z);
+  for (std::size_t s = 0; s + 1 < profile.size(); ++s) {
+    const Profile_point a = profile[s], b = profile[s + 1];
+    const int rows = std::max(1, int(std::lround(std::hypot(b.r - a.r, b.z - a.z) / edge)));
+    for (int j = 1; j <= rows; ++j) {
+      const double t = double(j) / rows;
+      const std::vector<std::size_t> next = ring(a.r + t * (b.r - a.r), a.z + t * (b.z - a.z));
+      // Moving along the profile with the solid on the left, the outside is on the right: the
+      // quad (previous i, previous i+1, next i+1, next i) is counter-clockwise seen from it.
+      for (int i = 0; i < around; ++i) {
+        const std::size_t p0 = previous[previous.size() == 1 ? 0 : i],
+                          p1 = previous[previous.size() == 1 ? 0 : (i + 1) % around],
+                          n0 = next[next.size() == 1 ? 0 : i],
+                          n1 = next[next.size() == 1 ? 0 : (i + 1) % around];
+        if (p0 != p1) {
+          soup.triangles.push_back({p0, p1, n1});
+          soup.true_face.push_back(int(s));
+        }
+        if (n0 != n1) {
+          soup.triangles.push_back({p0, n1, n0});
+          soup.true_face.push_back(int(s));
+        }
+      }
+      previous = next;
+    }
+  }
+  return soup;
+}
+
 inline double mean_edge_length(const Soup &soup) {
   double sum = 0;
   for (const auto &t : soup.triangles)

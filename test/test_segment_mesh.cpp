@@ -54,6 +54,65 @@ BOOST_AUTO_TEST_CASE(noisy_octahedron_gives_its_eight_faces) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(the_figure_4_settings_give_the_eight_faces_on_every_noise_seed) {
+  // The paper's settings, and the defaults, at the figure's noise: every face of the mesh on
+  // its own face of the octahedron, whatever the noise draw (the figure shows one).
+  for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    Soup soup = subdivided_octahedron(21);
+    add_noise(soup, 0.2, seed);
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto paper = checks::segment(mesh, 8, mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5)));
+    const auto defaults = checks::segment(mesh, 8, CGAL::parameters::default_values());
+    BOOST_TEST(checks::matched_area(mesh, paper, soup.true_face) == 1.,
+               boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(checks::matched_area(mesh, defaults, soup.true_face) == 1.,
+               boost::test_tools::tolerance(1e-12));
+  }
+}
+
+namespace {
+
+// A turned shaft: bottom cap, a wide cylinder, a shoulder ring 0.3 wide, a narrow cylinder, a
+// 45-degree chamfer 0.14 long (two rows of faces), top cap: six faces, every crease 45 degrees
+// or more.
+Soup turned_shaft() {
+  return revolved_profile(
+      {{0, 0}, {1, 0}, {1, 1.6}, {0.7, 1.6}, {0.7, 2.8}, {0.6, 2.9}, {0, 2.9}}, 80, 0.07);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_thin_chamfer_and_a_shoulder_ring_get_their_own_charts) {
+  // Clean, the six faces are the six charts exactly. With noise, a face along a crease may
+  // lean across, but each face, the chamfer two rows wide included, must still be the chart
+  // that covers it (intersection over union at least one half: no other chart can).
+  for (double noise : {0., 0.2}) {
+    Soup soup = turned_shaft();
+    if (noise > 0)
+      add_noise(soup, noise, 7);
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto chart = checks::segment(mesh, 6, CGAL::parameters::default_values());
+    const std::vector<double> overlap =
+        checks::best_overlap_per_true_face(mesh, chart, soup.true_face);
+    for (std::size_t face = 0; face < overlap.size(); ++face)
+      BOOST_TEST(overlap[face] >= (noise > 0 ? 0.5 : 1.),
+                 "noise " << noise << ", face " << face << ": " << overlap[face]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(no_chart_is_a_noise_spot) {
+  // Twice as many charts as faces at a noise of 0.4 mean edges: the extra charts must split
+  // large faces, not hold a few faces that noise tilted. The smallest face here has 320
+  // faces; a chart of fewer than 20 holds no feature.
+  Soup soup = turned_shaft();
+  add_noise(soup, 0.4, 11);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  std::size_t count = 0;
+  const auto chart = checks::segment(mesh, 12, CGAL::parameters::default_values(), &count);
+  BOOST_TEST(count == 12u);
+  BOOST_TEST(checks::smallest_chart(chart) >= 20u);
+}
+
 BOOST_AUTO_TEST_CASE(a_capped_cylinder_gives_its_side_and_two_caps) {
   // The side turns by 2 pi, so under eq. 3 half the way round costs about pi, more than the
   // 90-degree rims (sqrt 2): eq. 3 cuts the side and cannot give the three faces. The default

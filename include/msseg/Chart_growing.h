@@ -5,8 +5,11 @@
 #include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/internal/Chart_interiors.h>
 #include <msseg/internal/Seeded_growth.h>
+#include <msseg/internal/bandwidths.h>
+#include <msseg/internal/experiment_knobs.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/feature_patches.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -16,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <functional>
 #include <numeric>
@@ -59,6 +63,8 @@ public:
   Chart_growing(const FaceGraph &g, const FaceNormalMap &normals,
                 const NamedParameters &np = CGAL::parameters::default_values())
       : data_(internal::collect_face_data(g, np)), graph_(internal::build_face_graph(g, np)),
+        literal_(CGAL::parameters::choose_parameter(
+            CGAL::parameters::get_parameter(np, internal_np::literal), false)),
         growth_(make_growth(g, normals, np)), interiors_(graph_, data_.centroid) {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
@@ -66,7 +72,6 @@ public:
     faces_.resize(data_.size());
     for (auto f : faces(g))
       faces_[get(fim, f)] = f;
-    literal_ = choose_parameter(get_parameter(np, internal_np::literal), false);
     user_minimum_area_ = choose_parameter(get_parameter(np, internal_np::minimum_region_area), -1.);
     random_seed_ = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     max_iterations_ = choose_parameter(get_parameter(np, internal_np::maximum_growth_iterations),
@@ -86,8 +91,6 @@ public:
     minimum_chart_area_ = user_minimum_area_ >= 0 ? user_minimum_area_
                                                   : Chart_growing_defaults::minimum_chart_share *
                                                         total / double(target_);
-    CGAL::Random random(random_seed_);
-    seeds_.assign(1, std::uint32_t(random.get_int(0, int(data_.size()))));
     banned_.assign(data_.size(), false);
     history_.clear();
     iterations_ = settled_iterations_ = removed_seeds_ = 0;
@@ -95,6 +98,55 @@ public:
     stop_ = Stop_reason::not_run;
     growth_.invalidate();
     interiors_.invalidate();
+    seeds_.clear();
+    if (feature_seeding_)
+      seed_feature_patches(total);
+    if (seeds_.empty()) {
+      CGAL::Random random(random_seed_);
+      seeds_.assign(1, std::uint32_t(random.get_int(0, int(data_.size()))));
+    }
+  }
+
+  /// seeds the significant feature patches, the largest first, one seed each at its deepest
+  /// face; then, with `batch` seeding, the remaining seeds at the farthest faces one by one.
+  void seed_feature_patches(double total) {
+    const double least_area =
+        internal::knob("MSSEG_EXP_PATCH_SHARE", Chart_growing_defaults::minimum_chart_share) *
+        total / double(target_);
+    const double least_depth_any = h_g_ * internal::knob("MSSEG_EXP_DEPTH_ANY", 1.0);
+    const double least_depth_crease =
+        data_.mean_edge_length * internal::knob("MSSEG_EXP_DEPTH_CREASE", 1.0);
+    significant_.assign(patches_.count, 0);
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t k = 0; k < patches_.count; ++k) {
+      const bool deep = patches_.depth[k] >= least_depth_any;
+      significant_[k] = patches_.area[k] >= least_area &&
+                        (deep || (patches_.crease_bounded[k] &&
+                                  patches_.depth[k] >= least_depth_crease));
+      if (significant_[k])
+        order.push_back(k);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return patches_.area[a] > patches_.area[b];
+    });
+    if (order.size() > target_)
+      order.resize(target_);
+    for (std::uint32_t k : order)
+      seeds_.push_back(patches_.deepest_face[k]);
+    if (internal::knob("MSSEG_EXP_DEBUG", 0) != 0) {
+      std::fprintf(stderr, "feature seeding: %zu jumps, %zu patches, %zu significant, target %zu, h_g %g, mean edge %g\n",
+                   patches_.jumps, patches_.count, order.size(), target_, h_g_, data_.mean_edge_length);
+      for (std::uint32_t k = 0; k < patches_.count; ++k)
+        if (patches_.area[k] > 0.002 * total)
+          std::fprintf(stderr, "  patch %u: area %.4f depth %.3f crease %d significant %d\n", k,
+                       patches_.area[k] / total, patches_.depth[k] / data_.mean_edge_length,
+                       int(patches_.crease_bounded[k]), int(significant_[k]));
+    }
+    if (seeds_.empty() || internal::knob("MSSEG_EXP_BATCH", 1) == 0)
+      return;
+    grow();
+    while (seeds_.size() < target_ && add_farthest_seed())
+      regrow();
   }
 
   /// Phase 1 from scratch: grows one chart per seed.
@@ -109,8 +161,14 @@ public:
   bool add_farthest_seed() {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::uint32_t best = internal::no_index;
+    const bool patches_only =
+        feature_seeding_ && std::find(significant_.begin(), significant_.end(), 1) !=
+                                significant_.end();
     for (std::uint32_t f = 0; f < data_.size(); ++f) {
       if (banned_[f] || label[f].distance == 0)
+        continue;
+      // A face of a patch too small to be a chart is noise, not a place for a seed.
+      if (patches_only && !significant_[patches_.patch[f]])
         continue;
       if (best == internal::no_index || label[f].distance > label[best].distance)
         best = f;
@@ -131,8 +189,17 @@ public:
       if (label[f].chart != internal::no_index)
         area[label[f].chart] += data_.area[f];
     std::vector<bool> drop(seeds_.size(), false);
-    for (std::size_t k = 0; k < seeds_.size(); ++k)
+    // The only seed of a significant feature patch holds a feature, however small.
+    std::vector<std::size_t> seeds_in_patch(feature_seeding_ ? patches_.count : 0, 0);
+    for (std::uint32_t seed : seeds_)
+      if (feature_seeding_)
+        ++seeds_in_patch[patches_.patch[seed]];
+    for (std::size_t k = 0; k < seeds_.size(); ++k) {
       drop[k] = area[k] < minimum_chart_area_;
+      if (feature_seeding_ && significant_[patches_.patch[seeds_[k]]] &&
+          seeds_in_patch[patches_.patch[seeds_[k]]] == 1)
+        drop[k] = false;
+    }
     std::vector<std::uint32_t> kept, new_index(seeds_.size(), internal::no_index);
     std::size_t removed = 0;
     for (std::size_t k = 0; k < seeds_.size(); ++k) {
@@ -249,7 +316,7 @@ public:
 private:
   template <class FaceNormalMap, class NamedParameters>
   internal::Seeded_growth<Cost> make_growth(const FaceGraph &g, const FaceNormalMap &normals,
-                                            const NamedParameters &np) const {
+                                            const NamedParameters &np) {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     const double epsilon = choose_parameter(get_parameter(np, internal_np::chart_distance_epsilon),
@@ -261,9 +328,33 @@ private:
     if (!std::all_of(normal.begin(), normal.end(),
                      [](const internal::Vector3 &n) { return n.allFinite(); }))
       throw std::invalid_argument("a face normal given to chart growth is not finite");
+    std::vector<double> barrier;
+    feature_seeding_ = !literal_ && internal::knob("MSSEG_EXP_FEATURE_SEEDING", 1) != 0;
+    if (feature_seeding_) {
+      h_g_ = internal::absolute_geometric_bandwidth(data_, np);
+      const double h_n = internal::normal_bandwidth(graph_, data_, np);
+      if (internal::knob("MSSEG_EXP_PATCHES", 1) == 1)
+        patches_ = internal::find_crease_patches(
+            graph_, data_, normal, h_n, h_g_ / data_.mean_edge_length,
+            internal::knob("MSSEG_EXP_CREASE_SHARE", 0.95));
+      else
+        patches_ = internal::find_feature_patches(graph_, data_, normal, h_n, h_g_,
+                                                  internal::knob("MSSEG_EXP_CREASE_SHARE", 0.95));
+      const double b = internal::knob("MSSEG_EXP_BARRIER", 0);
+      if (b > 0) {
+        barrier.assign(num_edges(graph_), 0.);
+        internal::for_each_arc_in_parallel(
+            graph_, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
+              barrier[e] = patches_.patch[u] != patches_.patch[v] ? b : 0.;
+            });
+      }
+    }
+    const double epsilon_length =
+        !literal_ && internal::knob("MSSEG_EXP_LENGTH_EPS", 0) != 0 ? data_.mean_edge_length : 0.;
     return internal::Seeded_growth<Cost>(
         graph_, std::move(normal), data_.centroid,
-        choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon);
+        choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon,
+        epsilon_length, std::move(barrier));
   }
 
   // Once all seeds were placed, every iteration counts towards the limit, seed repairs too.
@@ -296,6 +387,11 @@ private:
   std::size_t components_ = 1;
   // Parameters.
   bool literal_ = false;
+  // Feature seeding: the patches of the filtered normals, and which of them hold a chart.
+  bool feature_seeding_ = false;
+  double h_g_ = 0;
+  internal::Feature_patches patches_;
+  std::vector<char> significant_;
   double user_minimum_area_ = -1; // negative: a share of the mean chart area
   unsigned int random_seed_ = 0;
   std::size_t max_iterations_ = 100;

@@ -2,9 +2,9 @@
 #ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 #define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 
-#include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/feature_patches.h>
 #include <msseg/mean_shift_face_normals.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
@@ -55,63 +55,6 @@ inline std::size_t count_significant_patches(std::vector<double> area, double sh
   return std::max<std::size_t>(1, k);
 }
 
-/// the depth of every patch of `patch` (labels in [0, `count`)): the largest distance, inside
-/// the patch, from a face centroid to the patch's boundary, along paths through face centroids.
-/// A face beside another patch starts at half the distance to that neighbour's centroid, where
-/// their shared edge lies; a patch with no boundary has infinite depth.
-inline std::vector<double> patch_depths(const Face_graph &graph, const Face_data &data,
-                                        const std::vector<std::uint32_t> &patch,
-                                        std::size_t count) {
-  std::vector<double> distance(data.size(), std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> boundary;
-  for (std::uint32_t f = 0; f < data.size(); ++f) {
-    for (auto e : make_iterator_range(out_edges(f, graph))) {
-      const std::uint32_t g = target(e, graph);
-      if (patch[g] != patch[f])
-        distance[f] = std::min(distance[f], 0.5 * (data.centroid[f] - data.centroid[g]).norm());
-    }
-    if (distance[f] < std::numeric_limits<double>::infinity())
-      boundary.push_back(f);
-  }
-  // A static cost: the depths are the shortest over all paths, whatever the settling order.
-  dijkstra_growth<Settling_order::by_value>(
-      graph, boundary, distance, std::less<double>(),
-      [&](double d, std::uint32_t u, std::uint32_t v, std::size_t) {
-        return d + (data.centroid[u] - data.centroid[v]).norm();
-      },
-      [&](std::uint32_t u, std::uint32_t v) { return patch[u] == patch[v]; }, [](std::uint32_t) {});
-  std::vector<double> depth(count, 0.);
-  for (std::size_t f = 0; f < data.size(); ++f)
-    depth[patch[f]] = std::max(depth[patch[f]], distance[f]);
-  return depth;
-}
-
-/// for each patch of `patch` (labels in [0, `count`)), whether its boundary is a crease of the
-/// input: at least `least_share` of the edges between it and other patches join faces whose
-/// *raw* normals differ by at least `threshold` (the mesh border and degenerate faces aside).
-inline std::vector<char> crease_bounded_patches(const Face_graph &graph, const Face_data &data,
-                                                const std::vector<std::uint32_t> &patch,
-                                                std::size_t count, double threshold,
-                                                double least_share) {
-  std::vector<std::size_t> boundary(count, 0), crease(count, 0);
-  const double threshold2 = threshold * threshold;
-  for (std::uint32_t f = 0; f < data.size(); ++f) {
-    if (data.degenerate[f])
-      continue;
-    for (auto e : make_iterator_range(out_edges(f, graph))) {
-      const std::uint32_t g = target(e, graph);
-      if (patch[g] == patch[f] || data.degenerate[g])
-        continue;
-      ++boundary[patch[f]];
-      crease[patch[f]] += (data.normal[f] - data.normal[g]).squaredNorm() >= threshold2;
-    }
-  }
-  std::vector<char> bounded(count, 0);
-  for (std::size_t k = 0; k < count; ++k)
-    bounded[k] = boundary[k] > 0 && double(crease[k]) >= least_share * double(boundary[k]);
-  return bounded;
-}
-
 /// The depths a patch needs to count.
 struct Least_patch_depth {
   double any = 0;            ///< for every patch: stage 1's window fits (h_g)
@@ -144,74 +87,6 @@ inline std::size_t count_patches_with_interior(const std::vector<double> &area,
   estimate.smallest_counted_share = k > 0 && total > 0 ? smallest / total : 0.;
   estimate.largest_uncounted_share = total > 0 ? largest_left / total : 0.;
   return k;
-}
-
-/// +1 if the raw normals of `data` point away from its area centroid on the whole (outwards,
-/// on a closed mesh), -1 otherwise: which sign of turning is convex.
-inline double outward_sign(const Face_data &data) {
-  Vector3 centre = Vector3::Zero();
-  double total = 0;
-  for (std::size_t f = 0; f < data.size(); ++f) {
-    centre += data.area[f] * data.centroid[f];
-    total += data.area[f];
-  }
-  centre /= total > 0 ? total : 1.;
-  double flux = 0;
-  for (std::size_t f = 0; f < data.size(); ++f)
-    flux += data.area[f] * (data.centroid[f] - centre).dot(data.normal[f]);
-  return flux >= 0 ? 1. : -1.;
-}
-
-/// joins adjacent patches whose shared boundary is a smooth convex bend of the input: it has
-/// at least `shortest` edges, the median difference of the raw normals across them is below
-/// `threshold`, and the filtered normals `normal` turn convexly across it. Mean shift also
-/// splits smooth surfaces where its modes cluster (a sphere, a cylinder), where the input
-/// does not turn; a smooth concave bend is kept, as people cut shapes there (the minima rule).
-/// Relabels `patch` in [0, returned count - 1], numbered by lowest face.
-inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_data &data,
-                                          const std::vector<Vector3> &normal,
-                                          std::vector<std::uint32_t> &patch, double threshold,
-                                          double shortest) {
-  struct Boundary {
-    std::vector<double> turn; // raw normal differences across the edges
-    double bend = 0;          // sum of (c_b - c_a) . (n_b - n_a): positive where convex
-  };
-  std::map<std::pair<std::uint32_t, std::uint32_t>, Boundary> boundary;
-  const double sign = outward_sign(data);
-  for (auto e : make_iterator_range(edges(graph))) {
-    const std::uint32_t a = source(e, graph), b = target(e, graph);
-    if (a < b && patch[a] != patch[b] && !data.degenerate[a] && !data.degenerate[b]) {
-      Boundary &between = boundary[std::minmax(patch[a], patch[b])];
-      between.turn.push_back((data.normal[a] - data.normal[b]).norm());
-      between.bend += sign * (data.centroid[b] - data.centroid[a]).dot(normal[b] - normal[a]);
-    }
-  }
-  std::vector<std::uint32_t> parent(
-      patch.empty() ? 0 : *std::max_element(patch.begin(), patch.end()) + 1);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto root = [&](std::uint32_t x) {
-    while (parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (auto &[pair, between] : boundary) {
-    std::vector<double> &turn = between.turn;
-    auto middle = turn.begin() + turn.size() / 2;
-    std::nth_element(turn.begin(), middle, turn.end());
-    if (double(turn.size()) >= shortest && *middle < threshold && between.bend >= 0) {
-      const std::uint32_t x = root(pair.first), y = root(pair.second);
-      parent[std::max(x, y)] = std::min(x, y);
-    }
-  }
-  std::vector<std::uint32_t> id(parent.size(), ~std::uint32_t(0));
-  std::uint32_t next = 0;
-  for (std::uint32_t &p : patch) {
-    std::uint32_t &r = id[root(p)];
-    if (r == ~std::uint32_t(0))
-      r = next++;
-    p = r;
-  }
-  return next;
 }
 
 } // namespace internal
@@ -310,36 +185,26 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
   estimate.maximum = maximum;
   estimate.feature_threshold = h_n;
   estimate.minimum_patch_share = share;
-  const double threshold2 = estimate.feature_threshold * estimate.feature_threshold;
-  std::vector<std::uint32_t> patch;
-  estimate.jumps = internal::label_components(graph, patch, [&](std::uint32_t a, std::uint32_t b) {
-    return (normal[a] - normal[b]).squaredNorm() < threshold2;
-  });
-  // A boundary of fewer edges than h_g spans is below stage 1's resolution (patches touching
-  // at a corner), and says nothing about the turning between them.
   const double h_g = internal::absolute_geometric_bandwidth(data, np);
-  estimate.patches = internal::join_smooth_boundaries(graph, data, normal, patch, h_n,
-                                                      h_g / data.mean_edge_length);
-  std::vector<double> area(estimate.patches, 0.);
-  for (std::size_t f = 0; f < data.size(); ++f)
-    area[patch[f]] += data.area[f];
+  const internal::Feature_patches patches = internal::find_feature_patches(
+      graph, data, normal, h_n, h_g, Chart_count_defaults::crease_boundary_share);
+  estimate.jumps = patches.jumps;
+  estimate.patches = patches.count;
   // A chart needs a face whose stage-1 window, the ball of radius h_g about its centroid, lies
   // in its patch; and stage 2 takes the seed of a chart below `share` of the mean chart area,
   // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
   // in a patch, the depths say nothing, and the areas alone decide.
-  const double total = std::accumulate(area.begin(), area.end(), 0.);
   // A narrower patch still counts when its boundary is a crease of the input nearly all
   // along (a gear's tooth land, a bevel between creases): the input itself, not stage 1's
   // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
   // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
-  const std::vector<char> crease_bounded = internal::crease_bounded_patches(
-      graph, data, patch, estimate.patches, h_n, Chart_count_defaults::crease_boundary_share);
+  const double total = std::accumulate(patches.area.begin(), patches.area.end(), 0.);
   estimate.counted_patches = internal::count_patches_with_interior(
-      area, internal::patch_depths(graph, data, patch, estimate.patches), crease_bounded,
+      patches.area, patches.depth, patches.crease_bounded,
       internal::Least_patch_depth{h_g, data.mean_edge_length}, share * total / double(maximum),
       estimate);
   if (estimate.counted_patches == 0)
-    estimate.counted_patches = internal::count_significant_patches(area, share, estimate);
+    estimate.counted_patches = internal::count_significant_patches(patches.area, share, estimate);
   estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
   return estimate;
 }

@@ -2,6 +2,7 @@
 #ifndef MSSEG_MEAN_SHIFT_FACE_NORMALS_H
 #define MSSEG_MEAN_SHIFT_FACE_NORMALS_H
 
+#include <msseg/internal/bandwidths.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mode_clustering.h>
@@ -19,76 +20,6 @@
 #include <vector>
 
 namespace msseg {
-
-/// Defaults of stage 1, in one place so the documentation and the tool can quote them.
-struct Mean_shift_defaults {
-  static constexpr double geometric_bandwidth_in_mean_edges = 3.0; ///< h_g = 3 x mean edge
-  /// the default h_n's floor, the paper's 0.3 (about 17 degrees); see
-  /// `internal::default_normal_bandwidth()`.
-  static constexpr double normal_bandwidth = 0.3;
-  /// the default h_n's multiple of the median normal difference across edges.
-  static constexpr double normal_noise_factor = 1.5;
-  /// below the 1.0 of a 60-degree crease, so creases of 60 degrees and more stay apart.
-  static constexpr double maximum_default_normal_bandwidth = 0.8;
-  static constexpr unsigned int number_of_iterations = 50;
-  static constexpr double convergence_tolerance = 1e-3;
-  static constexpr double mode_merge_tolerance = 0.5;
-  /// minimum region area: the area of a disc of this radius, as a fraction of h_g.
-  static constexpr double minimum_region_radius_in_windows = 1.0 / 3.0;
-};
-
-namespace internal {
-
-/// h_g in model units from the named parameters (relative to the longest bbox edge).
-template <class NamedParameters>
-double absolute_geometric_bandwidth(const Face_data &data, const NamedParameters &np) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const double relative =
-      choose_parameter(get_parameter(np, internal_np::geometric_bandwidth), -1.0);
-  if (CGAL::parameters::is_default_parameter<NamedParameters,
-                                             internal_np::geometric_bandwidth_t>::value)
-    return Mean_shift_defaults::geometric_bandwidth_in_mean_edges * data.mean_edge_length;
-  if (!(relative > 0) || !std::isfinite(relative))
-    throw std::invalid_argument("geometric bandwidth h_g must be a positive finite number, got " +
-                                std::to_string(relative));
-  return relative * data.longest_bbox_edge;
-}
-
-/// the default h_n: the paper's 0.3, widened on noisy meshes. The median normal difference
-/// across edges ignores creases (a minority of edges) and measures the noise.
-inline double default_normal_bandwidth(const Face_graph &graph, const Face_data &data) {
-  std::vector<double> differences;
-  differences.reserve(num_edges(graph));
-  for (auto e : make_iterator_range(edges(graph))) {
-    const std::uint32_t a = source(e, graph), b = target(e, graph);
-    if (a < b && !data.degenerate[a] && !data.degenerate[b])
-      differences.push_back((data.normal[a] - data.normal[b]).norm());
-  }
-  if (differences.empty())
-    return Mean_shift_defaults::normal_bandwidth;
-  auto middle = differences.begin() + differences.size() / 2;
-  std::nth_element(differences.begin(), middle, differences.end());
-  // Capped: on coarse meshes most edges are creases and the median measures them, not noise.
-  return std::min(Mean_shift_defaults::maximum_default_normal_bandwidth,
-                  std::max(Mean_shift_defaults::normal_bandwidth,
-                           Mean_shift_defaults::normal_noise_factor * *middle));
-}
-
-/// h_n from the named parameters, or its default; throws unless positive and finite.
-template <class NamedParameters>
-double normal_bandwidth(const Face_graph &graph, const Face_data &data, const NamedParameters &np) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),
-                                      default_normal_bandwidth(graph, data));
-  if (!(h_n > 0) || !std::isfinite(h_n))
-    throw std::invalid_argument("normal bandwidth h_n must be a positive finite number, got " +
-                                std::to_string(h_n));
-  return h_n;
-}
-
-} // namespace internal
 
 /// computes, for each face, the unit normal of its mean-shift mode in the 6-D space of face
 /// centroids and face normals (Yamauchi et al. 2005, section 2), and returns the number of

@@ -2,12 +2,11 @@
 #ifndef MSSEG_INTERNAL_MODE_CLUSTERING_H
 #define MSSEG_INTERNAL_MODE_CLUSTERING_H
 
+#include <msseg/internal/Index_sets.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
 
-#include <boost/pending/disjoint_sets.hpp>
-#include <boost/property_map/property_map.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -19,23 +18,6 @@
 
 namespace msseg {
 namespace internal {
-
-/// Boost's disjoint sets over the points 0..n-1, each its own set at first.
-class Point_sets {
-public:
-  explicit Point_sets(std::size_t n) : rank_(n, 0), parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), std::uint32_t(0));
-  }
-  auto sets() {
-    const boost::identity_property_map identity;
-    return boost::disjoint_sets(boost::make_iterator_property_map(rank_.begin(), identity),
-                                boost::make_iterator_property_map(parent_.begin(), identity));
-  }
-
-private:
-  std::vector<unsigned char> rank_; // union by rank keeps ranks below 32
-  std::vector<std::uint32_t> parent_;
-};
 
 /// groups converged points into modes: two points belong to one mode when a chain of points
 /// links them, each step closer than `tolerance * h_g` in position and `tolerance * h_n` in
@@ -62,9 +44,9 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
   constexpr std::uint32_t block = 1024;
   const std::size_t parts =
       std::size_t(std::max(1, std::min(tbb::this_task_arena::max_concurrency(), 8)));
-  std::vector<Point_sets> part_sets(parts, Point_sets(0));
+  std::vector<Index_sets> part_sets(parts, Index_sets(0));
   tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
-    part_sets[part] = Point_sets(n);
+    part_sets[part] = Index_sets(n);
     auto local = part_sets[part].sets();
     std::vector<std::uint32_t> near;
     for (std::size_t first = part * block; first < n; first += parts * block)
