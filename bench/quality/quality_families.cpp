@@ -9,6 +9,7 @@
 
 #include <CGAL/Real_timer.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -281,24 +282,39 @@ Table stage1_family(const Options &options) {
 } // namespace
 
 const std::vector<std::string> &family_names() {
+  static const std::vector<std::string> names = {"polyhedra",  "cad",      "fandisk", "psb",
+                                                 "resolution", "stage1",   "turned",  "prismatic",
+                                                 "cad-export", "cgal-cad", "fig4",    "fandisk-n"};
+  return names;
+}
+
+const std::vector<std::string> &default_family_names() {
   static const std::vector<std::string> names = {"polyhedra", "cad",        "fandisk",
                                                  "psb",       "resolution", "stage1"};
   return names;
 }
 
-Table run_family(const std::string &name, const Options &options) {
+bool is_fine_feature_family(const std::string &name) {
+  const auto &all = family_names(), &old = default_family_names();
+  return std::find(all.begin(), all.end(), name) != all.end() &&
+         std::find(old.begin(), old.end(), name) == old.end();
+}
+
+std::vector<Table> run_family(const std::string &name, const Options &options) {
+  if (is_fine_feature_family(name))
+    return fine_feature_family(name, options);
   if (name == "polyhedra")
-    return polyhedra_family(options);
+    return {polyhedra_family(options)};
   if (name == "cad")
-    return cad_family(options);
+    return {cad_family(options)};
   if (name == "fandisk")
-    return fandisk_family(options);
+    return {fandisk_family(options)};
   if (name == "psb")
-    return psb_family(options);
+    return {psb_family(options)};
   if (name == "resolution")
-    return resolution_family(options);
+    return {resolution_family(options)};
   if (name == "stage1")
-    return stage1_family(options);
+    return {stage1_family(options)};
   throw std::invalid_argument("--families: unknown family '" + name + "'");
 }
 

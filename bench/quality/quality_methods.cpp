@@ -36,22 +36,27 @@ std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const Nam
 
 const std::vector<std::string> &quality_method_names() {
   static const std::vector<std::string> names = {
-      "default", "auto-count", "feature",       "crease", "mcgim",
-      "auto",    "literal",    "no-mean-shift", "vsa",    "sdf"};
+      "default", "auto-count",   "fig4",          "feature", "crease", "mcgim", "auto",
+      "literal", "literal-fig4", "no-mean-shift", "vsa",     "sdf",    "sharp"};
   return names;
 }
 
 std::string quality_method_descriptions() {
   return "  default        msseg::segment_mesh with no parameter but N (the library's defaults)\n"
          "  auto-count     automatic_number_of_charts(true), N not given: at most 50 charts\n"
+         "  fig4           the defaults with the bandwidths of the paper's Figure 4:\n"
+         "                 geometric_bandwidth(0.3), normal_bandwidth(0.5)\n"
          "  feature        chart_cost(Feature_sensitive_chart_cost()), the paper's eq. 3\n"
          "  crease         chart_cost(Crease_chart_cost())\n"
          "  mcgim          chart_cost(Mcgim_chart_cost())\n"
          "  auto           chart_cost(Automatic_chart_cost())\n"
          "  literal        literal(true): the paper to the letter, eq. 3 included\n"
+         "  literal-fig4   literal(true) with the bandwidths of fig4\n"
          "  no-mean-shift  use_mean_shift(false), the default chart cost\n"
          "  vsa            CGAL's VSA as msseg compare runs it (L21, N proxies)\n"
-         "  sdf            CGAL's SDF segmentation\n";
+         "  sdf            CGAL's SDF segmentation\n"
+         "  sharp          CGAL's sharp_edges_segmentation at 25 degrees (takes no N), as\n"
+         "                 msseg compare --methods sharp --sharp-angle 25 runs it\n";
 }
 
 std::vector<std::string> parse_quality_methods(const std::string &list) {
@@ -74,7 +79,11 @@ std::vector<std::string> parse_quality_methods(const std::string &list) {
 }
 
 unsigned random_seeds_of(const std::string &name, unsigned wanted) {
-  return name == "vsa" || name == "sdf" ? 1u : wanted;
+  return name == "vsa" || name == "sdf" || name == "sharp" ? 1u : wanted;
+}
+
+bool takes_number_of_charts(const std::string &name) {
+  return name != "auto-count" && name != "sharp";
 }
 
 std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh &mesh,
@@ -86,6 +95,12 @@ std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh 
   if (name == "auto-count")
     return segment(mesh, msseg::Chart_count_defaults::maximum_number_of_charts,
                    mp::automatic_number_of_charts(true, seed));
+  if (name == "fig4")
+    return segment(mesh, charts, mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5, seed)));
+  if (name == "literal-fig4")
+    return segment(
+        mesh, charts,
+        mp::literal(true, mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5, seed))));
   if (name == "feature")
     return segment(mesh, charts, mp::chart_cost(msseg::Feature_sensitive_chart_cost(), seed));
   if (name == "crease")
@@ -101,7 +116,8 @@ std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh 
   msseg_tool::Method_settings settings;
   settings.charts = charts;
   settings.sdf_clusters = sdf_clusters;
-  if (name == "vsa" || name == "sdf")
+  settings.sharp_angle = sharp_method_angle;
+  if (name == "vsa" || name == "sdf" || name == "sharp")
     return msseg_tool::run_method(name, mesh, settings).labels;
   throw std::invalid_argument("unknown method '" + name + "'");
 }

@@ -13,8 +13,8 @@
 
 namespace quality {
 
-/// the method names in table order: default, auto-count, feature, crease, mcgim, auto, literal,
-/// no-mean-shift, vsa, sdf.
+/// the method names in table order: default, auto-count, fig4, feature, crease, mcgim, auto,
+/// literal, literal-fig4, no-mean-shift, vsa, sdf, sharp.
 const std::vector<std::string> &quality_method_names();
 
 /// one line per method for --help.
@@ -24,8 +24,14 @@ std::string quality_method_descriptions();
 /// naming an unknown method.
 std::vector<std::string> parse_quality_methods(const std::string &list);
 
+/// the dihedral angle, in degrees, of method "sharp" (the reference's flood fill angle).
+constexpr double sharp_method_angle = 25;
+
+/// whether method `name` is given N (auto-count and sharp find their own count).
+bool takes_number_of_charts(const std::string &name);
+
 /// how many runs method `name` gets when `wanted` random seeds are asked for: `wanted` for
-/// ours (stage 2's first seed), 1 for VSA and SDF, which as run here take no seed.
+/// ours (stage 2's first seed), 1 for VSA, SDF and sharp, which as run here take no seed.
 unsigned random_seeds_of(const std::string &name, unsigned wanted);
 
 /// the labels per face of `mesh` that method `name` gives for `charts` charts (SDF takes

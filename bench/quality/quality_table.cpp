@@ -12,6 +12,8 @@ std::string to_markdown(const Table &table) {
   out << "### " << table.title << "\n\n";
   if (!table.note.empty())
     out << table.note << "\n\n";
+  if (table.header.empty())
+    return out.str();
   auto line = [&](const std::vector<std::string> &cells) {
     out << "|";
     for (const std::string &cell : cells)

@@ -18,7 +18,7 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
 };
 
-/// the table as Markdown: a level-3 heading, the note, the pipe table.
+/// the table as Markdown: a level-3 heading, the note, the pipe table (none without a header).
 std::string to_markdown(const Table &table);
 
 /// `value` with `digits` decimals, or "err" when there is none.
