@@ -110,12 +110,28 @@ public:
   /// seeds the significant feature patches, the largest first, one seed each at its deepest
   /// face; then, with `batch` seeding, the remaining seeds at the farthest faces one by one.
   void seed_feature_patches(double total) {
-    const double least_area =
-        internal::knob("MSSEG_EXP_PATCH_SHARE", Chart_growing_defaults::minimum_chart_share) *
-        total / double(target_);
+    if (merge_mode_) {
+      internal::Feature_patches merged;
+      merged.patch = regions_;
+      merged.count = internal::merge_weakest_boundaries(
+          graph_, data_, merge_normal_, merged.patch, region_count_, target_,
+          internal::knob("MSSEG_EXP_LEAST_AREA", 1.0) * CGAL_PI * h_g_ * h_g_);
+      merged.area.assign(merged.count, 0.);
+      for (std::size_t f = 0; f < data_.size(); ++f)
+        merged.area[merged.patch[f]] += data_.area[f];
+      internal::Patch_depths depths =
+          internal::patch_depths_and_faces(graph_, data_, merged.patch, merged.count);
+      merged.depth = std::move(depths.depth);
+      merged.deepest_face = std::move(depths.deepest_face);
+      merged.crease_bounded.assign(merged.count, 1);
+      patches_ = std::move(merged);
+    }
+    const double share = internal::knob("MSSEG_EXP_PATCH_SHARE", -1);
+    const double least_area = share >= 0 ? share * total / double(target_)
+                                         : CGAL_PI * std::pow(0.5 * h_g_, 2);
     const double least_depth_any = h_g_ * internal::knob("MSSEG_EXP_DEPTH_ANY", 1.0);
     const double least_depth_crease =
-        data_.mean_edge_length * internal::knob("MSSEG_EXP_DEPTH_CREASE", 1.0);
+        data_.mean_edge_length * internal::knob("MSSEG_EXP_DEPTH_CREASE", 0.0);
     significant_.assign(patches_.count, 0);
     std::vector<std::uint32_t> order;
     for (std::uint32_t k = 0; k < patches_.count; ++k) {
@@ -333,10 +349,21 @@ private:
     if (feature_seeding_) {
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
-      if (internal::knob("MSSEG_EXP_PATCHES", 1) == 1)
+      const double recover = internal::knob("MSSEG_EXP_RECOVER", 10);
+      if (recover > 0)
+        internal::recover_narrow_features(graph_, data_, normal, h_n, unsigned(recover));
+      merge_mode_ = internal::knob("MSSEG_EXP_PATCHES", 2) == 2;
+      if (merge_mode_) {
+        const double flood = internal::knob("MSSEG_EXP_FLOOD", 0.5) * h_n;
+        region_count_ = internal::label_components(
+            graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
+              return (normal[a] - normal[b]).squaredNorm() < flood * flood;
+            });
+        merge_normal_ = normal;
+      } else if (internal::knob("MSSEG_EXP_PATCHES", 1) == 1)
         patches_ = internal::find_crease_patches(
             graph_, data_, normal, h_n, h_g_ / data_.mean_edge_length,
-            internal::knob("MSSEG_EXP_CREASE_SHARE", 0.95));
+            internal::knob("MSSEG_EXP_CREASE_SHARE", 0.5));
       else
         patches_ = internal::find_feature_patches(graph_, data_, normal, h_n, h_g_,
                                                   internal::knob("MSSEG_EXP_CREASE_SHARE", 0.95));
@@ -392,6 +419,10 @@ private:
   double h_g_ = 0;
   internal::Feature_patches patches_;
   std::vector<char> significant_;
+  bool merge_mode_ = false;
+  std::vector<std::uint32_t> regions_; // stage 1's mode regions, merged to N at initialize
+  std::size_t region_count_ = 0;
+  std::vector<internal::Vector3> merge_normal_;
   double user_minimum_area_ = -1; // negative: a share of the mean chart area
   unsigned int random_seed_ = 0;
   std::size_t max_iterations_ = 100;
