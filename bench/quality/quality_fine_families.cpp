@@ -98,30 +98,6 @@ Generated_part generated(const std::string &kind, std::size_t index, Tessellatio
                           : prismatic_part(unsigned(index), tessellation);
 }
 
-// A generated part's reference: its construction faces, tangent ones joined.
-struct Part_with_reference {
-  Generated_part part;
-  Labeled_mesh fine;
-  std::vector<std::size_t> patch_of_face;
-};
-
-Part_with_reference reference_part(const std::string &kind, std::size_t index) {
-  Part_with_reference p;
-  p.part = generated(kind, index, Tessellation::fine);
-  p.fine = labeled_mesh_of(p.part.soup);
-  p.patch_of_face = tangent_patches(p.fine, reference_angle);
-  return p;
-}
-
-std::vector<std::size_t> patches_of(const std::vector<std::size_t> &patch_of_face,
-                                    const std::vector<std::size_t> &face_label) {
-  std::vector<std::size_t> reference;
-  reference.reserve(face_label.size());
-  for (std::size_t l : face_label)
-    reference.push_back(patch_of_face[l]);
-  return reference;
-}
-
 void densified_cases(const std::string &kind, const Options &options, const Case_sink &sink) {
   const std::size_t parts = options.quick ? std::min<std::size_t>(2, options.parts) : options.parts;
   for (std::size_t i = 0; i < parts; ++i) {
@@ -130,9 +106,9 @@ void densified_cases(const std::string &kind, const Options &options, const Case
       continue;
     CGAL::Real_timer timer;
     timer.start();
-    const Part_with_reference p = reference_part(kind, i);
-    const Labeled_mesh dense = densify(p.fine, p.part.densified_faces);
-    const std::vector<std::size_t> reference = patches_of(p.patch_of_face, dense.label);
+    const Generated_part part = generated(kind, i, Tessellation::fine);
+    const Labeled_mesh dense = densify(labeled_mesh_of(part.soup), part.densified_faces);
+    const std::vector<std::size_t> reference = tangent_patches(dense, reference_angle);
     const std::string name = kind + " " + two_digits(i);
     Fine_case c{"",
                 split,
@@ -141,10 +117,12 @@ void densified_cases(const std::string &kind, const Options &options, const Case
                 reference,
                 distinct(reference),
                 count_labels_covering(dense.mesh, reference, least_counted_patch)};
-    std::cerr << name << " (" << split << "): " << p.part.description << "; "
-              << num_faces(dense.mesh) << " faces (" << p.part.densified_faces << " asked), "
-              << c.n_all << " patches (" << c.n_share << " of 0.5 % or more); built in "
-              << timer.time() << " s\n";
+    std::cerr << name << " (" << split << "): " << part.description << "; " << num_faces(dense.mesh)
+              << " faces (" << part.densified_faces << " asked), " << c.n_all << " patches ("
+              << c.n_share << " of 0.5 % or more); built in " << timer.time()
+              << " s; a 25-degree flood fill matches "
+              << format_score(matched_area(dense.mesh, reference, crease_patches(dense.mesh, 25)))
+              << " of it\n";
     for (double noise : part_noise)
       for (unsigned seed : chosen_part_seeds(options)) {
         Fine_case noisy = c;
@@ -163,13 +141,9 @@ void cad_export_cases(const Options &options, const Case_sink &sink) {
       const std::string split = split_of_part(i);
       if (!wants(options, split))
         continue;
-      const Part_with_reference p = reference_part(kind, i);
       const Generated_part cad = generated(kind, i, Tessellation::cad_export);
-      if (cad.soup.faces != p.part.soup.faces)
-        throw std::logic_error("the CAD export of " + kind + " " + std::to_string(i) +
-                               " has other construction faces than its fine tessellation");
       const Labeled_mesh exported = labeled_mesh_of(cad.soup);
-      const std::vector<std::size_t> reference = patches_of(p.patch_of_face, exported.label);
+      const std::vector<std::size_t> reference = tangent_patches(exported, reference_angle);
       Fine_case c{kind + " " + two_digits(i) + ", CAD export",
                   split,
                   kind,
@@ -263,9 +237,9 @@ Family_text family_text(const std::string &name, const Options &options) {
   for (unsigned s : chosen_part_seeds(options))
     seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
   const std::string generated =
-      " Reference: the construction faces, two faces whose shared boundary turns by less than "
-      "25 degrees everywhere (a fillet and its tangent sides) joined into one patch. Split: part "
-      "index parity (even = tune, odd = test).";
+      " Reference: the construction faces, two faces whose shared boundary turns on the clean "
+      "mesh by less than 25 degrees on average (a fillet and its tangent sides) joined into one "
+      "patch. Split: part index parity (even = tune, odd = test).";
   if (name == "turned" || name == "prismatic")
     return {std::string(name == "turned" ? "Turned" : "Prismatic") +
                 " parts, densified and noisy (issue 27)",

@@ -389,22 +389,24 @@ std::vector<std::size_t> compact_labels(const std::vector<std::size_t> &labels) 
   return out;
 }
 
-std::vector<std::size_t> tangent_patches(const Labeled_mesh &fine, double angle_degrees) {
-  const Mesh &mesh = fine.mesh;
+std::vector<std::size_t> tangent_patches(const Labeled_mesh &part, double angle_degrees) {
+  const Mesh &mesh = part.mesh;
   const std::size_t faces_count =
-      fine.label.empty() ? 0 : *std::max_element(fine.label.begin(), fine.label.end()) + 1;
-  // The largest turn along each shared boundary.
-  std::map<std::pair<std::size_t, std::size_t>, double> largest_turn;
+      part.label.empty() ? 0 : *std::max_element(part.label.begin(), part.label.end()) + 1;
+  // Each shared boundary's length and its turn times length, summed over its edges.
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>> boundary;
   for (auto e : edges(mesh)) {
     const auto h = halfedge(e, mesh);
     const auto f = face(h, mesh), g = face(opposite(h, mesh), mesh);
-    std::size_t a = fine.label[std::size_t(f)], b = fine.label[std::size_t(g)];
+    const std::size_t a = part.label[std::size_t(f)], b = part.label[std::size_t(g)];
     if (a == b)
       continue;
     const double cosine =
         std::clamp(PMP::compute_face_normal(f, mesh) * PMP::compute_face_normal(g, mesh), -1., 1.);
-    double &turn = largest_turn[std::minmax(a, b)];
-    turn = std::max(turn, std::acos(cosine) * 180 / CGAL_PI);
+    const double length = PMP::edge_length(e, mesh);
+    auto &[total, turned] = boundary[std::minmax(a, b)];
+    total += length;
+    turned += length * std::acos(cosine) * 180 / CGAL_PI;
   }
   std::vector<std::size_t> rank(faces_count), parent(faces_count);
   const auto rank_map =
@@ -414,12 +416,13 @@ std::vector<std::size_t> tangent_patches(const Labeled_mesh &fine, double angle_
   boost::disjoint_sets<decltype(rank_map), decltype(parent_map)> sets(rank_map, parent_map);
   for (std::size_t i = 0; i < faces_count; ++i)
     sets.make_set(i);
-  for (const auto &[pair, turn] : largest_turn)
-    if (turn < angle_degrees)
+  for (const auto &[pair, sums] : boundary)
+    if (sums.second < angle_degrees * sums.first)
       sets.union_set(pair.first, pair.second);
-  std::vector<std::size_t> root(faces_count);
-  for (std::size_t i = 0; i < faces_count; ++i)
-    root[i] = sets.find_set(i);
+  std::vector<std::size_t> root;
+  root.reserve(part.label.size());
+  for (std::size_t l : part.label)
+    root.push_back(sets.find_set(l));
   return compact_labels(root);
 }
 

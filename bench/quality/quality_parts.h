@@ -64,11 +64,12 @@ Labeled_mesh labeled_mesh_of(const Labeled_soup &soup);
 /// between them constrained, so that every new face keeps its exact label.
 Labeled_mesh densify(const Labeled_mesh &part, std::size_t target_faces);
 
-/// for each construction face of `fine` (a fine tessellation), its reference patch: faces whose
-/// shared boundary turns by less than `angle_degrees` everywhere (a fillet and its tangent
-/// sides) are one patch, as a crease-based reference must see them. Patches are numbered from 0
-/// in the order of their first face.
-std::vector<std::size_t> tangent_patches(const Labeled_mesh &fine, double angle_degrees);
+/// the reference patch of every face of `part` (a clean tessellation): its construction face,
+/// where two construction faces whose shared boundary turns by less than `angle_degrees` on
+/// `part` (the mean over its edges, by length) are one patch, as a crease-based reference must
+/// see them: a fillet and its tangent sides, unless the fillet is so narrow for the mesh that its
+/// rows turn by more. Patches are numbered from 0 in the order of their first face.
+std::vector<std::size_t> tangent_patches(const Labeled_mesh &part, double angle_degrees);
 
 /// merges every patch of `labels` with fewer than `least_faces` faces or less than
 /// `least_share` of the area into the neighbour it shares the longest boundary with, smallest

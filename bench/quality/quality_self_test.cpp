@@ -3,14 +3,19 @@
 // `bench_quality --self-test`: each measure of quality_scores.h and each step of the part
 // generators on hand-built cases whose answers are known exactly (counts of faces and edges of a
 // unit grid, patches of a plate built for it, the volume of a faceted cylinder).
+#include "quality_cases.h"
 #include "quality_families.h"
 #include "quality_part_builder.h"
 #include "quality_scores.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -118,6 +123,9 @@ void check_measures(Checker &check) {
   check.near("one chart: boundary precision, no chart boundary", one.precision.value(),
              std::nullopt);
   check.equal("one chart: charts under 20 faces", one.tiny_charts, 0);
+  std::vector<std::size_t> sizes(20, 0);
+  sizes.insert(sizes.end(), 19, 1);
+  check.equal("charts of 20 and 19 faces: one under 20", labels_under(sizes, 20), 1);
 
   // Squares (3, 4) and (4, 4): IoU 2/4, just enough; the side between them is crossed; of the
   // 6 sides of the 2 x 1 chart, the one at x = 5 has no end on the square.
@@ -177,6 +185,29 @@ Labeled_mesh plate(Corner::Kind kind) {
     b.wall(b.new_face(), b.points_of(piece), 0, 5, true);
   b.wall(b.new_face(), b.points_of(hole.front()), 0, 5, false);
   return labeled_mesh_of(b.take());
+}
+
+// The densified faces whose centroid lies nearest to a triangle of the fine tessellation
+// with another label, unless the two construction faces are tangent there (a centroid near a
+// tangent boundary may lie nearer to the other side's facets).
+std::size_t faces_off_their_face(const Labeled_mesh &fine, const Labeled_mesh &dense) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<msseg_tool::Kernel, Primitive>>;
+  const Tree tree(faces(fine.mesh).first, faces(fine.mesh).second, fine.mesh);
+  const std::vector<std::size_t> joined = tangent_patches(fine, 25);
+  std::map<std::size_t, std::size_t> group; // construction face -> its tangent group
+  for (auto f : faces(fine.mesh))
+    group[fine.label[std::size_t(f)]] = joined[std::size_t(f)];
+  std::size_t off = 0;
+  for (auto f : faces(dense.mesh)) {
+    const auto h = halfedge(f, dense.mesh);
+    const Point centroid = CGAL::centroid(
+        dense.mesh.point(source(h, dense.mesh)), dense.mesh.point(target(h, dense.mesh)),
+        dense.mesh.point(target(next(h, dense.mesh), dense.mesh)));
+    const auto nearest = tree.closest_point_and_primitive(centroid).second;
+    off += group[fine.label[std::size_t(nearest)]] != group[dense.label[std::size_t(f)]];
+  }
+  return off;
 }
 
 void check_parts(Checker &check, const Options &options) {
@@ -248,6 +279,11 @@ void check_parts(Checker &check, const Options &options) {
         check.that(name + " (" + fine.description + "): closed, outward, no self-intersection, " +
                        std::to_string(fine.soup.faces) + " faces in both tessellations",
                    sound && same_faces);
+        // Creases turn by 30 degrees or more, tangent joins and facets of smooth faces (16
+        // segments a circle at least) by 22.5 degrees or less: the 25-degree crease patches of
+        // a clean CAD export are its reference, exactly.
+        check.near(name + " CAD export: its crease patches are its reference (matched area)",
+                   matched_area(c.mesh, tangent_patches(c, 25), crease_patches(c.mesh, 25)), 1.);
         if (i == 0) {
           const Labeled_mesh dense = densify(f, fine.densified_faces);
           const std::set<std::size_t> d_faces(dense.label.begin(), dense.label.end());
@@ -257,6 +293,8 @@ void check_parts(Checker &check, const Options &options) {
                          std::to_string(fine.densified_faces) + " asked",
                      d_faces.size() == fine.soup.faces && ratio > 0.7 && ratio < 1.4 &&
                          !PMP::does_self_intersect(dense.mesh));
+          check.equal(name + " densified: faces off their construction face",
+                      faces_off_their_face(f, dense), 0);
         }
       } catch (const std::exception &e) {
         check.that(name + " builds", false, e.what());
