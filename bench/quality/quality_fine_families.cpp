@@ -11,6 +11,7 @@
 #include "quality_scores.h"
 
 #include <CGAL/IO/OFF.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Real_timer.h>
 
 #include <algorithm>
@@ -93,6 +94,13 @@ std::vector<unsigned> chosen_part_seeds(const Options &options) {
   return seeds;
 }
 
+double mean_edge(const Mesh &mesh) {
+  double sum = 0;
+  for (auto e : edges(mesh))
+    sum += CGAL::Polygon_mesh_processing::edge_length(e, mesh);
+  return sum / double(num_edges(mesh));
+}
+
 Generated_part generated(const std::string &kind, std::size_t index, Tessellation tessellation) {
   return kind == "turned" ? turned_part(unsigned(index), tessellation)
                           : prismatic_part(unsigned(index), tessellation);
@@ -118,7 +126,8 @@ void densified_cases(const std::string &kind, const Options &options, const Case
                 distinct(reference),
                 count_labels_covering(dense.mesh, reference, least_counted_patch)};
     std::cerr << name << " (" << split << "): " << part.description << "; " << num_faces(dense.mesh)
-              << " faces (" << part.densified_faces << " asked), " << c.n_all << " patches ("
+              << " faces (" << part.densified_faces << " asked; mean edge "
+              << format_score(mean_edge(dense.mesh), 2) << "), " << c.n_all << " patches ("
               << c.n_share << " of 0.5 % or more); built in " << timer.time()
               << " s; a 25-degree flood fill matches "
               << format_score(matched_area(dense.mesh, reference, crease_patches(dense.mesh, 25)))

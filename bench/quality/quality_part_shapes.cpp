@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The random turned and prismatic parts of issue 27. Sizes are in millimetres, parts 40 to 150
-// long; every cut (chamfer, round, groove) is at least about a millimetre, so that a part
-// densified to 8,000-15,000 faces gives each construction face a row of triangles or more.
+// The random turned and prismatic parts of issue 27. Sizes are in millimetres, parts 20 to 150
+// long, except the cuts (chamfers, fillets, rounds, grooves, counterbores, pocket depths): they
+// are drawn in mean edges of the part densified to its face count, so that each is one to three
+// rows of triangles whatever the part's size.
 #include "quality_part_builder.h"
 
 #include <CGAL/Polygon_2_algorithms.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <sstream>
 
@@ -20,6 +22,16 @@ namespace quality {
 using namespace parts;
 
 namespace {
+
+// The seed of part `index` of `kind`. CGAL::Random (rand48) seeded with consecutive numbers
+// draws numbers in arithmetic progression across the seeds, so that parts 1, 4, 7, ... came
+// out alike; a splitmix64 finalizer spreads the seeds.
+unsigned part_seed(unsigned index, unsigned kind) {
+  std::uint64_t z = index + 0x9E3779B97F4A7C15ull * kind;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return unsigned((z ^ (z >> 31)) >> 33);
+}
 
 double uniform(CGAL::Random &random, double low, double high) {
   return random.get_double(low, high);
@@ -87,6 +99,16 @@ Path fitted_path(const std::vector<Corner> &corners, bool closed) {
   return cut_corners(scaled_cuts(corners, 0), closed);
 }
 
+// Cuts are drawn from 1.2 to 2.4 mean edges of the densified part: one to three rows of
+// triangles, as fine as a feature can be and still be seen through noise.
+constexpr double least_cut = 1.2, widest_cut = 2.4;
+
+// The mean edge of a surface of `area` remeshed to `faces` about equilateral triangles (of area
+// sqrt(3)/4 L^2).
+double mean_edge_for(double area, std::size_t faces) {
+  return std::sqrt(4 * area / (std::sqrt(3.) * double(faces)));
+}
+
 std::string millimetres(double x) {
   std::ostringstream out;
   out.precision(3);
@@ -97,12 +119,13 @@ std::string millimetres(double x) {
 } // namespace
 
 Generated_part turned_part(unsigned index, Tessellation tessellation) {
-  CGAL::Random random(1000 + index);
+  CGAL::Random random(part_seed(index, 1));
   const double chord = draw_chord_tolerance(random);
+  const std::size_t target = std::size_t(random.get_int(8000, 15001));
   const int sections = random.get_int(2, 6);
   std::vector<double> radius{uniform(random, 9, 22)}, length;
   for (int i = 1; i < sections; ++i) {
-    const double step = uniform(random, 2, 6);
+    const double step = uniform(random, 3, 7);
     double r = radius.back() + (chance(random, 0.5) ? step : -step);
     if (r < 7)
       r = radius.back() + step;
@@ -119,23 +142,34 @@ Generated_part turned_part(unsigned index, Tessellation tessellation) {
   enum { no_bore, through_bore, blind_bore } bore = no_bore;
   const double u = random.get_double();
   double bore_radius = 0, bore_depth = 0;
-  if (thinnest - 4 >= 3.5 && u < 0.6) {
+  if (thinnest - 4 >= 4.5 && u < 0.6) {
     bore = u < 0.35 ? through_bore : blind_bore;
-    bore_radius = uniform(random, 3, std::min(8., thinnest - 4));
+    bore_radius = uniform(random, 4, std::min(8., thinnest - 4));
     if (bore == blind_bore)
       bore_depth = uniform(random, 0.3, 0.6) * top;
   }
+  // The area without cuts (bore ends ignored) gives the mean edge once densified; cuts are
+  // drawn in it.
+  double area = CGAL_PI * (radius.front() * radius.front() + radius.back() * radius.back());
+  for (int i = 0; i < sections; ++i) {
+    area += 2 * CGAL_PI * radius[i] * length[i];
+    if (i + 1 < sections)
+      area += CGAL_PI * std::abs(radius[i] * radius[i] - radius[i + 1] * radius[i + 1]);
+  }
+  area += 2 * CGAL_PI * bore_radius * (bore == through_bore ? top : bore_depth);
+  const double edge = mean_edge_for(area, target);
 
   Feature_tally tally;
   std::vector<Corner> corners;
   auto end_edge = [&](double r, double height) {
-    const Corner c = drawn_corner(random, Point_2(r, height), 0.5, 0.15, 0.8,
-                                  std::min(2., (r - bore_radius) / 3));
+    const Corner c = drawn_corner(random, Point_2(r, height), 0.5, 0.15, least_cut * edge,
+                                  std::min(widest_cut * edge, (r - bore_radius) / 3));
     tally.count(c, false);
     corners.push_back(c);
   };
   auto bore_edge = [&](double height) {
-    const Corner c = drawn_corner(random, Point_2(bore_radius, height), 0.6, 0, 0.5, 1);
+    const Corner c = drawn_corner(random, Point_2(bore_radius, height), 0.6, 0, edge,
+                                  std::min(1.6 * edge, (radius.front() - bore_radius) / 3));
     tally.count(c, false);
     corners.push_back(c);
   };
@@ -147,14 +181,16 @@ Generated_part turned_part(unsigned index, Tessellation tessellation) {
   end_edge(radius[0], 0);
   for (int i = 0; i < sections; ++i) {
     const double r = radius[i];
-    const double depth_room = std::min(2., r - bore_radius - 3);
-    if (length[i] >= 12 && depth_room >= 0.9 && chance(random, 0.5)) {
-      const double width = uniform(random, 1.5, 3.5);
-      const double depth = uniform(random, 0.8, depth_room);
-      const double at = z[i] + uniform(random, 3.5, length[i] - width - 3.5);
+    // A groove clear of the section's ends and their cuts.
+    const double depth_room = std::min(widest_cut * edge, r - bore_radius - 3);
+    const double width = uniform(random, 2.5 * edge, 4 * edge), margin = widest_cut * edge + 1;
+    if (length[i] >= width + 2 * margin && depth_room >= least_cut * edge && chance(random, 0.5)) {
+      const double depth = uniform(random, least_cut * edge, depth_room);
+      const double at = z[i] + uniform(random, margin, length[i] - width - margin);
       Corner bottom_in{Point_2(r - depth, at)}, bottom_out{Point_2(r - depth, at + width)};
-      if (chance(random, 0.4)) { // a round-bottomed groove
-        const double rho = uniform(random, 0.5, std::max(0.51, std::min(depth, width / 2) - 0.25));
+      const double widest_rho = std::min(depth, width / 2) - 0.4;
+      if (widest_rho > least_cut * edge && chance(random, 0.4)) { // a round-bottomed groove
+        const double rho = uniform(random, least_cut * edge, widest_rho);
         bottom_in.kind = bottom_out.kind = Corner::round;
         bottom_in.size = bottom_out.size = rho;
       }
@@ -169,10 +205,10 @@ Generated_part turned_part(unsigned index, Tessellation tessellation) {
     const double next = radius[i + 1], height = std::abs(next - r);
     const Point_2 at_r(r, z[i + 1]), at_next(next, z[i + 1]);
     const bool stepping_in = next < r;
-    Corner convex = drawn_corner(random, stepping_in ? at_r : at_next, 0.45, 0.1, 0.6,
-                                 std::min(1.8, 0.45 * height));
-    Corner concave = drawn_corner(random, stepping_in ? at_next : at_r, 0, 0.3, 0.6,
-                                  std::min(1.5, 0.4 * height));
+    Corner convex = drawn_corner(random, stepping_in ? at_r : at_next, 0.45, 0.1, least_cut * edge,
+                                 std::min(widest_cut * edge, 0.45 * height));
+    Corner concave = drawn_corner(random, stepping_in ? at_next : at_r, 0, 0.3, least_cut * edge,
+                                  std::min(widest_cut * edge, 0.4 * height));
     tally.count(convex, false);
     tally.count(concave, true);
     if (stepping_in)
@@ -195,7 +231,6 @@ Generated_part turned_part(unsigned index, Tessellation tessellation) {
   } else {
     corners.push_back({Point_2(0, top)});
   }
-  const std::size_t target = std::size_t(random.get_int(8000, 15001));
 
   Builder builder(tessellation, chord);
   const double widest = *std::max_element(radius.begin(), radius.end());
@@ -288,8 +323,9 @@ Path rounded_rectangle(const Point_2 &c, double width, double height, double rho
 } // namespace
 
 Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
-  CGAL::Random random(5000 + index);
+  CGAL::Random random(part_seed(index, 2));
   const double chord = draw_chord_tolerance(random);
+  const std::size_t target = std::size_t(random.get_int(8000, 15001));
   const double thickness = uniform(random, 6, 14);
   const int kind = int(index % 3); // plate, bracket, flange
   Feature_tally tally;
@@ -339,16 +375,35 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
   description << " x " << millimetres(thickness);
 
   const Builder probe(Tessellation::fine, 0);
-  Layout layout(probe.loop_points(outline), random);
+  const std::vector<Point_2> outline_points = probe.loop_points(outline);
+  // Top, bottom and outline walls (holes ignored) give the mean edge once densified; the
+  // features' cuts are drawn in it.
+  double perimeter = 0;
+  for (std::size_t i = 0; i < outline_points.size(); ++i)
+    perimeter += std::sqrt(
+        CGAL::squared_distance(outline_points[i], outline_points[(i + 1) % outline_points.size()]));
+  const double edge = mean_edge_for(
+      2 * CGAL::polygon_area_2(outline_points.begin(), outline_points.end(), msseg_tool::Kernel()) +
+          perimeter * thickness,
+      target);
+  // A depth below the top, at least `least_cut` edges from the top and from the bottom.
+  auto depth_below_top = [&](double low, double high) {
+    const double least = least_cut * edge, most = thickness - least_cut * edge;
+    return std::clamp(uniform(random, low, high) * thickness, least, most);
+  };
+  const double smallest_hole = std::max(2.5, least_cut * edge);
+  // A counterbore's floor is an annulus at least `least_cut` edges wide.
+  auto counterbore_radius = [&](double r) { return r + std::max(0.9 * r, least_cut * edge); };
+  Layout layout(outline_points, random);
   int counterbores = 0, bolt_holes = 0, hole_count = 0;
   // A hole at `c`, maybe counterbored; with `top` the height of the face it opens in.
   auto add_hole = [&](const Point_2 &c, double r, bool counterbore) {
     holes.push_back({c, r, thickness});
     ++hole_count;
     if (counterbore) {
-      const double depth = uniform(random, 0.3, 0.5) * thickness;
+      const double depth = depth_below_top(0.3, 0.5);
       holes.back().top = thickness - depth;
-      pockets.push_back({circle(c, 1.7 * r), thickness - depth, {holes.size() - 1}});
+      pockets.push_back({circle(c, counterbore_radius(r)), thickness - depth, {holes.size() - 1}});
       ++counterbores;
     }
   };
@@ -362,11 +417,14 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
     // counterbores) clear of both by 4 mm and of each other by 3 mm.
     const double inner = std::max(bore, hub) + 4, outer = r_outer - 4;
     const bool counterbored = chance(random, 0.3);
-    const double rim = counterbored ? 1.7 : 1; // the radius a hole takes, per hole radius
-    const double hole = std::min(uniform(random, 2.5, 4.5), (outer - inner) / (2 * rim) - 0.05);
+    // The radius a hole takes, with its counterbore.
+    auto rim = [&](double r) { return counterbored ? counterbore_radius(r) : r; };
+    double hole = uniform(random, smallest_hole, std::max(smallest_hole, 4.5));
+    while (hole > 2 && 2 * rim(hole) > outer - inner - 0.1)
+      hole *= 0.9;
     const double ring = (inner + outer) / 2;
     int count = std::array<int, 4>{4, 5, 6, 8}[random.get_int(0, 4)];
-    while (count > 4 && 2 * ring * std::sin(CGAL_PI / count) < 2 * rim * hole + 3)
+    while (count > 4 && 2 * ring * std::sin(CGAL_PI / count) < 2 * rim(hole) + 3)
       --count;
     const double turn = uniform(random, 0, 2 * CGAL_PI / count);
     holes.push_back({Point_2(0, 0), bore, thickness});
@@ -385,21 +443,22 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
   } else {
     if (kind == 0 && chance(random, 0.35)) {
       const int count = chance(random, 0.5) ? 4 : 6;
-      const double hole = uniform(random, 2.5, 4), ring = uniform(random, 10, 16);
+      const double hole = uniform(random, smallest_hole, std::max(smallest_hole, 4.)),
+                   ring = uniform(random, 10, 16);
       if (const auto c = layout.place(ring + hole)) {
         for (int k = 0; k < count; ++k) {
           const double a = 2 * CGAL_PI * k / count;
           add_hole(Point_2(c->x() + ring * std::cos(a), c->y() + ring * std::sin(a)), hole, false);
           ++bolt_holes;
         }
-        if (ring - hole - 3.5 > 3 && chance(random, 0.6))
-          add_hole(*c, uniform(random, 3, ring - hole - 3.5), false);
+        if (ring - hole - 3.5 > smallest_hole && chance(random, 0.6))
+          add_hole(*c, uniform(random, smallest_hole, ring - hole - 3.5), false);
       }
     }
     const int pocket_count =
         int(chance(random, 0.6)) + int(chance(random, 0.5)) + int(kind == 0 && chance(random, 0.4));
     for (int k = 0; k < pocket_count; ++k) {
-      const double depth = uniform(random, 0.3, 0.6) * thickness;
+      const double depth = depth_below_top(0.35, 0.6);
       Level pocket;
       pocket.height = thickness - depth;
       double inner = 0; // the radius a hole through the floor may take
@@ -421,8 +480,8 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
       if (!c)
         continue;
       pocket.loop = round ? circle(*c, r) : rounded_rectangle(*c, w, h, rho);
-      if (inner >= 3 && chance(random, 0.3)) {
-        holes.push_back({*c, uniform(random, 2.5, inner), pocket.height});
+      if (inner >= smallest_hole + 0.5 && chance(random, 0.3)) {
+        holes.push_back({*c, uniform(random, smallest_hole, inner), pocket.height});
         ++hole_count;
         pocket.holes.push_back(holes.size() - 1);
       }
@@ -430,9 +489,9 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
     }
     const int free_holes = random.get_int(3, kind == 0 ? 9 : 7);
     for (int k = 0; k < free_holes; ++k) {
-      const double r = uniform(random, 2, 6);
+      const double r = uniform(random, smallest_hole, std::max(smallest_hole, 6.));
       const bool counterbore = chance(random, 0.25);
-      if (const auto c = layout.place(counterbore ? 1.7 * r : r))
+      if (const auto c = layout.place(counterbore ? counterbore_radius(r) : r))
         add_hole(*c, r, counterbore);
     }
   }
@@ -445,8 +504,6 @@ Generated_part prismatic_part(unsigned index, Tessellation tessellation) {
   if (plain_pockets > 0)
     description << ", " << plain_pockets << " pockets";
   description << tally.text();
-  const std::size_t target = std::size_t(random.get_int(8000, 15001));
-
   // Faces in a fixed order, the same in every tessellation.
   Builder builder(tessellation, chord);
   auto hole_loop = [&](std::size_t h) {
