@@ -6,10 +6,11 @@
 #include <msseg/internal/Chart_interiors.h>
 #include <msseg/internal/Seeded_growth.h>
 #include <msseg/internal/bandwidths.h>
-#include <msseg/internal/experiment_knobs.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/feature_patches.h>
+#include <msseg/internal/merge_weakest_boundaries.h>
+#include <msseg/internal/recover_narrow_features.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -19,7 +20,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
 #include <functional>
 #include <numeric>
@@ -35,6 +35,17 @@ struct Chart_growing_defaults {
   static constexpr std::size_t maximum_growth_iterations = 100;
   /// charts below this share of the mean chart area cannot grow.
   static constexpr double minimum_chart_share = 0.1;
+  /// feature seeding: stage 1's regions are flood-filled across filtered-normal jumps below
+  /// this fraction of h_n (a jump of h_n or more is a feature; half of it is not noise).
+  static constexpr double region_jump_in_h_n = 0.5;
+  /// feature seeding: the sweeps of `internal::recover_narrow_features()`.
+  static constexpr unsigned narrow_feature_sweeps = 10;
+  /// feature seeding, on noisy meshes: a region with fewer faces than this and less area than
+  /// a disc of radius h_g is too small to be a face of the part, and merges first.
+  static constexpr double least_region_faces = 20;
+  /// feature seeding: a mesh with this share of coplanar edges or more is clean (a CAD
+  /// tessellation), where a region of two triangles is a face of the part.
+  static constexpr double clean_coplanar_share = 0.2;
 };
 
 /// Lloyd-style iterated region growing of charts (Yamauchi et al. 2005, section 3, after
@@ -46,7 +57,11 @@ struct Chart_growing_defaults {
 /// a new seed; then Phase 2, every seed moves to the most interior face of its chart.
 /// `run()` repeats it until the seeds stop moving, a seed set repeats (a cycle) or the
 /// iteration limit is hit. `doc/manual.md` gives the choices made where the paper is silent
-/// (regrowth before Phase 2, seed repair), each off under `literal`.
+/// (feature seeding, regrowth before Phase 2, seed repair), each off under `literal`.
+///
+/// Feature seeding (the `feature_seeding` parameter of `grow_charts()`) places all seeds at
+/// once, before the first iteration: stage 1's regions of nearly equal normals, merged the
+/// weakest boundary first until N_c remain, each seeded at its deepest face.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam Cost a model of `ChartCost`
@@ -80,7 +95,8 @@ public:
                                              [](std::uint32_t, std::uint32_t) { return true; });
   }
 
-  /// clears the state and places the first seed on a face drawn with `random_seed`.
+  /// clears the state and places the seeds of feature seeding, or else the first seed on a
+  /// face drawn with `random_seed`.
   /// \throws std::invalid_argument if `number_of_charts` is 0
   void initialize(std::size_t number_of_charts) {
     if (number_of_charts == 0)
@@ -100,66 +116,25 @@ public:
     interiors_.invalidate();
     seeds_.clear();
     if (feature_seeding_)
-      seed_feature_patches(total);
+      seed_merged_regions();
     if (seeds_.empty()) {
       CGAL::Random random(random_seed_);
       seeds_.assign(1, std::uint32_t(random.get_int(0, int(data_.size()))));
     }
   }
 
-  /// seeds the significant feature patches, the largest first, one seed each at its deepest
-  /// face; then, with `batch` seeding, the remaining seeds at the farthest faces one by one.
-  void seed_feature_patches(double total) {
-    if (merge_mode_) {
-      internal::Feature_patches merged;
-      merged.patch = regions_;
-      merged.count = internal::merge_weakest_boundaries(
-          graph_, data_, merge_normal_, merged.patch, region_count_, target_,
-          internal::knob("MSSEG_EXP_LEAST_AREA", 1.0) * CGAL_PI * h_g_ * h_g_);
-      merged.area.assign(merged.count, 0.);
-      for (std::size_t f = 0; f < data_.size(); ++f)
-        merged.area[merged.patch[f]] += data_.area[f];
-      internal::Patch_depths depths =
-          internal::patch_depths_and_faces(graph_, data_, merged.patch, merged.count);
-      merged.depth = std::move(depths.depth);
-      merged.deepest_face = std::move(depths.deepest_face);
-      merged.crease_bounded.assign(merged.count, 1);
-      patches_ = std::move(merged);
-    }
-    const double share = internal::knob("MSSEG_EXP_PATCH_SHARE", -1);
-    const double least_area = share >= 0 ? share * total / double(target_)
-                                         : CGAL_PI * std::pow(0.5 * h_g_, 2);
-    const double least_depth_any = h_g_ * internal::knob("MSSEG_EXP_DEPTH_ANY", 1.0);
-    const double least_depth_crease =
-        data_.mean_edge_length * internal::knob("MSSEG_EXP_DEPTH_CREASE", 0.0);
-    significant_.assign(patches_.count, 0);
-    std::vector<std::uint32_t> order;
-    for (std::uint32_t k = 0; k < patches_.count; ++k) {
-      const bool deep = patches_.depth[k] >= least_depth_any;
-      significant_[k] = patches_.area[k] >= least_area &&
-                        (deep || (patches_.crease_bounded[k] &&
-                                  patches_.depth[k] >= least_depth_crease));
-      if (significant_[k])
-        order.push_back(k);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return patches_.area[a] > patches_.area[b];
-    });
-    if (order.size() > target_)
-      order.resize(target_);
-    for (std::uint32_t k : order)
-      seeds_.push_back(patches_.deepest_face[k]);
-    if (internal::knob("MSSEG_EXP_DEBUG", 0) != 0) {
-      std::fprintf(stderr, "feature seeding: %zu jumps, %zu patches, %zu significant, target %zu, h_g %g, mean edge %g\n",
-                   patches_.jumps, patches_.count, order.size(), target_, h_g_, data_.mean_edge_length);
-      for (std::uint32_t k = 0; k < patches_.count; ++k)
-        if (patches_.area[k] > 0.002 * total)
-          std::fprintf(stderr, "  patch %u: area %.4f depth %.3f crease %d significant %d\n", k,
-                       patches_.area[k] / total, patches_.depth[k] / data_.mean_edge_length,
-                       int(patches_.crease_bounded[k]), int(significant_[k]));
-    }
-    if (seeds_.empty() || internal::knob("MSSEG_EXP_BATCH", 1) == 0)
-      return;
+  /// merges stage 1's regions to the charts wanted, the weakest boundary first
+  /// (`internal::merge_weakest_boundaries()`), and seeds each at its deepest face; should fewer
+  /// regions remain, the farthest faces take the other seeds, one by one.
+  void seed_merged_regions() {
+    feature_region_ = regions_;
+    const std::size_t count = internal::merge_weakest_boundaries(
+        graph_, data_, region_normal_, feature_region_, region_count_, target_,
+        CGAL_PI * h_g_ * h_g_, Chart_growing_defaults::least_region_faces, noise_);
+    internal::Patch_depths depths =
+        internal::patch_depths_and_faces(graph_, data_, feature_region_, count);
+    for (std::uint32_t face : depths.deepest_face)
+      seeds_.push_back(face);
     grow();
     while (seeds_.size() < target_ && add_farthest_seed())
       regrow();
@@ -177,14 +152,8 @@ public:
   bool add_farthest_seed() {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::uint32_t best = internal::no_index;
-    const bool patches_only =
-        feature_seeding_ && std::find(significant_.begin(), significant_.end(), 1) !=
-                                significant_.end();
     for (std::uint32_t f = 0; f < data_.size(); ++f) {
       if (banned_[f] || label[f].distance == 0)
-        continue;
-      // A face of a patch too small to be a chart is noise, not a place for a seed.
-      if (patches_only && !significant_[patches_.patch[f]])
         continue;
       if (best == internal::no_index || label[f].distance > label[best].distance)
         best = f;
@@ -205,17 +174,14 @@ public:
       if (label[f].chart != internal::no_index)
         area[label[f].chart] += data_.area[f];
     std::vector<bool> drop(seeds_.size(), false);
-    // The only seed of a significant feature patch holds a feature, however small.
-    std::vector<std::size_t> seeds_in_patch(feature_seeding_ ? patches_.count : 0, 0);
-    for (std::uint32_t seed : seeds_)
-      if (feature_seeding_)
-        ++seeds_in_patch[patches_.patch[seed]];
-    for (std::size_t k = 0; k < seeds_.size(); ++k) {
-      drop[k] = area[k] < minimum_chart_area_;
-      if (feature_seeding_ && significant_[patches_.patch[seeds_[k]]] &&
-          seeds_in_patch[patches_.patch[seeds_[k]]] == 1)
-        drop[k] = false;
-    }
+    // The only seed in a merged region holds a face of the part, however small.
+    std::vector<std::size_t> seeds_in_region(feature_seeding_ ? region_count_ : 0, 0);
+    if (feature_seeding_)
+      for (std::uint32_t seed : seeds_)
+        ++seeds_in_region[feature_region_[seed]];
+    for (std::size_t k = 0; k < seeds_.size(); ++k)
+      drop[k] = area[k] < minimum_chart_area_ &&
+                !(feature_seeding_ && seeds_in_region[feature_region_[seeds_[k]]] == 1);
     std::vector<std::uint32_t> kept, new_index(seeds_.size(), internal::no_index);
     std::size_t removed = 0;
     for (std::size_t k = 0; k < seeds_.size(); ++k) {
@@ -344,44 +310,25 @@ private:
     if (!std::all_of(normal.begin(), normal.end(),
                      [](const internal::Vector3 &n) { return n.allFinite(); }))
       throw std::invalid_argument("a face normal given to chart growth is not finite");
-    std::vector<double> barrier;
-    feature_seeding_ = !literal_ && internal::knob("MSSEG_EXP_FEATURE_SEEDING", 1) != 0;
+    feature_seeding_ =
+        choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal_);
     if (feature_seeding_) {
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
-      const double recover = internal::knob("MSSEG_EXP_RECOVER", 10);
-      if (recover > 0)
-        internal::recover_narrow_features(graph_, data_, normal, h_n, unsigned(recover));
-      merge_mode_ = internal::knob("MSSEG_EXP_PATCHES", 2) == 2;
-      if (merge_mode_) {
-        const double flood = internal::knob("MSSEG_EXP_FLOOD", 0.5) * h_n;
-        region_count_ = internal::label_components(
-            graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
-              return (normal[a] - normal[b]).squaredNorm() < flood * flood;
-            });
-        merge_normal_ = normal;
-      } else if (internal::knob("MSSEG_EXP_PATCHES", 1) == 1)
-        patches_ = internal::find_crease_patches(
-            graph_, data_, normal, h_n, h_g_ / data_.mean_edge_length,
-            internal::knob("MSSEG_EXP_CREASE_SHARE", 0.5));
-      else
-        patches_ = internal::find_feature_patches(graph_, data_, normal, h_n, h_g_,
-                                                  internal::knob("MSSEG_EXP_CREASE_SHARE", 0.95));
-      const double b = internal::knob("MSSEG_EXP_BARRIER", 0);
-      if (b > 0) {
-        barrier.assign(num_edges(graph_), 0.);
-        internal::for_each_arc_in_parallel(
-            graph_, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
-              barrier[e] = patches_.patch[u] != patches_.patch[v] ? b : 0.;
-            });
-      }
+      internal::recover_narrow_features(graph_, data_, normal, h_n,
+                                        Chart_growing_defaults::narrow_feature_sweeps);
+      const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
+      region_count_ = internal::label_components(
+          graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
+            return (normal[a] - normal[b]).squaredNorm() < jump * jump;
+          });
+      region_normal_ = normal;
+      noise_ = 1. - std::min(1., internal::coplanar_edge_share(graph_, data_) /
+                                     Chart_growing_defaults::clean_coplanar_share);
     }
-    const double epsilon_length =
-        !literal_ && internal::knob("MSSEG_EXP_LENGTH_EPS", 0) != 0 ? data_.mean_edge_length : 0.;
     return internal::Seeded_growth<Cost>(
         graph_, std::move(normal), data_.centroid,
-        choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon,
-        epsilon_length, std::move(barrier));
+        choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon);
   }
 
   // Once all seeds were placed, every iteration counts towards the limit, seed repairs too.
@@ -414,15 +361,13 @@ private:
   std::size_t components_ = 1;
   // Parameters.
   bool literal_ = false;
-  // Feature seeding: the patches of the filtered normals, and which of them hold a chart.
+  // Feature seeding: stage 1's regions, on the normals after narrow-feature recovery, and how
+  // noisy the mesh is (0: clean); `feature_region_` holds them merged to the charts wanted.
   bool feature_seeding_ = false;
-  double h_g_ = 0;
-  internal::Feature_patches patches_;
-  std::vector<char> significant_;
-  bool merge_mode_ = false;
-  std::vector<std::uint32_t> regions_; // stage 1's mode regions, merged to N at initialize
+  double h_g_ = 0, noise_ = 1;
+  std::vector<std::uint32_t> regions_, feature_region_;
   std::size_t region_count_ = 0;
-  std::vector<internal::Vector3> merge_normal_;
+  std::vector<internal::Vector3> region_normal_;
   double user_minimum_area_ = -1; // negative: a share of the mean chart area
   unsigned int random_seed_ = 0;
   std::size_t max_iterations_ = 100;

@@ -105,9 +105,21 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
 ///     \cgalParamType{`double`, positive}
 ///     \cgalParamDefault{`1e-5`, the paper's value}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_seeding}
+///     \cgalParamDescription{`true` seeds the charts at the features: faces whose filtered
+///       normal contradicts their raw one by h_n or more take a neighbour's
+///       (`internal::recover_narrow_features()`), the regions of nearly equal normals are
+///       merged, the weakest boundary first, to `number_of_charts`, and each is seeded at its
+///       deepest face; the chart cost then reads the recovered normals. It reads
+///       `normal_bandwidth` and `geometric_bandwidth` as `mean_shift_face_normals()` does.
+///       `false` is the paper's seeding: one face drawn with `random_seed`, then the farthest
+///       faces one by one (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`; `false` under `literal`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{literal}
 ///     \cgalParamDescription{the paper to the letter: no regrowth before Phase 2, no seed
-///       repair (`msseg::parameters`)}
+///       repair, the paper's seeding (`msseg::parameters`)}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
@@ -129,7 +141,8 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
 ///     \cgalParamDefault{`nullptr`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{random_seed}
-///     \cgalParamDescription{picks the first seed (`CGAL::parameters`)}
+///     \cgalParamDescription{picks the first seed, without `feature_seeding`
+///       (`CGAL::parameters`)}
 ///     \cgalParamType{`unsigned int`}
 ///     \cgalParamDefault{`0`}
 ///   \cgalParamNEnd

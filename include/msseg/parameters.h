@@ -32,6 +32,7 @@ enum number_of_fitting_iterations_t { number_of_fitting_iterations };
 enum face_mode_map_t { face_mode_map };
 enum automatic_number_of_charts_t { automatic_number_of_charts };
 enum minimum_patch_share_t { minimum_patch_share };
+enum feature_seeding_t { feature_seeding };
 } // namespace internal_np
 
 namespace parameters {
@@ -88,6 +89,9 @@ MSSEG_ADD_NAMED_PARAMETER(automatic_number_of_charts)
 /// the smallest feature patch that counts as a chart, a share of the mean chart area of the most
 /// charts allowed: `estimate_number_of_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
+/// `false` seeds the charts as the paper does (one random seed, then the farthest faces)
+/// instead of at stage 1's regions merged to the charts wanted: `grow_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(feature_seeding)
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 

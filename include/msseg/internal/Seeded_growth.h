@@ -36,14 +36,10 @@ public:
   /// threads: below it, on stanford-bunny (69k faces) and crank (100k), they gained nothing.
   static constexpr std::size_t concurrent_growth_minimum = 131072;
 
-  /// `epsilon` is added to every edge cost: as is when `epsilon_length` is 0, else times the
-  /// centroid distance over `epsilon_length` (a length, not a hop). `extra_weight`, by edge
-  /// index (empty: none), is added too.
   Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,
-                std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon,
-                double epsilon_length = 0, std::vector<double> extra_weight = {})
+                std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon)
       : normal_(std::move(normals)), centroid_(std::move(centroids)), cost_(std::move(cost)),
-        epsilon_(epsilon), epsilon_length_(epsilon_length), extra_weight_(std::move(extra_weight)) {
+        epsilon_(epsilon) {
     prepare_chart_cost(cost_, [&](auto &&visit) {
       for (auto e : make_iterator_range(edges(graph)))
         visit(edge(source(e, graph), target(e, graph)));
@@ -51,7 +47,7 @@ public:
     if constexpr (!is_chart_dependent_cost<Cost>::value) {
       static_weight_.resize(num_edges(graph));
       for_each_arc_in_parallel(graph, [this](std::uint32_t u, std::uint32_t v, std::size_t e) {
-        static_weight_[e] = cost_(edge(u, v)) + epsilon_of(u, v, e);
+        static_weight_[e] = cost_(edge(u, v)) + epsilon_;
       });
     }
   }
@@ -144,13 +140,6 @@ public:
   const Cost &cost() const { return cost_; }
 
 private:
-  double epsilon_of(std::uint32_t u, std::uint32_t v, std::size_t e) const {
-    const double eps = epsilon_length_ > 0
-                           ? epsilon_ * (centroid_[u] - centroid_[v]).norm() / epsilon_length_
-                           : epsilon_;
-    return extra_weight_.empty() ? eps : eps + extra_weight_[e];
-  }
-
   Chart_cost_edge edge(std::uint32_t from, std::uint32_t to) const {
     return Chart_cost_edge{normal_[from], normal_[to], centroid_[from], centroid_[to]};
   }
@@ -183,8 +172,8 @@ private:
       std::vector<typename Cost::Chart_state> chart(seeds.size(), cost_.empty_chart());
       dijkstra_growth<Settling_order::by_value_then_face>(
           graph, seeds, label_, Chart_label_less(),
-          [&](const Chart_label &l, std::uint32_t u, std::uint32_t v, std::size_t e) {
-            return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_of(u, v, e)),
+          [&](const Chart_label &l, std::uint32_t u, std::uint32_t v, std::size_t) {
+            return Chart_label{l.distance + (cost_(chart[l.chart], edge(u, v)) + epsilon_),
                                l.chart};
           },
           [](std::uint32_t, std::uint32_t) { return true; },
@@ -209,8 +198,6 @@ private:
   std::vector<Eigen::Vector3d> normal_, centroid_;
   Cost cost_;
   double epsilon_;
-  double epsilon_length_ = 0;
-  std::vector<double> extra_weight_; // by edge index; empty: none
   std::vector<double> static_weight_; // cost + epsilon per edge index, for static costs
   std::vector<Chart_label> label_;
   std::vector<std::uint32_t> grown_seeds_; // the seeds `label_` was grown from

@@ -6,7 +6,6 @@
 #define MSSEG_INTERNAL_BANDWIDTHS_H
 
 #include <msseg/internal/face_adjacency.h>
-#include <msseg/internal/experiment_knobs.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/parameters.h>
 
@@ -49,8 +48,7 @@ double absolute_geometric_bandwidth(const Face_data &data, const NamedParameters
       choose_parameter(get_parameter(np, internal_np::geometric_bandwidth), -1.0);
   if (CGAL::parameters::is_default_parameter<NamedParameters,
                                              internal_np::geometric_bandwidth_t>::value)
-    return Mean_shift_defaults::geometric_bandwidth_in_mean_edges *
-           (knob("MSSEG_EXP_HG_MEDIAN", 1) != 0 ? data.median_edge_length : data.mean_edge_length);
+    return Mean_shift_defaults::geometric_bandwidth_in_mean_edges * data.mean_edge_length;
   if (!(relative > 0) || !std::isfinite(relative))
     throw std::invalid_argument("geometric bandwidth h_g must be a positive finite number, got " +
                                 std::to_string(relative));

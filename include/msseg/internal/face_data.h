@@ -33,8 +33,6 @@ struct Face_data {
   std::vector<bool> degenerate;
   double longest_bbox_edge = 0;
   double mean_edge_length = 0;
-  /// the median over the faces' edges: a CAD export's long slivers do not inflate it
-  double median_edge_length = 0;
   std::size_t size() const { return centroid.size(); }
 };
 
@@ -62,8 +60,6 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
   Vector3 lo = Vector3::Constant(HUGE_VAL), hi = Vector3::Constant(-HUGE_VAL);
   double edge_sum = 0;
   std::size_t edge_count = 0;
-  std::vector<float> edge_lengths;
-  edge_lengths.reserve(3 * n);
   for (auto f : faces(g)) {
     const std::size_t i = get(fim, f);
     // Start at the lowest vertex index, so that every FaceGraph model rounds alike.
@@ -82,11 +78,8 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
       hi = hi.cwiseMax(p[k]);
       ++k;
     }
-    for (int e = 0; e < 3; ++e) {
-      const double length = (p[e] - p[(e + 1) % 3]).norm();
-      edge_sum += length;
-      edge_lengths.push_back(float(length));
-    }
+    for (int e = 0; e < 3; ++e)
+      edge_sum += (p[e] - p[(e + 1) % 3]).norm();
     edge_count += 3;
     const Vector3 cross = (p[1] - p[0]).cross(p[2] - p[0]);
     const double twice_area = cross.norm();
@@ -103,9 +96,6 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
     throw std::invalid_argument("the mesh's bounding box is not finite (coordinates too large)");
   data.longest_bbox_edge = (hi - lo).maxCoeff();
   data.mean_edge_length = edge_sum / double(edge_count);
-  auto middle = edge_lengths.begin() + edge_lengths.size() / 2;
-  std::nth_element(edge_lengths.begin(), middle, edge_lengths.end());
-  data.median_edge_length = *middle > 0 ? double(*middle) : data.mean_edge_length;
   if (!(data.longest_bbox_edge > 0) || !std::isfinite(data.mean_edge_length))
     throw std::invalid_argument("the mesh is degenerate: its bounding box has no extent");
 

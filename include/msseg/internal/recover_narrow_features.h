@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef MSSEG_INTERNAL_RECOVER_NARROW_FEATURES_H
+#define MSSEG_INTERNAL_RECOVER_NARROW_FEATURES_H
+
+#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/face_data.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace msseg {
+namespace internal {
+
+/// gives every face whose filtered normal lies outside the normal window of its own raw normal
+/// (`|raw - filtered| >= h_n`) the filtered normal of the neighbour that lies closest to its raw
+/// normal, where that one is closer: mean shift pulls the faces of a feature narrower than its
+/// window into the larger mode beside it, but their raw normals still point the feature's way.
+/// Sweeps, each on the normals of the last, until nothing changes or `sweeps` are done; returns
+/// the faces changed. Then a face still 2 h_n or more from its raw normal takes its raw normal.
+inline std::size_t recover_narrow_features(const Face_graph &graph, const Face_data &data,
+                                           std::vector<Vector3> &normal, double h_n,
+                                           unsigned sweeps) {
+  std::vector<char> changed(data.size(), 0);
+  const double h_n2 = h_n * h_n;
+  for (unsigned sweep = 0; sweep < sweeps; ++sweep) {
+    std::vector<Vector3> next = normal;
+    std::size_t moved = 0;
+    for (std::uint32_t f = 0; f < data.size(); ++f) {
+      if (data.degenerate[f])
+        continue;
+      double best = (data.normal[f] - normal[f]).squaredNorm();
+      if (best < h_n2)
+        continue;
+      std::uint32_t from = f;
+      for (auto e : make_iterator_range(out_edges(f, graph))) {
+        const std::uint32_t g = target(e, graph);
+        const double d = (data.normal[f] - normal[g]).squaredNorm();
+        if (d < best) {
+          best = d;
+          from = g;
+        }
+      }
+      if (from != f) {
+        next[f] = normal[from];
+        changed[f] = 1;
+        ++moved;
+      }
+    }
+    normal.swap(next);
+    if (moved == 0)
+      break;
+  }
+  // A face still 2 h_n or more from its raw normal, with no neighbour closer, was given a
+  // mode its own geometry contradicts (a small region of a clean mesh that stage 1 pruned
+  // into its surroundings: a hole's wall in a CAD export): it keeps its raw normal.
+  const double restore = 2 * h_n;
+  for (std::uint32_t f = 0; f < data.size(); ++f)
+    if (!data.degenerate[f] && (data.normal[f] - normal[f]).norm() >= restore) {
+      normal[f] = data.normal[f];
+      changed[f] = 1;
+    }
+  return std::size_t(std::count(changed.begin(), changed.end(), 1));
+}
+
+} // namespace internal
+} // namespace msseg
+
+#endif
