@@ -20,7 +20,10 @@ if(Python3_FOUND AND pybind11_FOUND AND PROJECT_IS_TOP_LEVEL)
 endif()
 option(MSSEG_BUILD_PYTHON "Build the Python module msseg (pybind11)" ${MSSEG_PYTHON_DEFAULT})
 
-set(CMAKE_CXX_STANDARD 17)
+# C++17, or a later standard given as -DCMAKE_CXX_STANDARD (CI also builds C++20).
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # Release by default, for our own build only: a consumer's build type is theirs.
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -32,7 +35,20 @@ include(CTest)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(TBB REQUIRED)
+# TBB is optional, as in CGAL: with it, the default `CGAL::Parallel_if_available_tag` runs on
+# all cores; without it (not found, or MSSEG_USE_TBB=OFF) everything runs on one thread, with
+# the same output.
+option(MSSEG_USE_TBB "Run in parallel with TBB, where it is found" ON)
+if(MSSEG_USE_TBB)
+  find_package(TBB QUIET)
+endif()
+set(MSSEG_LINKED_WITH_TBB OFF)
+if(TBB_FOUND)
+  set(MSSEG_LINKED_WITH_TBB ON)
+  message(STATUS "msseg: parallel with TBB ${TBB_VERSION}")
+else()
+  message(STATUS "msseg: without TBB (CGAL::Parallel_if_available_tag runs sequentially)")
+endif()
 
 # The header-only library.
 add_library(msseg INTERFACE)
@@ -41,8 +57,36 @@ target_include_directories(msseg INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(msseg INTERFACE cxx_std_17)
-target_link_libraries(msseg INTERFACE CGAL::CGAL Eigen3::Eigen Boost::boost TBB::tbb)
+target_link_libraries(msseg INTERFACE CGAL::CGAL Eigen3::Eigen Boost::boost)
 target_compile_definitions(msseg INTERFACE CGAL_EIGEN3_ENABLED)
+if(MSSEG_LINKED_WITH_TBB)
+  # What CGAL::TBB_support gives, without exporting a target of CGAL's.
+  target_link_libraries(msseg INTERFACE TBB::tbb)
+  target_compile_definitions(msseg INTERFACE CGAL_LINKED_WITH_TBB)
+endif()
+
+# Our own code builds without warnings; CI makes them errors (MSSEG_WARNINGS_AS_ERRORS). The
+# headers of CGAL, Boost, Eigen and TBB are system headers (their imported targets), so only
+# msseg's own code is checked.
+option(MSSEG_WARNINGS_AS_ERRORS "Build with -Werror" OFF)
+if(PROJECT_IS_TOP_LEVEL AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wpedantic)
+  if(MSSEG_WARNINGS_AS_ERRORS)
+    add_compile_options(-Werror)
+  endif()
+endif()
+
+# The reference manual (Debian: doxygen): `cmake --build build --target doc` writes
+# build/doc/html/index.html, and fails on any Doxygen warning.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E env MSSEG_DOC_OUTPUT=${PROJECT_BINARY_DIR}/doc
+            MSSEG_VERSION=${PROJECT_VERSION} ${DOXYGEN_EXECUTABLE} doc/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Reference manual: ${PROJECT_BINARY_DIR}/doc/html/index.html"
+    VERBATIM)
+endif()
 
 # CGAL's data folder, shipped by Debian's libcgal-demo, gives the default real meshes.
 set(MSSEG_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH

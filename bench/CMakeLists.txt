@@ -6,3 +6,8 @@ foreach(source ${MSSEG_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE msseg_tool_common)
 endforeach()
 add_subdirectory(quality)
+# Phase 1 on one and two threads (doc/performance.md), built only when asked for.
+if(MSSEG_LINKED_WITH_TBB)
+  add_executable(phase1_threads EXCLUDE_FROM_ALL phase1_threads.cpp)
+  target_link_libraries(phase1_threads PRIVATE MSSeg::msseg)
+endif()

@@ -11,6 +11,7 @@
 #include "mesh_io.h"
 #include "peak_memory.h"
 #include "segmentation_methods.h"
+#include "thread_limit.h"
 
 #include <msseg/grow_charts.h>
 #include <msseg/mean_shift_face_normals.h>
@@ -18,8 +19,6 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/subdivision_method_3.h>
-
-#include <tbb/global_control.h>
 
 #include <nlohmann/json.hpp>
 
@@ -48,7 +47,7 @@ struct Stage_times {
 };
 
 Stage_times run_ours(const Mesh &mesh, std::size_t charts, int threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const Thread_limit limit{std::size_t(threads)};
   Stage_times t;
   Mesh copy = mesh;
   auto normals = copy.add_property_map<Mesh::Face_index, Vector>("f:filtered").first;

@@ -5,13 +5,12 @@
 #include "bindings.h"
 #include "chart_cost_option.h"
 #include "mesh_from_arrays.h"
+#include "thread_limit.h"
 
 #include <msseg/segment_mesh.h>
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
 #include <pybind11/stl.h>
-
-#include <tbb/global_control.h>
 
 #include <map>
 #include <memory>
@@ -29,12 +28,9 @@ using namespace pybind11::literals;
 constexpr long long max_threads = 4096;
 
 /// `threads` as the tool's --threads: 0 leaves TBB's default (all cores).
-std::unique_ptr<tbb::global_control> limit_threads(long long threads) {
+std::unique_ptr<Thread_limit> limit_threads(long long threads) {
   checked_integer(threads, 0, max_threads, "threads");
-  if (threads == 0)
-    return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                               std::size_t(threads));
+  return std::make_unique<Thread_limit>(std::size_t(threads));
 }
 
 /// The keyword arguments of stage 1, shared by the three functions.

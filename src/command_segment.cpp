@@ -6,6 +6,7 @@
 #include "mesh_writers.h"
 #include "peak_memory.h"
 #include "render_png.h"
+#include "thread_limit.h"
 #include "tool_options.h"
 
 #include <msseg/segment_mesh.h>
@@ -13,8 +14,6 @@
 #include <CGAL/Real_timer.h>
 
 #include <nlohmann/json.hpp>
-
-#include <tbb/global_control.h>
 
 #include <fstream>
 #include <iomanip>
@@ -191,10 +190,7 @@ int run_segment(const Arguments &args) {
   if (!parse_segment_options(args, o))
     return exit_ok;
   const bool quiet = o.output.quiet;
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.run.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  o.run.threads);
+  const Thread_limit limit(o.run.threads);
   Timings timings;
   CGAL::Real_timer io_timer;
   io_timer.start();

@@ -36,3 +36,20 @@ foreach(source ${MSSEG_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES LABELS "tool")
   endif()
 endforeach()
+
+# The genericity test runs on OpenMesh's TriMesh_ArrayKernelT too where OpenMesh is found
+# (Debian: libopenmesh-dev, which scripts/setup.sh installs).
+if(TARGET test_genericity)
+  find_package(OpenMesh CONFIG QUIET) # its own config: CGAL's FindOpenMesh sets other names
+  if(TARGET OpenMeshCore)
+    target_link_libraries(test_genericity PRIVATE OpenMeshCore)
+    target_compile_definitions(test_genericity PRIVATE MSSEG_TEST_WITH_OPENMESH)
+    # OpenMesh's VectorT leaves its coordinates uninitialized by design, and GCC 12 warns
+    # about the copies of such defaults that its property arrays make (in OpenMesh's code).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(test_genericity PRIVATE -Wno-maybe-uninitialized)
+    endif()
+  else()
+    message(STATUS "OpenMesh not found: test_genericity leaves out TriMesh_ArrayKernelT")
+  endif()
+endif()

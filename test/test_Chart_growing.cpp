@@ -13,7 +13,9 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Random.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +31,7 @@ namespace mp = msseg::parameters;
 namespace {
 
 using Growth = msseg::Chart_growing<Surface_mesh>;
+using Concurrency = CGAL::Parallel_if_available_tag;
 
 Soup noisy_octahedron(double noise) {
   Soup soup = subdivided_octahedron(21);
@@ -149,7 +152,7 @@ BOOST_AUTO_TEST_CASE(threads_growing_parts_of_the_charts_give_the_labels_of_one_
     const in::Face_data data = in::collect_face_data(mesh, np);
     const in::Face_graph graph = in::build_face_graph(mesh, np);
     std::vector<double> weight(num_edges(graph));
-    in::for_each_arc_in_parallel(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
+    in::for_each_arc<Concurrency>(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
       weight[e] = (data.normal[u] - data.normal[v]).norm() + 1e-5;
     });
     CGAL::Random random(7);
@@ -164,10 +167,6 @@ BOOST_AUTO_TEST_CASE(threads_growing_parts_of_the_charts_give_the_labels_of_one_
       for (std::uint32_t k = 0; k < seeds.size(); ++k)
         one[seeds[k]] = in::Chart_label{0., k};
       std::vector<in::Chart_label> several = one;
-      if (!in::can_grow_concurrently(several)) {
-        BOOST_TEST_MESSAGE("skipped: no 16-byte compare-and-swap on this processor");
-        return;
-      }
       in::dijkstra_growth<in::Settling_order::by_value>(
           graph, seeds, one, in::Chart_label_less(),
           [&](const in::Chart_label &l, std::uint32_t, std::uint32_t, std::size_t e) {
@@ -183,7 +182,7 @@ BOOST_AUTO_TEST_CASE(threads_growing_parts_of_the_charts_give_the_labels_of_one_
         for (std::uint32_t s : seeds)
           part[std::size_t(random.get_int(0, int(parts)))].push_back(s);
       }
-      in::grow_parts_concurrently(graph, part, several, weight);
+      in::grow_parts_concurrently<Concurrency>(graph, part, several, weight);
       for (std::size_t f = 0; f < data.size(); ++f)
         differ += one[f].distance != several[f].distance || one[f].chart != several[f].chart;
       ++compared;
@@ -199,15 +198,17 @@ BOOST_AUTO_TEST_CASE(a_mesh_large_enough_for_threads_grows_the_same_charts_on_on
   Soup soup = subdivided_octahedron(133);
   add_noise(soup, 0.3, 2005);
   Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  BOOST_TEST_REQUIRE(num_faces(mesh) >=
-                     msseg::internal::Seeded_growth<
-                         msseg::Crease_and_concavity_chart_cost>::concurrent_growth_minimum);
+  using Growth_of_faces =
+      msseg::internal::Seeded_growth<msseg::Crease_and_concavity_chart_cost, Concurrency>;
+  BOOST_TEST_REQUIRE(num_faces(mesh) >= Growth_of_faces::concurrent_growth_minimum);
   auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
   for (auto f : faces(mesh))
     normals[f] = CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
   std::vector<std::vector<std::size_t>> charts;
   for (int threads : {1, 2}) {
+#ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+#endif
     Growth growth(mesh, normals);
     growth.initialize(10);
     for (int i = 0; i < 8 && growth.step(); ++i) {
@@ -309,7 +310,7 @@ BOOST_AUTO_TEST_CASE(partial_phase_2_gives_the_depths_of_a_full_measure) {
     const auto np = CGAL::parameters::default_values();
     const mi::Face_graph graph = mi::build_face_graph(mesh, np);
     const mi::Face_data data = mi::collect_face_data(mesh, np);
-    mi::Chart_interiors partial(graph, data.centroid);
+    mi::Chart_interiors<Concurrency> partial(graph, data.centroid);
     CGAL::Random random(11);
     std::vector<std::uint32_t> seeds(1, 0);
     std::size_t rounds = 0, differ = 0;
@@ -323,7 +324,7 @@ BOOST_AUTO_TEST_CASE(partial_phase_2_gives_the_depths_of_a_full_measure) {
               *std::next(out_edges(s, graph).first, random.get_int(0, int(out_degree(s, graph)))),
               graph);
       const std::vector<mi::Chart_label> labels = hop_charts(graph, seeds);
-      mi::Chart_interiors full(graph, data.centroid);
+      mi::Chart_interiors<Concurrency> full(graph, data.centroid);
       partial.most_interior_faces(graph, labels, seeds);
       full.most_interior_faces(graph, labels, seeds);
       differ += partial.depths() != full.depths();
@@ -343,8 +344,8 @@ BOOST_AUTO_TEST_CASE(removing_charts_gives_the_charts_and_depths_of_a_fresh_star
     const mi::Face_graph graph = mi::build_face_graph(mesh, np);
     const mi::Face_data data = mi::collect_face_data(mesh, np);
     const auto make_growth = [&] {
-      return mi::Seeded_growth<msseg::Crease_chart_cost>(graph, data.normal, data.centroid,
-                                                         msseg::Crease_chart_cost(), 1e-3);
+      return mi::Seeded_growth<msseg::Crease_chart_cost, Concurrency>(
+          graph, data.normal, data.centroid, msseg::Crease_chart_cost(), 1e-3);
     };
     CGAL::Random random(7);
     std::size_t rounds = 0, differ = 0;
@@ -357,7 +358,7 @@ BOOST_AUTO_TEST_CASE(removing_charts_gives_the_charts_and_depths_of_a_fresh_star
       }
       auto growth = make_growth();
       growth.grow(graph, seeds);
-      mi::Chart_interiors interiors(graph, data.centroid);
+      mi::Chart_interiors<Concurrency> interiors(graph, data.centroid);
       interiors.most_interior_faces(graph, growth.labels(), seeds);
       std::vector<std::uint32_t> kept, new_index(seeds.size(), mi::no_index);
       for (std::size_t k = 0; k < seeds.size(); ++k)
@@ -369,7 +370,7 @@ BOOST_AUTO_TEST_CASE(removing_charts_gives_the_charts_and_depths_of_a_fresh_star
       interiors.renumber_charts(new_index);
       auto fresh = make_growth();
       fresh.grow(graph, kept);
-      mi::Chart_interiors fresh_interiors(graph, data.centroid);
+      mi::Chart_interiors<Concurrency> fresh_interiors(graph, data.centroid);
       interiors.most_interior_faces(graph, growth.labels(), kept);
       fresh_interiors.most_interior_faces(graph, fresh.labels(), kept);
       bool same = interiors.depths() == fresh_interiors.depths();

@@ -16,7 +16,9 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#endif
 
 #include <cmath>
 #include <limits>
@@ -312,11 +314,15 @@ BOOST_AUTO_TEST_CASE(the_upper_bound_is_respected_and_the_count_is_thread_indepe
   const auto mesh = shapes::to_mesh<shapes::Surface_mesh>(noisy);
   std::vector<std::size_t> one, two;
   {
+#ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+#endif
     one = automatic_charts(mesh, 50, stats, CGAL::parameters::default_values());
   }
   {
+#ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
     two = automatic_charts(mesh, 50, stats, CGAL::parameters::default_values());
   }
   BOOST_TEST(one == two);

@@ -9,7 +9,9 @@
 
 #include <CGAL/Random.h>
 #include <CGAL/boost/graph/properties.h>
+#ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -330,7 +332,7 @@ BOOST_AUTO_TEST_CASE(a_sample_on_the_window_border_is_outside_as_in_cgal) {
 BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
   const msseg::internal::Face_data data = noisy_octahedron_faces(8, 2);
   const double side = 0.15 * data.longest_bbox_edge;
-  const msseg::internal::Window_groups groups(data, side);
+  const msseg::internal::Window_groups groups(data, side, CGAL::Parallel_if_available_tag());
   std::vector<int> seen(data.size(), 0);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto &group = groups.group(g);
@@ -354,8 +356,13 @@ BOOST_AUTO_TEST_CASE(modes_do_not_depend_on_how_many_parts_link_them) {
   // Mode clustering splits the points into one part per thread, up to 8.
   std::size_t modes_one = 0, modes_eight = 0;
   std::vector<Vector> one, eight;
+#ifdef CGAL_LINKED_WITH_TBB
   tbb::task_arena(1).execute([&] { one = filtered(mesh, &modes_one); });
   tbb::task_arena(8).execute([&] { eight = filtered(mesh, &modes_eight); });
+#else
+  one = filtered(mesh, &modes_one); // one part without TBB
+  eight = filtered(mesh, &modes_eight);
+#endif
   BOOST_TEST(modes_one == modes_eight);
   BOOST_TEST(one == eight, boost::test_tools::per_element());
 }

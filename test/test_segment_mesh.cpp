@@ -5,7 +5,9 @@
 #include "segmentation_checks.h"
 #include "shapes.h"
 
+#ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#endif
 
 #include <optional>
 
@@ -117,11 +119,15 @@ BOOST_AUTO_TEST_CASE(identical_for_equal_seeds_and_thread_counts) {
   const auto params = CGAL::parameters::random_seed(42);
   std::vector<std::size_t> one, two, again;
   {
+#ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+#endif
     one = checks::segment(mesh, 12, params);
   }
   {
+#ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
     two = checks::segment(mesh, 12, params);
     again = checks::segment(mesh, 12, params);
   }

@@ -5,8 +5,7 @@
 // one Markdown table per case family; progress and timings go to stderr.
 #include "quality_families.h"
 #include "quality_methods.h"
-
-#include <tbb/global_control.h>
+#include "thread_limit.h"
 
 #include <boost/program_options.hpp>
 
@@ -121,10 +120,7 @@ int main(int argc, char **argv) {
     const std::vector<std::string> chosen = parse_families(families);
     if (threads < 0)
       throw std::invalid_argument("--threads must be 0 or more");
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    std::size_t(threads));
+    const Thread_limit limit{std::size_t(threads)};
     if (options.random_seeds == 0)
       throw std::invalid_argument("--random-seeds must be at least 1");
     std::ostringstream markdown;

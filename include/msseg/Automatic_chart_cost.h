@@ -11,13 +11,17 @@
 
 namespace msseg {
 
-/// a `ChartCost` that acts as `Crease_chart_cost` on meshes that turn mostly at creases (CAD
-/// parts) and as `Feature_sensitive_chart_cost` otherwise (natural shapes).
+/// \ingroup PkgMSSegChartCosts
+/// acts as `Crease_chart_cost` on meshes that turn mostly at creases (CAD parts) and as
+/// `Feature_sensitive_chart_cost` otherwise (natural shapes).
 ///
 /// Among the directed edges whose normals differ by more than 10 degrees, it counts those
 /// above 40 degrees; more than half of them makes it pick the crease rule (`doc/manual.md`).
+///
+/// \cgalModels{ChartCost}
 class Automatic_chart_cost {
 public:
+  /// picks the rule from the normals of every edge (the optional `prepare()` of `ChartCost`).
   template <class ForEachEdge> void prepare(ForEachEdge for_each_edge) {
     const double gentle = std::cos(10. * CGAL_PI / 180.), sharp = std::cos(40. * CGAL_PI / 180.);
     double turning = 0, sharp_turning = 0;
@@ -31,6 +35,7 @@ public:
     });
     crease_ = turning > 0 && sharp_turning / turning > 0.5;
   }
+  /// the cost of the rule picked.
   double operator()(const Chart_cost_edge &e) const {
     return crease_ ? Crease_chart_cost()(e) : Feature_sensitive_chart_cost()(e);
   }

@@ -13,6 +13,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Random.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,14 +26,17 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegSegmentation
 /// Defaults of stage 2.
 struct Chart_growing_defaults {
   static constexpr double chart_distance_epsilon = 1e-5; ///< the paper's epsilon
+  /// the limit on the iterations once all seeds are placed.
   static constexpr std::size_t maximum_growth_iterations = 100;
   /// charts below this share of the mean chart area cannot grow.
   static constexpr double minimum_chart_share = 0.1;
 };
 
+/// \ingroup PkgMSSegSegmentation
 /// Lloyd-style iterated region growing of charts (Yamauchi et al. 2005, section 3, after
 /// Sander et al.'s MCGIM chartification), for callers who drive the iterations themselves.
 ///
@@ -46,13 +50,22 @@ struct Chart_growing_defaults {
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam Cost a model of `ChartCost`
-template <class FaceGraph, class Cost = Crease_and_concavity_chart_cost> class Chart_growing {
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag` (the default: parallel when TBB is linked); the
+///         charts are the same with each
+template <class FaceGraph, class Cost = Crease_and_concavity_chart_cost,
+          class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Chart_growing {
 public:
+  /// a face of the mesh.
   using face_descriptor = typename boost::graph_traits<FaceGraph>::face_descriptor;
 
   /// prepares growth over `g` with the face normals in `normals` (typically the output of
   /// `mean_shift_face_normals()`). Takes the named parameters of `grow_charts()`.
   ///
+  /// \pre the normals are unit vectors (or null, for a face without one)
+  /// \pre `g` keeps its faces while this object is used (`seeds()` and `write_charts()`
+  ///      return them)
   /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a normal is not
   ///         finite, or `chart_distance_epsilon` is not a positive number
   template <class FaceNormalMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -92,20 +105,23 @@ public:
     history_.clear();
     iterations_ = settled_iterations_ = removed_seeds_ = 0;
     reached_target_ = false;
-    stop_ = Stop_reason::not_run;
+    stop_ = Stop_reason::running;
     growth_.invalidate();
     interiors_.invalidate();
   }
 
   /// Phase 1 from scratch: grows one chart per seed.
+  /// \pre `initialize()` was called
   void grow() { growth_.grow(graph_, seeds_); }
 
   /// Phase 1 after seeds were moved or added: regrows only the charts that can change, which
   /// gives exactly the charts of `grow()`.
+  /// \pre `initialize()` was called
   void regrow() { growth_.update(graph_, seeds_); }
 
   /// adds the farthest face (largest Phase 1 distance; unreached faces first) as a new seed;
   /// returns false when no face can take one.
+  /// \pre the charts were grown from the current seeds (`grow()` or `regrow()`)
   bool add_farthest_seed() {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::uint32_t best = internal::no_index;
@@ -124,6 +140,7 @@ public:
   /// removes the seeds of charts whose area is below the minimum chart area, bans their faces
   /// from new seeds and lets the other charts grow over them; returns how many were removed.
   /// Keeps one seed per component.
+  /// \pre the charts were grown from the current seeds (`grow()` or `regrow()`)
   std::size_t remove_seeds_that_cannot_grow() {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::vector<double> area(seeds_.size(), 0.);
@@ -159,6 +176,7 @@ public:
 
   /// Phase 2: moves every seed to the most interior face of its chart; returns whether any
   /// seed moved.
+  /// \pre the charts were grown from the current seeds (`grow()` or `regrow()`)
   bool recenter_seeds() {
     std::vector<std::uint32_t> best =
         interiors_.most_interior_faces(graph_, growth_.labels(), seeds_);
@@ -168,9 +186,9 @@ public:
   }
 
   /// one Lloyd iteration (Phase 1, seed insertion or repair, Phase 2); returns false once the
-  /// iterations have stopped, with the reason in `stop_reason()`.
+  /// iterations have stopped, with the reason in `stop_reason()`, or before `initialize()`.
   bool step() {
-    if (stop_ != Stop_reason::not_run)
+    if (stop_ != Stop_reason::running)
       return false;
     ++iterations_;
     regrow();
@@ -189,13 +207,14 @@ public:
     const bool moved = recenter_seeds();
     reached_target_ = reached_target_ || seeds_.size() == target_;
     stop_ = stop_reason_after(seeding, moved);
-    if (stop_ != Stop_reason::not_run)
+    if (stop_ != Stop_reason::running)
       finish();
-    return stop_ == Stop_reason::not_run;
+    return stop_ == Stop_reason::running;
   }
 
   /// makes the charts match the seeds once the iterations stop; should the limit cut seed
   /// repairs short, the missing seeds go to the farthest faces, without further Phase 2.
+  /// \pre `initialize()` was called
   void finish() {
     regrow();
     while (seeds_.size() < target_ && add_farthest_seed())
@@ -218,6 +237,7 @@ public:
   }
 
   /// writes chart ids in [0, number_of_charts() - 1], numbered by their lowest face index.
+  /// \pre every face is in a chart: after `run()`, `finish()`, or `step()` returned false
   template <class FaceChartMap> std::size_t write_charts(FaceChartMap charts) const {
     const std::vector<internal::Chart_label> &label = growth_.labels();
     std::vector<std::uint32_t> renumber(seeds_.size(), internal::no_index);
@@ -231,6 +251,7 @@ public:
     return next;
   }
 
+  /// the number of seeds, so of charts once grown.
   std::size_t number_of_charts() const { return seeds_.size(); }
   /// the seeds in chart-creation order, as faces.
   std::vector<face_descriptor> seeds() const {
@@ -239,17 +260,21 @@ public:
       out.push_back(faces_[s]);
     return out;
   }
+  /// where the iterations stand: `Stop_reason::running` until they stop.
   Stop_reason stop_reason() const { return stop_; }
+  /// the iterations since `initialize()`.
   std::size_t iterations() const { return iterations_; }
+  /// the seeds removed by `remove_seeds_that_cannot_grow()` since `initialize()`.
   std::size_t removed_seeds() const { return removed_seeds_; }
   /// the chart cost, as prepared for this mesh (see `Automatic_chart_cost`).
   const Cost &cost() const { return growth_.cost(); }
+  /// the number of edge-connected components of the mesh, each of which gets a chart.
   std::size_t number_of_components() const { return components_; }
 
 private:
   template <class FaceNormalMap, class NamedParameters>
-  internal::Seeded_growth<Cost> make_growth(const FaceGraph &g, const FaceNormalMap &normals,
-                                            const NamedParameters &np) const {
+  internal::Seeded_growth<Cost, ConcurrencyTag>
+  make_growth(const FaceGraph &g, const FaceNormalMap &normals, const NamedParameters &np) const {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     const double epsilon = choose_parameter(get_parameter(np, internal_np::chart_distance_epsilon),
@@ -261,7 +286,7 @@ private:
     if (!std::all_of(normal.begin(), normal.end(),
                      [](const internal::Vector3 &n) { return n.allFinite(); }))
       throw std::invalid_argument("a face normal given to chart growth is not finite");
-    return internal::Seeded_growth<Cost>(
+    return internal::Seeded_growth<Cost, ConcurrencyTag>(
         graph_, std::move(normal), data_.centroid,
         choose_parameter(get_parameter(np, internal_np::chart_cost), Cost()), epsilon);
   }
@@ -278,7 +303,7 @@ private:
     }
     return reached_target_ && ++settled_iterations_ >= max_iterations_
                ? Stop_reason::iteration_limit
-               : Stop_reason::not_run;
+               : Stop_reason::running;
   }
 
   bool component_would_lose_all(std::size_t k, const std::vector<bool> &drop) const {
@@ -300,8 +325,8 @@ private:
   unsigned int random_seed_ = 0;
   std::size_t max_iterations_ = 100;
   // Phase 1 and Phase 2 state, each regrowing or measuring only what changed.
-  internal::Seeded_growth<Cost> growth_;
-  internal::Chart_interiors interiors_;
+  internal::Seeded_growth<Cost, ConcurrencyTag> growth_;
+  internal::Chart_interiors<ConcurrencyTag> interiors_;
   // The iterations. Between two steps: `seeds_[k]` is chart k's seed face; `target_` the
   // number of charts wanted (lowered when no face can take a seed); faces in `banned_` belong
   // to removed charts and take no new seed; `history_` holds every sorted seed set seen once

@@ -8,7 +8,8 @@
 
 namespace msseg {
 
-/// the default `ChartCost`: creases beyond the noise, then concave turning.
+/// \ingroup PkgMSSegChartCosts
+/// the default chart cost: creases beyond the noise, then concave turning.
 ///
 /// With d = `||N_i - N_j||` on the filtered normals, an edge costs
 /// `max(0, d - noise_threshold)^2 + turning_weight * d * w`, where `w` is
@@ -22,6 +23,8 @@ namespace msseg {
 ///   counts less, after the minima rule: parts meet at concave creases (Katz and Tal).
 ///
 /// `doc/manual.md` ("The default chart cost") gives the measurements behind the defaults.
+///
+/// \cgalModels{ChartCost}
 struct Crease_and_concavity_chart_cost {
   /// normal jumps up to this (about 5.7 degrees) pay no crease term.
   double noise_threshold = 0.1;
@@ -30,6 +33,7 @@ struct Crease_and_concavity_chart_cost {
   /// share of the turning term a convex edge pays.
   double convex_turning_weight = 0.2;
 
+  /// the cost of growing a chart across `e`.
   double operator()(const Chart_cost_edge &e) const {
     const Eigen::Vector3d jump = e.from_normal - e.to_normal;
     const double d = jump.norm();

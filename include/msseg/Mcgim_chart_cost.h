@@ -8,14 +8,19 @@
 
 namespace msseg {
 
-/// MCGIM's eq. 4 (Sander et al. 2003), a chart-dependent `ChartCost`:
-/// `(1 - N_r . N_j) ||c_i - c_j||`, with `N_r` the mean normal of the chart's settled faces
-/// (the face grown from, while the chart has none).
+/// \ingroup PkgMSSegChartCosts
+/// MCGIM's eq. 4 (Sander et al. 2003): `(1 - N_r . N_j) ||c_i - c_j||`, with `N_r` the mean
+/// normal of the chart's settled faces (the face grown from, while the chart has none).
+///
+/// \cgalModels{ChartDependentChartCost}
 struct Mcgim_chart_cost {
   /// the sum of the normals of the chart's settled faces.
   using Chart_state = Eigen::Vector3d;
+  /// no face yet: the zero sum.
   Chart_state empty_chart() const { return Chart_state::Zero(); }
+  /// adds a settled face's normal to the sum.
   void add_face(Chart_state &sum, const Eigen::Vector3d &normal) const { sum += normal; }
+  /// the cost of growing the chart of normal sum `sum` across `e`.
   double operator()(const Chart_state &sum, const Chart_cost_edge &e) const {
     const double length = sum.norm();
     const Eigen::Vector3d n_r = length > 0 ? Eigen::Vector3d(sum / length) : e.from_normal;

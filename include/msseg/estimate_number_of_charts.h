@@ -25,6 +25,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegSegmentation
 /// Defaults of the automatic chart count.
 struct Chart_count_defaults {
   /// the upper bound `msseg segment --charts auto` uses without `--max-charts`.
@@ -216,6 +217,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 
 } // namespace internal
 
+/// \ingroup PkgMSSegSegmentation
 /// estimates how many charts `g` has from the face normals `normals`, typically the filtered
 /// normals of `mean_shift_face_normals()`: the number of its feature-bounded patches.
 ///
@@ -284,6 +286,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
+/// \pre the normals of `normals` are unit vectors (or null, for a face without one)
 /// \returns the count, the patches and the thresholds that chose it
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `maximum` is 0,
 ///         `minimum_patch_share` is not in (0, 1], or a bandwidth is not positive and finite

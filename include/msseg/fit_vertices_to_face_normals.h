@@ -51,7 +51,7 @@ template <class Vector_3> bool is_finite_vector(const Vector_3 &v) {
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` with
 ///         `boost::graph_traits<FaceGraph>::%face_descriptor` as key type and
 ///         `GeomTraits::Vector_3` as value type
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of named parameters
 ///
 /// \param g the triangle mesh whose vertices are moved
 /// \param target_normals the normal each face should take (need not be unit length)
@@ -114,7 +114,7 @@ void fit_vertices_to_face_normals(FaceGraph &g, const FaceNormalMap &target_norm
   const Geom_traits gt =
       choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, g));
+                                          CGAL::get_property_map(CGAL::vertex_point, g));
   const Vertex_constraint_map is_constrained = choose_parameter<Vertex_constraint_map>(
       get_parameter(np, CGAL::internal_np::vertex_is_constrained));
   const unsigned int iterations =

@@ -17,8 +17,8 @@ namespace msseg {
 
 namespace internal {
 
-template <class Cost, class FaceGraph, class FaceNormalMap, class FaceChartMap,
-          class NamedParameters>
+template <class Cost, class ConcurrencyTag, class FaceGraph, class FaceNormalMap,
+          class FaceChartMap, class NamedParameters>
 std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
                                   std::size_t number_of_charts, FaceChartMap charts,
                                   const NamedParameters &np) {
@@ -31,7 +31,7 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
     estimate = estimate_number_of_charts(g, normals, number_of_charts, np);
     number_of_charts = estimate.number_of_charts;
   }
-  using Growing = Chart_growing<FaceGraph, Cost>;
+  using Growing = Chart_growing<FaceGraph, Cost, ConcurrencyTag>;
   Growing growing(g, normals, np);
   // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
   std::function<bool(double)> callback = choose_parameter(
@@ -61,9 +61,12 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
 
 } // namespace internal
 
+/// \ingroup PkgMSSegSegmentation
 /// cuts `g` into charts by Lloyd-style iterated region growing over the face normals
 /// `normals` (Yamauchi et al. 2005, section 3), and returns the number of charts.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`, the default; the charts are the same with each
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
 /// \tparam FaceChartMap a model of `WritablePropertyMap` from faces to an integer type
@@ -157,11 +160,13 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
+/// \pre the normals of `normals` are unit vectors (or null, for a face without one)
 /// \returns the number of charts
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
 ///         is 0, a normal is not finite, `chart_distance_epsilon` is not positive, or in any
 ///         case where `estimate_number_of_charts()` throws it (when automatic)
-template <class FaceGraph, class FaceNormalMap, class FaceChartMap,
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,
+          class FaceNormalMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t number_of_charts,
                         FaceChartMap charts,
@@ -172,15 +177,16 @@ std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t n
                                                         internal_np::chart_cost_t>::value) {
     using Cost = typename CGAL::internal_np::Lookup_named_param_def<
         internal_np::chart_cost_t, NamedParameters, Crease_and_concavity_chart_cost>::type;
-    return internal::grow_charts_with_cost<Cost>(g, normals, number_of_charts, charts, np);
+    return internal::grow_charts_with_cost<Cost, ConcurrencyTag>(g, normals, number_of_charts,
+                                                                 charts, np);
   } else {
     // `literal` is the paper to the letter, its eq. 3 included.
     const bool literal = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::literal), false);
     if (literal)
-      return internal::grow_charts_with_cost<Feature_sensitive_chart_cost>(
+      return internal::grow_charts_with_cost<Feature_sensitive_chart_cost, ConcurrencyTag>(
           g, normals, number_of_charts, charts, np);
-    return internal::grow_charts_with_cost<Crease_and_concavity_chart_cost>(
+    return internal::grow_charts_with_cost<Crease_and_concavity_chart_cost, ConcurrencyTag>(
         g, normals, number_of_charts, charts, np);
   }
 }

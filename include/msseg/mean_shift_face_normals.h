@@ -12,6 +12,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegSegmentation
 /// Defaults of stage 1, in one place so the documentation and the tool can quote them.
 struct Mean_shift_defaults {
   static constexpr double geometric_bandwidth_in_mean_edges = 3.0; ///< h_g = 3 x mean edge
@@ -30,9 +32,9 @@ struct Mean_shift_defaults {
   static constexpr double normal_noise_factor = 1.5;
   /// below the 1.0 of a 60-degree crease, so creases of 60 degrees and more stay apart.
   static constexpr double maximum_default_normal_bandwidth = 0.8;
-  static constexpr unsigned int number_of_iterations = 50;
-  static constexpr double convergence_tolerance = 1e-3;
-  static constexpr double mode_merge_tolerance = 0.5;
+  static constexpr unsigned int number_of_iterations = 50; ///< the cap of each face's climb
+  static constexpr double convergence_tolerance = 1e-3;    ///< of both bandwidths
+  static constexpr double mode_merge_tolerance = 0.5;      ///< of both bandwidths
   /// minimum region area: the area of a disc of this radius, as a fraction of h_g.
   static constexpr double minimum_region_radius_in_windows = 1.0 / 3.0;
 };
@@ -90,6 +92,7 @@ double normal_bandwidth(const Face_graph &graph, const Face_data &data, const Na
 
 } // namespace internal
 
+/// \ingroup PkgMSSegSegmentation
 /// computes, for each face, the unit normal of its mean-shift mode in the 6-D space of face
 /// centroids and face normals (Yamauchi et al. 2005, section 2), and returns the number of
 /// distinct modes.
@@ -99,6 +102,8 @@ double normal_bandwidth(const Face_graph &graph, const Face_data &data, const Na
 /// face's filtered normal. The step, the pruning of small regions and the handling of degenerate
 /// faces are explained in `doc/manual.md`, "The algorithm in a page", stage 1.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`, the default; the normals are the same with each
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `WritablePropertyMap` from faces to the traits' `Vector_3`
 /// \tparam NamedParameters a sequence of named parameters
@@ -195,8 +200,8 @@ double normal_bandwidth(const Face_graph &graph, const Face_data &data, const Na
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a coordinate or the
 ///         bounding box is not finite, the bounding box has no extent, every face is
 ///         degenerate, a bandwidth is not positive and finite, or a tolerance is negative or NaN
-template <class FaceGraph, class FaceNormalMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,
+          class FaceNormalMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t
 mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
                         const NamedParameters &np = CGAL::parameters::default_values()) {
@@ -228,12 +233,12 @@ mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
       get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
   const std::size_t n = data.size();
-  const internal::Shifted_faces shifted =
-      internal::shift_faces_to_modes(data, h_g, h_n, literal, max_iterations, tolerance);
+  const internal::Shifted_faces shifted = internal::shift_faces_to_modes<ConcurrencyTag>(
+      data, h_g, h_n, literal, max_iterations, tolerance);
   const std::vector<internal::Feature> &modes = shifted.modes;
 
   std::vector<std::uint32_t> mode_id =
-      internal::cluster_modes(modes, data.degenerate, h_g, h_n, merge);
+      internal::cluster_modes<ConcurrencyTag>(modes, data.degenerate, h_g, h_n, merge);
   std::vector<internal::Vector3> normal(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double len = modes[i].q.norm();

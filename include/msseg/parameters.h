@@ -53,6 +53,10 @@ namespace parameters {
 // Each tag is documented in full (description, type, default) in the named-parameter blocks
 // of the functions that read it, which the comment on the tag names.
 
+/// \addtogroup PkgMSSegNamedParameters
+/// Each is also `NAME(value, np)`, which prepends it to the named parameters `np`.
+/// @{
+
 /// h_g, relative to the longest edge of the bounding box: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(geometric_bandwidth)
 /// h_n, on unit normals: `mean_shift_face_normals()`.
@@ -88,6 +92,8 @@ MSSEG_ADD_NAMED_PARAMETER(automatic_number_of_charts)
 /// the smallest feature patch that counts as a chart, a share of the mean chart area of the most
 /// charts allowed: `estimate_number_of_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
+
+/// @}
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 

@@ -7,14 +7,20 @@
 
 #include <CGAL/boost/graph/properties.h>
 
-#include <boost/property_map/vector_property_map.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <vector>
 
 namespace msseg {
 
+/// \ingroup PkgMSSegSegmentation
 /// segments `g` into charts with the whole method of Yamauchi et al. 2005: mean-shift
 /// filtering of the face normals (`mean_shift_face_normals()`), then iterated region growing
 /// on the filtered normals (`grow_charts()`), and returns the number of charts.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`, the default: both stages run on TBB's threads
+///         where it is linked; the charts are the same with each
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceChartMap a model of `WritablePropertyMap` from faces to an integer type
 /// \tparam NamedParameters a sequence of named parameters
@@ -151,8 +157,8 @@ namespace msseg {
 /// \returns the number of charts
 /// \throws std::invalid_argument if `number_of_charts` is 0, or in any case where
 ///         `mean_shift_face_normals()` (when `use_mean_shift`) or `grow_charts()` throws it
-template <class FaceGraph, class FaceChartMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,
+          class FaceChartMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t segment_mesh(const FaceGraph &g, std::size_t number_of_charts, FaceChartMap charts,
                          const NamedParameters &np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
@@ -163,14 +169,17 @@ std::size_t segment_mesh(const FaceGraph &g, std::size_t number_of_charts, FaceC
     throw std::invalid_argument("the number of charts must be at least 1");
 
   auto fim = CGAL::get_initialized_face_index_map(g, np);
-  boost::vector_property_map<Vector_3, decltype(fim)> normals(num_faces(g), fim);
+  // Null vectors from the start: a boost::vector_property_map would fill with Vector_3(),
+  // whose coordinates are uninitialized (GCC 12 warns).
+  std::vector<Vector_3> normal_of(num_faces(g), Vector_3(CGAL::NULL_VECTOR));
+  const auto normals = boost::make_iterator_property_map(normal_of.begin(), fim);
   const bool use_mean_shift =
       choose_parameter(get_parameter(np, internal_np::use_mean_shift), true);
   Segmentation_statistics *stats = choose_parameter(
       get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
   if (use_mean_shift) {
-    mean_shift_face_normals(g, normals, np);
+    mean_shift_face_normals<ConcurrencyTag>(g, normals, np);
   } else {
     const internal::Face_data data = internal::collect_face_data(g, np);
     for (auto f : faces(g)) {
@@ -180,7 +189,7 @@ std::size_t segment_mesh(const FaceGraph &g, std::size_t number_of_charts, FaceC
     if (stats)
       *stats = Segmentation_statistics();
   }
-  return grow_charts(g, normals, number_of_charts, charts, np);
+  return grow_charts<ConcurrencyTag>(g, normals, number_of_charts, charts, np);
 }
 
 } // namespace msseg

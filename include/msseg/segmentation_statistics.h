@@ -6,24 +6,37 @@
 
 namespace msseg {
 
-/// Why the Lloyd iterations of chart growth stopped.
-enum class Stop_reason { not_run, converged, cycle, iteration_limit };
+/// \ingroup PkgMSSegSegmentation
+/// Where the Lloyd iterations of chart growth stand: not begun, still running, or why they
+/// stopped.
+enum class Stop_reason {
+  not_run,        ///< no iteration has run (`Chart_growing::initialize()` not called)
+  running,        ///< initialised, and the iterations go on
+  converged,      ///< the seeds stopped moving
+  cycle,          ///< a set of seeds came back
+  iteration_limit ///< the iteration limit, or a callback, stopped them
+};
 
-/// returns the name of `r` as `msseg segment` reports it: "converged", "cycle", "limit" or
-/// "not run".
+/// \ingroup PkgMSSegSegmentation
+/// returns the name of `r` as `msseg segment` reports it: "converged", "cycle", "limit",
+/// "running" or "not run".
 inline const char *to_string(Stop_reason r) {
   switch (r) {
+  case Stop_reason::not_run:
+    return "not run";
+  case Stop_reason::running:
+    return "running";
   case Stop_reason::converged:
     return "converged";
   case Stop_reason::cycle:
     return "cycle";
   case Stop_reason::iteration_limit:
     return "limit";
-  default:
-    return "not run";
   }
+  return "not run";
 }
 
+/// \ingroup PkgMSSegSegmentation
 /// What `estimate_number_of_charts()` found, and why it chose its count. All zero when the
 /// count was given.
 struct Chart_count_estimate {
@@ -40,6 +53,7 @@ struct Chart_count_estimate {
   double largest_uncounted_share = 0; ///< the largest patch left out, a share of the surface
 };
 
+/// \ingroup PkgMSSegSegmentation
 /// What a run did, filled through the named parameter `msseg::parameters::statistics(&s)`:
 /// the stage 1 members by `mean_shift_face_normals()`, the stage 2 members by `grow_charts()`,
 /// all by `segment_mesh()`.

@@ -17,10 +17,11 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegSmoothing
 /// Defaults of the smoothing stage, in one place so the documentation and the tool can quote
 /// them.
 struct Smoothing_defaults {
-  static constexpr unsigned int number_of_fitting_iterations = 20;
+  static constexpr unsigned int number_of_fitting_iterations = 20; ///< vertex updates a round
   /// rounds (filter, then fit) at most, while the adaptive h_n stays above its floor.
   static constexpr unsigned int maximum_rounds = 3;
 };
@@ -36,9 +37,12 @@ struct Smoothing_defaults {
 /// times, until h_n is back at the floor. Why, and how the bandwidths act on the result:
 /// `doc/smoothing.md`, "Parameters and defaults" and "Rounds".
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`, the default; the mean shift's, and the result is
+///         the same with each
 /// \tparam FaceGraph a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
 ///         `CGAL::Polyhedron_3`)
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of named parameters
 ///
 /// \param g the triangle mesh to smooth, in place
 /// \param np an optional sequence of named parameters among the ones listed below; those of
@@ -139,7 +143,8 @@ struct Smoothing_defaults {
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, or in any other case
 ///         where `msseg::mean_shift_face_normals()` throws it (non-finite coordinates, a
 ///         bandwidth that is not positive and finite, ...)
-template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t
 smooth_mesh_with_mean_shift(FaceGraph &g,
                             const NamedParameters &np = CGAL::parameters::default_values()) {
@@ -166,7 +171,8 @@ smooth_mesh_with_mean_shift(FaceGraph &g,
   std::size_t modes = 0;
   double seconds = 0;
   for (unsigned int round = 1;; ++round) {
-    modes = mean_shift_face_normals(g, filtered_normals, parameters::statistics(&round_stats, np));
+    modes = mean_shift_face_normals<ConcurrencyTag>(g, filtered_normals,
+                                                    parameters::statistics(&round_stats, np));
     seconds += round_stats.mean_shift_seconds;
     // The outer number_of_iterations shadows the mean-shift one passed in np.
     fit_vertices_to_face_normals(g, filtered_normals, np.number_of_iterations(fitting_iterations));

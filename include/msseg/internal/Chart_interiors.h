@@ -3,12 +3,11 @@
 #define MSSEG_INTERNAL_CHART_INTERIORS_H
 
 #include <msseg/internal/chart_label.h>
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 
 #include <Eigen/Core>
-
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -52,11 +51,12 @@ struct Chart_depth_less {
 /// depths, and those reached through them or through a face that is no longer on a boundary
 /// (the subtrees of the shortest-path forest that `parent` links). The depths are the
 /// shortest distances over all paths, so this gives exactly the depths of measuring anew.
-class Chart_interiors {
+/// Charts are measured on several threads under `CGAL::Parallel_tag`.
+template <class ConcurrencyTag> class Chart_interiors {
 public:
   Chart_interiors(const Face_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
       : step_(num_edges(graph)), depth_(num_vertices(graph), unmeasured) {
-    for_each_arc_in_parallel(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
+    for_each_arc<ConcurrencyTag>(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
       step_[e] = (centroid[u] - centroid[v]).norm();
     });
   }
@@ -153,11 +153,11 @@ private:
     const std::uint32_t n = std::uint32_t(labels.size());
     std::vector<char> stale(labels.size(), 0);
     std::vector<std::uint32_t> checked; // faces that changed chart, and their neighbours
-    for (std::uint32_t f :
-         find_in_face_order(n, [&](std::uint32_t f, std::vector<std::uint32_t> &changed) {
-           if (measured_chart_[f] != labels[f].chart)
-             changed.push_back(f);
-         })) {
+    for (std::uint32_t f : find_in_face_order<ConcurrencyTag>(
+             n, [&](std::uint32_t f, std::vector<std::uint32_t> &changed) {
+               if (measured_chart_[f] != labels[f].chart)
+                 changed.push_back(f);
+             })) {
       mark_stale(graph, f, stale);
       checked.push_back(f);
       for (auto e : make_iterator_range(out_edges(f, graph)))
@@ -176,8 +176,8 @@ private:
       }
     }
     // The faces beside stale ones pass their still exact depths on.
-    const std::vector<std::uint32_t> beside_stale =
-        find_in_face_order(n, [&](std::uint32_t f, std::vector<std::uint32_t> &found) {
+    const std::vector<std::uint32_t> beside_stale = find_in_face_order<ConcurrencyTag>(
+        n, [&](std::uint32_t f, std::vector<std::uint32_t> &found) {
           if (!stale[f] || labels[f].chart == no_index)
             return;
           for (auto e : make_iterator_range(out_edges(f, graph))) {
@@ -217,8 +217,8 @@ private:
   // `sources_of[chart]`: the depths do not depend on the thread count.
   void grow_depths_in_parallel(const Face_graph &graph, const std::vector<Chart_label> &labels,
                                const std::vector<std::vector<std::uint32_t>> &sources_of) {
-    tbb::parallel_for(std::size_t(0), sources_of.size(),
-                      [&](std::size_t k) { grow_depths(graph, labels, sources_of[k]); });
+    for_each_index<ConcurrencyTag>(
+        sources_of.size(), [&](std::size_t k) { grow_depths(graph, labels, sources_of[k]); });
   }
 
   void grow_depths(const Face_graph &graph, const std::vector<Chart_label> &labels,

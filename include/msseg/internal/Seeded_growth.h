@@ -4,14 +4,12 @@
 
 #include <msseg/chart_cost.h>
 #include <msseg/internal/chart_label.h>
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/concurrent_growth.h>
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 
 #include <Eigen/Core>
-
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -27,10 +25,11 @@ namespace internal {
 ///
 /// Between calls, `labels()` holds the charts grown from `grown_seeds_` (empty: none yet, or
 /// forgotten by `invalidate()`). `update()` and `remove_charts()` then regrow only what can
-/// change. With a static cost and enough faces to grow, the charts are split into one part
-/// per thread, grown at once into the same labels (`internal/concurrent_growth.h`): the labels
-/// are those of one Dijkstra, whatever the thread count.
-template <class Cost> class Seeded_growth {
+/// change. With a static cost, enough faces to grow and `CGAL::Parallel_tag`, the charts are
+/// split into one part per thread, grown at once into the same labels
+/// (`internal/concurrent_growth.h`): the labels are those of one Dijkstra, whatever the thread
+/// count.
+template <class Cost, class ConcurrencyTag> class Seeded_growth {
 public:
   /// the fewest faces to grow (cleared faces and sources) for which Phase 1 runs on several
   /// threads: below it, on stanford-bunny (69k faces) and crank (100k), they gained nothing.
@@ -46,7 +45,7 @@ public:
     });
     if constexpr (!is_chart_dependent_cost<Cost>::value) {
       static_weight_.resize(num_edges(graph));
-      for_each_arc_in_parallel(graph, [this](std::uint32_t u, std::uint32_t v, std::size_t e) {
+      for_each_arc<ConcurrencyTag>(graph, [this](std::uint32_t u, std::uint32_t v, std::size_t e) {
         static_weight_[e] = cost_(edge(u, v)) + epsilon_;
       });
     }
@@ -149,17 +148,14 @@ private:
   // `cleared_of[k]` is how many faces of chart k were cleared for it to grow back.
   void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
              const std::vector<std::size_t> &cleared_of) {
-    // A `tbb::global_control` limit (`--threads`) does not show in the arena's concurrency;
-    // more parts than threads would run one after the other, each undoing the last.
-    const std::size_t threads =
-        std::min(std::size_t(std::max(1, tbb::this_task_arena::max_concurrency())),
-                 tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+    // More parts than threads would run one after the other, each undoing the last.
+    const std::size_t threads = number_of_threads<ConcurrencyTag>();
     const std::size_t work = std::accumulate(cleared_of.begin(), cleared_of.end(), sources.size());
-    if (threads > 1 && work >= concurrent_growth_minimum && can_grow_concurrently(label_)) {
+    if (threads > 1 && work >= concurrent_growth_minimum) {
       const std::vector<std::vector<std::uint32_t>> parts =
           split_sources_by_chart(sources, label_, centroid_, cleared_of, threads);
       if (parts.size() > 1) {
-        grow_parts_concurrently(graph, parts, label_, static_weight_);
+        grow_parts_concurrently<ConcurrencyTag>(graph, parts, label_, static_weight_);
         return;
       }
     }

@@ -3,110 +3,110 @@
 #define MSSEG_INTERNAL_CONCURRENT_GROWTH_H
 
 #include <msseg/internal/chart_label.h>
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <numeric>
+#include <thread>
 #include <utility>
 #include <vector>
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <cpuid.h>
-#define MSSEG_HAS_CONCURRENT_GROWTH 1
-#else
-#define MSSEG_HAS_CONCURRENT_GROWTH 0
-#endif
 
 namespace msseg {
 namespace internal {
 
-#if MSSEG_HAS_CONCURRENT_GROWTH
-
-/// whether this processor has the 16-byte compare-and-swap that `lower_label()` uses, and
-/// `labels` the 16-byte alignment it needs.
-inline bool can_grow_concurrently(const std::vector<Chart_label> &labels) {
-  static const bool has_cmpxchg16b = [] {
-    unsigned a = 0, b = 0, c = 0, d = 0;
-    return __get_cpuid(1, &a, &b, &c, &d) && (c & bit_CMPXCHG16B) != 0;
-  }();
-  return has_cmpxchg16b && reinterpret_cast<std::uintptr_t>(labels.data()) % 16 == 0;
-}
-
-/// a label as another thread may be lowering it, read as two atomic 8-byte words: the
-/// distance, then (acquire keeps the order) the chart. Labels only decrease, so a pair torn
-/// between two writes is never below the label stored when the chart is read: not lowering
-/// a label because of it is right, and `lower_label()` against it fails and returns the
-/// stored label.
-inline Chart_label load_label(const Chart_label &slot) {
-  using Word = std::uint64_t __attribute__((may_alias));
-  static_assert(sizeof(Chart_label) == 2 * sizeof(Word), "a label is two words");
-  const Word *words = reinterpret_cast<const Word *>(&slot);
-  const Word distance = __atomic_load_n(words, __ATOMIC_ACQUIRE);
-  const Word halves[2] = {distance, __atomic_load_n(words + 1, __ATOMIC_RELAXED)};
-  Chart_label label;
-  std::memcpy(static_cast<void *>(&label), halves, sizeof label);
-  return label;
-}
-
-/// replaces `slot` with `candidate` if it still holds `seen` (all 16 bytes); otherwise
-/// returns false with `seen` set to what it holds. One `lock cmpxchg16b`, written out since
-/// compilers call libatomic for it otherwise.
-inline bool lower_label(Chart_label &slot, Chart_label &seen, const Chart_label &candidate) {
-  static_assert(sizeof(Chart_label) == 16, "a label is two words");
-  std::uint64_t expected[2], desired[2];
-  std::memcpy(expected, static_cast<const void *>(&seen), sizeof expected);
-  desired[1] = expected[1]; // the padding after the chart stays as stored
-  std::memcpy(desired, static_cast<const void *>(&candidate),
-              sizeof candidate.distance + sizeof candidate.chart);
-  bool swapped;
-  __asm__ __volatile__("lock cmpxchg16b %1"
-                       : "=@ccz"(swapped), "+m"(slot), "+a"(expected[0]), "+d"(expected[1])
-                       : "b"(desired[0]), "c"(desired[1])
-                       : "memory");
-  if (!swapped)
-    std::memcpy(static_cast<void *>(&seen), expected, sizeof seen);
-  return swapped;
-}
-
-#else
-
-inline bool can_grow_concurrently(const std::vector<Chart_label> &) {
-  return false;
-}
-
-#endif
-
-/// How `dijkstra_growth()` reads and lowers chart labels that other threads lower at once.
+/// A `Chart_label` that several threads read and lower at once, in portable atomics: the
+/// distance's bits, the chart, and a lock that a thread holds while it writes them.
 ///
-/// Threads that each grow some of the charts into one label array then give each face the
+/// A label is lowered under its lock, so no lower label is lost. A reader takes no lock: it
+/// reads the distance, then (acquire, against the writer's release of the distance after the
+/// chart) the chart. Labels only decrease, so the pair it gets is never below the label stored
+/// when it reads the chart (a label being written counts from its chart on): a distance at
+/// least that label's, and its chart. (The cmpxchg16b this replaced is in doc/performance.md.)
+class Shared_chart_label {
+public:
+  Shared_chart_label() = default;
+  Shared_chart_label(const Shared_chart_label &) = delete;
+  Shared_chart_label &operator=(const Shared_chart_label &) = delete;
+
+  /// sets the label; only while no other thread uses it.
+  void reset(const Chart_label &label) {
+    distance_.store(bits_of(label.distance), std::memory_order_relaxed);
+    chart_.store(label.chart, std::memory_order_relaxed);
+  }
+  Chart_label load() const {
+    const double distance = distance_of_bits(distance_.load(std::memory_order_acquire));
+    return Chart_label{distance, chart_.load(std::memory_order_relaxed)};
+  }
+  /// replaces the label with `candidate` if that is `less`; returns whether it did.
+  template <class Less> bool lower(const Chart_label &candidate, Less less) {
+    for (;;) {
+      if (!less(candidate, load()))
+        return false; // never below a label stored, so it can only rise above it
+      bool unlocked = false;
+      if (!locked_.compare_exchange_weak(unlocked, true, std::memory_order_acquire)) {
+        std::this_thread::yield(); // another thread writes this label: rare, and short
+        continue;
+      }
+      const Chart_label stored{distance_of_bits(distance_.load(std::memory_order_relaxed)),
+                               chart_.load(std::memory_order_relaxed)};
+      const bool lowered = less(candidate, stored);
+      if (lowered) {
+        chart_.store(candidate.chart, std::memory_order_relaxed);
+        distance_.store(bits_of(candidate.distance), std::memory_order_release);
+      }
+      locked_.store(false, std::memory_order_release);
+      return lowered;
+    }
+  }
+
+private:
+  static std::uint64_t bits_of(double d) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    return bits;
+  }
+  static double distance_of_bits(std::uint64_t bits) {
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+  }
+
+  std::atomic<std::uint64_t> distance_{0};
+  std::atomic<std::uint32_t> chart_{0};
+  std::atomic<bool> locked_{false};
+};
+
+/// How `dijkstra_growth()` reads and lowers chart labels that other threads lower at once:
+/// through a copy of them as `Shared_chart_label`s, the slot of `labels[f]` being `shared[f]`.
+///
+/// Threads that each grow some of the charts into the shared labels give each face the
 /// smallest (distance, chart) over all their sources, whatever their speeds: no label
-/// written is below that of a real path through the same chart (a torn read is never below
-/// the stored label), a label is only ever lowered (by compare-and-swap), and the thread that
-/// lowered a face's label relaxes its edges with it. So the labels are those of one Dijkstra
-/// from all sources, to the bit; a thread that gets ahead of the others only does work that
-/// they undo.
-struct Shared_chart_labels {
-#if MSSEG_HAS_CONCURRENT_GROWTH
-  Chart_label load(const Chart_label &slot) const {
-    return load_label(slot);
-  }
+/// written is below that of a real path through the same chart (a label read is never below
+/// the stored one), a label is only ever lowered, and the thread that lowered a face's label
+/// relaxes its edges with it. So the labels are those of one Dijkstra from all sources, to
+/// the bit; a thread that gets ahead of the others only does work that they undo.
+class Shared_chart_labels {
+public:
+  Shared_chart_labels(const std::vector<Chart_label> &labels, Shared_chart_label *shared)
+      : base_(labels.data()), shared_(shared) {}
+  Chart_label load(const Chart_label &slot) const { return shared_[&slot - base_].load(); }
   template <class Less>
-  bool lower(Chart_label &slot, const Chart_label &candidate, Less less) const {
-    Chart_label seen = load_label(slot);
-    while (less(candidate, seen))
-      if (lower_label(slot, seen, candidate))
-        return true;
-    return false;
+  bool lower(const Chart_label &slot, const Chart_label &candidate, Less less) const {
+    return shared_[&slot - base_].lower(candidate, less);
   }
-#endif
+
+private:
+  const Chart_label *base_;
+  Shared_chart_label *shared_;
 };
 
 /// `sources` in at most `parts` non-empty parts, each chart's sources (by their chart in
@@ -179,19 +179,26 @@ void grow_with_weights(const Face_graph &graph, const std::vector<std::uint32_t>
       [](std::uint32_t, std::uint32_t) { return true; }, [](std::uint32_t) {}, store);
 }
 
-/// `grow_with_weights()` for every part of `parts` on its own thread, into the same `labels`
-/// (`Shared_chart_labels`). Only where `can_grow_concurrently(labels)`.
-inline void grow_parts_concurrently(const Face_graph &graph,
-                                    const std::vector<std::vector<std::uint32_t>> &parts,
-                                    std::vector<Chart_label> &labels,
-                                    const std::vector<double> &weight) {
-#if MSSEG_HAS_CONCURRENT_GROWTH
-  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t p) {
-    grow_with_weights(graph, parts[p], labels, weight, Shared_chart_labels());
+/// `grow_with_weights()` for every part of `parts`, each on its own thread under
+/// `CGAL::Parallel_tag`, into the same `labels` (through `Shared_chart_labels`).
+template <class ConcurrencyTag>
+void grow_parts_concurrently(const Face_graph &graph,
+                             const std::vector<std::vector<std::uint32_t>> &parts,
+                             std::vector<Chart_label> &labels, const std::vector<double> &weight) {
+  constexpr std::size_t block = 16384;
+  const std::unique_ptr<Shared_chart_label[]> shared(new Shared_chart_label[labels.size()]);
+  for_each_block<ConcurrencyTag>(labels.size(), block, [&](std::size_t first, std::size_t last) {
+    for (std::size_t f = first; f < last; ++f)
+      shared[f].reset(labels[f]);
   });
-#else
-  (void)graph, (void)parts, (void)labels, (void)weight;
-#endif
+  const Shared_chart_labels store(labels, shared.get());
+  for_each_index<ConcurrencyTag>(parts.size(), [&](std::size_t p) {
+    grow_with_weights(graph, parts[p], labels, weight, store);
+  });
+  for_each_block<ConcurrencyTag>(labels.size(), block, [&](std::size_t first, std::size_t last) {
+    for (std::size_t f = first; f < last; ++f)
+      labels[f] = shared[f].load();
+  });
 }
 
 } // namespace internal

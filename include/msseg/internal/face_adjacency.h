@@ -2,13 +2,13 @@
 #ifndef MSSEG_INTERNAL_FACE_ADJACENCY_H
 #define MSSEG_INTERNAL_FACE_ADJACENCY_H
 
+#include <msseg/internal/concurrency.h>
+
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -30,7 +30,7 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   const std::size_t n = num_faces(g);
   // Faces visited in index order, each row sorted: the arcs come out sorted, with no sort of
-  // them all (a fifth of the time on igea, for the same arcs).
+  // them all (doc/performance.md, "Figures that were in the code").
   std::vector<typename boost::graph_traits<FaceGraph>::face_descriptor> face_of(n);
   for (auto f : faces(g))
     face_of[get(fim, f)] = f;
@@ -39,8 +39,8 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
   std::vector<std::uint32_t> row;
   for (std::uint32_t i = 0; i < n; ++i) {
     row.clear();
-    for (auto h : halfedges_around_face(halfedge(face_of[i], g), g))
-      if (!is_border(opposite(h, g), g))
+    for (auto h : CGAL::halfedges_around_face(halfedge(face_of[i], g), g))
+      if (!CGAL::is_border(opposite(h, g), g))
         row.push_back(std::uint32_t(get(fim, face(opposite(h, g), g))));
     std::sort(row.begin(), row.end());
     // two faces sharing two edges are joined once
@@ -52,24 +52,27 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
 }
 
 /// calls `visit(u, v, edge_index)` on every arc u -> v of `graph`, with the faces shared out
-/// among the threads: `visit` must be safe to call concurrently (writing per-arc results by
-/// index is).
-template <class Visit> void for_each_arc_in_parallel(const Face_graph &graph, Visit visit) {
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(num_vertices(graph)), 4096),
-                    [&](const tbb::blocked_range<std::uint32_t> &faces) {
-                      for (std::uint32_t u = faces.begin(); u != faces.end(); ++u)
-                        for (auto e : make_iterator_range(out_edges(u, graph)))
-                          visit(u, target(e, graph), boost::get(boost::edge_index, graph, e));
-                    });
+/// among the threads under `CGAL::Parallel_tag`: `visit` must then be safe to call
+/// concurrently (writing per-arc results by index is).
+template <class ConcurrencyTag, class Visit>
+void for_each_arc(const Face_graph &graph, Visit visit) {
+  for_each_block<ConcurrencyTag>(
+      num_vertices(graph), 4096, [&](std::size_t first, std::size_t last) {
+        for (std::uint32_t u = std::uint32_t(first); u != last; ++u)
+          for (auto e : make_iterator_range(out_edges(u, graph)))
+            visit(u, target(e, graph), boost::get(boost::edge_index, graph, e));
+      });
 }
 
-/// calls `find(f, found)` for every face f in [0, `n`) with the faces shared out among the
-/// threads, `find` appending to `found` what it finds at f; returns everything found, in the
-/// order of one loop over the faces. `find` may read shared state, not change it.
-template <class Find> std::vector<std::uint32_t> find_in_face_order(std::uint32_t n, Find find) {
+/// calls `find(f, found)` for every face f in [0, `n`), with the faces shared out among the
+/// threads under `CGAL::Parallel_tag`, `find` appending to `found` what it finds at f; returns
+/// everything found, in the order of one loop over the faces. `find` may read shared state,
+/// not change it.
+template <class ConcurrencyTag, class Find>
+std::vector<std::uint32_t> find_in_face_order(std::uint32_t n, Find find) {
   constexpr std::uint32_t block = 16384;
   std::vector<std::vector<std::uint32_t>> found_in((n + block - 1) / block);
-  tbb::parallel_for(std::size_t(0), found_in.size(), [&](std::size_t b) {
+  for_each_index<ConcurrencyTag>(found_in.size(), [&](std::size_t b) {
     const std::uint32_t end = std::uint32_t(std::min<std::size_t>(n, (b + 1) * block));
     for (std::uint32_t f = std::uint32_t(b * block); f < end; ++f)
       find(f, found_in[b]);

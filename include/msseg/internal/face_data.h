@@ -46,7 +46,7 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
 
   check_triangle_mesh(g);
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, g));
+                              CGAL::get_const_property_map(CGAL::vertex_point, g));
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   auto vim = CGAL::get_initialized_vertex_index_map(g, np);
 
@@ -122,7 +122,7 @@ template <class FaceGraph, class FaceNormalMap, class NamedParameters>
 std::vector<Vector3> face_normal_vectors(const FaceGraph &g, const FaceNormalMap &normals,
                                          const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
-  std::vector<Vector3> normal(num_faces(g));
+  std::vector<Vector3> normal(num_faces(g), Vector3::Zero());
   for (auto f : faces(g)) {
     const auto n = get(normals, f);
     normal[get(fim, f)] =

@@ -226,7 +226,8 @@ private:
   const Face_data &data_;
   double h_g_, h_n_, inv_g_, inv_g2_, inv_n2_;
   bool literal_;
-  // Points per leaf. Stage 1 on igea, 1 thread: 10 (CGAL's default) 3.65 s, 24 3.34 s, 48 3.23 s.
+  // Points per leaf: larger leaves than CGAL's 10 cost fewer node visits for the wide windows
+  // of mean shift (doc/performance.md, "Stage 1: the k-d tree's leaves").
   static constexpr unsigned int bucket_size = 32;
   std::vector<Point> points_;
   std::unique_ptr<Tree> tree_;

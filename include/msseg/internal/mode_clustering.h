@@ -2,14 +2,13 @@
 #ifndef MSSEG_INTERNAL_MODE_CLUSTERING_H
 #define MSSEG_INTERNAL_MODE_CLUSTERING_H
 
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
 
 #include <boost/pending/disjoint_sets.hpp>
 #include <boost/property_map/property_map.hpp>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -41,9 +40,10 @@ private:
 /// links them, each step closer than `tolerance * h_g` in position and `tolerance * h_n` in
 /// normal. Chaining is what makes a plane one mode: the density over its centroids is flat,
 /// so their modes spread along it. Returns the mode id of every face, numbered by lowest face.
-inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
-                                                const std::vector<bool> &degenerate, double h_g,
-                                                double h_n, double tolerance) {
+template <class ConcurrencyTag>
+std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
+                                         const std::vector<bool> &degenerate, double h_g,
+                                         double h_n, double tolerance) {
   const std::size_t n = modes.size();
   Face_data positions; // reuse the engine's k-d tree over the converged positions
   positions.centroid.reserve(n);
@@ -60,10 +60,9 @@ inline std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &mode
   // split. Parts, not threads, own the sets, so that memory stays bounded on many cores;
   // blocks of points are dealt to the parts in turn, as dense modes come in runs of faces.
   constexpr std::uint32_t block = 1024;
-  const std::size_t parts =
-      std::size_t(std::max(1, std::min(tbb::this_task_arena::max_concurrency(), 8)));
+  const std::size_t parts = std::min<std::size_t>(arena_concurrency<ConcurrencyTag>(), 8);
   std::vector<Point_sets> part_sets(parts, Point_sets(0));
-  tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
+  for_each_index<ConcurrencyTag>(parts, [&](std::size_t part) {
     part_sets[part] = Point_sets(n);
     auto local = part_sets[part].sets();
     std::vector<std::uint32_t> near;

@@ -2,13 +2,10 @@
 #ifndef MSSEG_INTERNAL_SHIFT_FACES_TO_MODES_H
 #define MSSEG_INTERNAL_SHIFT_FACES_TO_MODES_H
 
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
 #include <msseg/internal/window_groups.h>
-
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -40,9 +37,9 @@ struct Shifted_faces {
 
 /// runs mean shift from every face's sample until its step is below `tolerance` of both
 /// bandwidths or after `max_iterations` steps; degenerate faces stay where they are.
-inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, double h_n,
-                                          bool literal, unsigned int max_iterations,
-                                          double tolerance) {
+template <class ConcurrencyTag>
+Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, double h_n, bool literal,
+                                   unsigned int max_iterations, double tolerance) {
   const std::size_t n = data.size();
   Shifted_faces out;
   out.modes.resize(n);
@@ -59,20 +56,20 @@ inline Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, dou
   // also covers their points' first moves, and a face whose point leaves it queries for
   // itself, covering its next h_g of travel. Covers of 0.25-1 h_g measured alike; cells of
   // 0.5 h_g and less were slower (doc/performance.md).
-  const Window_groups groups(data, h_g);
+  const Window_groups groups(data, h_g, ConcurrencyTag());
   const double group_cover = 0.5 * h_g, face_cover = h_g;
   const Mean_shift_engine engine(data, h_g, h_n, literal);
-  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
-  tbb::enumerable_thread_specific<Mean_shift_engine::Samples> sample_buffers;
-  tbb::enumerable_thread_specific<Mean_shift_engine::Sample_region> group_regions, face_regions;
+  Per_thread<ConcurrencyTag, std::vector<std::uint32_t>> buffers;
+  Per_thread<ConcurrencyTag, Mean_shift_engine::Samples> sample_buffers;
+  Per_thread<ConcurrencyTag, Mean_shift_engine::Sample_region> group_regions, face_regions;
   // Each face's window does not depend on its group (see `neighbours_in`), so neither does the
   // result on the grouping or the thread count.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.size(), 16), [&](const auto &range) {
+  for_each_block<ConcurrencyTag>(groups.size(), 16, [&](std::size_t first, std::size_t last) {
     std::vector<std::uint32_t> &near = buffers.local();
     Mean_shift_engine::Samples &samples = sample_buffers.local();
     Mean_shift_engine::Sample_region &group_region = group_regions.local();
     Mean_shift_engine::Sample_region &face_region = face_regions.local();
-    for (std::size_t g = range.begin(); g != range.end(); ++g) {
+    for (std::size_t g = first; g != last; ++g) {
       const Window_groups::Group &group = groups.group(g);
       engine.gather_region(group.center, group.radius + group_cover, reach, group_region);
       face_region.cover = -1;

@@ -2,11 +2,11 @@
 #ifndef MSSEG_INTERNAL_WINDOW_GROUPS_H
 #define MSSEG_INTERNAL_WINDOW_GROUPS_H
 
+#include <msseg/internal/concurrency.h>
 #include <msseg/internal/face_data.h>
 
 #include <Eigen/Geometry>
 #include <boost/range/iterator_range.hpp>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,8 +36,10 @@ public:
   }
 
   /// groups the faces of `data` by cells of side `cell_side` (enlarged when the mesh would
-  /// need more than 2^21 cells along an axis).
-  Window_groups(const Face_data &data, double cell_side) {
+  /// need more than 2^21 cells along an axis), sorting on several threads under
+  /// `CGAL::Parallel_tag`.
+  template <class ConcurrencyTag>
+  Window_groups(const Face_data &data, double cell_side, ConcurrencyTag) {
     Eigen::AlignedBox3d box;
     for (std::size_t i = 0; i < data.size(); ++i)
       if (!data.degenerate[i])
@@ -58,7 +60,7 @@ public:
       keyed.emplace_back(key, i);
     }
     // The pairs are distinct, so any sort gives this one order.
-    tbb::parallel_sort(keyed.begin(), keyed.end());
+    internal::sort<ConcurrencyTag>(keyed.begin(), keyed.end());
     faces_.reserve(keyed.size());
     for (std::size_t k = 0; k < keyed.size(); ++k) {
       if (k == 0 || keyed[k].first != keyed[k - 1].first)

@@ -10,6 +10,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegMetrics
 /// The global and local consistency errors of two segmentations.
 struct Consistency_error {
   double gce = 0; ///< global consistency error, in [0, 1)
@@ -40,6 +41,7 @@ inline Consistency_error consistency_error_of(const Contingency_table &t) {
 
 } // namespace internal
 
+/// \ingroup PkgMSSegMetrics
 /// computes the global and local consistency errors (GCE, LCE) of two segmentations as the
 /// Princeton Segmentation Benchmark reports them (Chen et al. 2009, after Martin et al. 2001).
 ///

@@ -86,6 +86,7 @@ std::vector<double> distances_to_marked(const FaceGraph &g, VertexPointMap vpm, 
 
 } // namespace internal
 
+/// \ingroup PkgMSSegMetrics
 /// computes the Cut Discrepancy between the segmentation `segmentation` and the reference
 /// `reference` as the Princeton Segmentation Benchmark's code does (Chen et al. 2009).
 ///
@@ -138,7 +139,7 @@ cut_discrepancy(const TriangleMesh &g, SegmentationMap segmentation, ReferenceMa
   const Geom_traits gt =
       choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, g));
+                                    CGAL::get_const_property_map(CGAL::vertex_point, g));
   const auto vim = CGAL::get_initialized_vertex_index_map(g, np);
 
   std::vector<char> on_cut1, on_cut2;

@@ -11,6 +11,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegMetrics
 /// The Hamming distance of a segmentation to a reference, with its two directional parts.
 struct Hamming_distance {
   double rm = 0;       ///< missing rate: share of the area the segmentation fails to match
@@ -43,6 +44,7 @@ inline Hamming_distance hamming_distance_of(const Contingency_table &t) {
 
 } // namespace internal
 
+/// \ingroup PkgMSSegMetrics
 /// computes the Hamming distance between the segmentation `segmentation` and the reference
 /// `reference` as the Princeton Segmentation Benchmark does (Chen et al. 2009, after Huang
 /// and Dom 1995), weighting faces by their area.

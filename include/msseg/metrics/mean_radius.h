@@ -13,6 +13,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegMetrics
 /// computes the mean radius of a surface as the Princeton Segmentation Benchmark does: the
 /// area-weighted mean, over the faces, of the Euclidean distance from the face centroid to the
 /// area-weighted centroid of the surface (GAPS' `R3Mesh::AverageRadius`).
@@ -43,7 +44,7 @@ double mean_radius(const TriangleMesh &g,
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, g));
+                                    CGAL::get_const_property_map(CGAL::vertex_point, g));
   struct Sample {
     double area, x, y, z;
   };

@@ -26,6 +26,7 @@ inline double rand_index_of(const Contingency_table &t) {
 
 } // namespace internal
 
+/// \ingroup PkgMSSegMetrics
 /// computes the Rand index of two segmentations as the Princeton Segmentation Benchmark does
 /// (Chen et al. 2009, after Rand 1971): the share of the F(F-1)/2 unordered pairs of distinct
 /// faces on which the two agree (both in one segment, or both in different segments).

@@ -15,6 +15,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegMetrics
 /// The four metrics of the Princeton Segmentation Benchmark for one segmentation and one
 /// reference, or their means over several references. Lower is better for all but
 /// `rand_index`, which the benchmark reports as `1 - rand_index`.
@@ -25,6 +26,7 @@ struct Segmentation_metrics {
   Consistency_error consistency;         ///< see `msseg::consistency_error()`
 };
 
+/// \ingroup PkgMSSegMetrics
 /// computes all four benchmark metrics of `segmentation` against `reference`, building their
 /// shared contingency table once.
 ///
@@ -72,6 +74,7 @@ segmentation_metrics(const TriangleMesh &g, SegmentationMap segmentation, Refere
   return m;
 }
 
+/// \ingroup PkgMSSegMetrics
 /// averages metrics over references as the benchmark does: a plain mean of each value, the
 /// Cut Discrepancy over the references where it is defined.
 ///
