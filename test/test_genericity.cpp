@@ -80,14 +80,18 @@ Mesh build_mesh(const shapes::Soup &soup) {
 }
 
 #ifdef MSSEG_TEST_WITH_OPENMESH
-/// OpenMesh's own construction: CGAL's point map for OpenMesh writes floats.
+/// OpenMesh's own construction (CGAL's point map for OpenMesh writes floats), with the corners
+/// of triangle i listed from corner i % 3: the same faces, which the other models start at
+/// another corner.
 Open_mesh to_open_mesh(const shapes::Soup &soup) {
   Open_mesh mesh;
   std::vector<Open_mesh::VertexHandle> vertex;
   for (const shapes::Point &p : soup.points)
     vertex.push_back(mesh.add_vertex(Open_mesh::Point(p.x(), p.y(), p.z())));
-  for (const std::array<std::size_t, 3> &t : soup.triangles)
-    mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
+  for (std::size_t i = 0; i < soup.triangles.size(); ++i) {
+    const std::array<std::size_t, 3> &t = soup.triangles[i];
+    mesh.add_face(vertex[t[i % 3]], vertex[t[(i + 1) % 3]], vertex[t[(i + 2) % 3]]);
+  }
   return mesh;
 }
 #endif
@@ -123,6 +127,14 @@ std::vector<double> metrics_of(const FaceGraph &g, const std::vector<std::size_t
           m.consistency.lce};
 }
 
+/// stage 1's filtered normals on any FaceGraph, by face index.
+template <class FaceGraph> std::vector<Epick::Vector_3> filtered_normals_of(const FaceGraph &g) {
+  const auto fim = CGAL::get_initialized_face_index_map(g);
+  std::vector<Epick::Vector_3> normal(num_faces(g), CGAL::NULL_VECTOR);
+  msseg::mean_shift_face_normals(g, boost::make_iterator_property_map(normal.begin(), fim));
+  return normal;
+}
+
 std::size_t count_charts(const std::vector<std::size_t> &chart) {
   return chart.empty() ? 0 : *std::max_element(chart.begin(), chart.end()) + 1;
 }
@@ -131,7 +143,8 @@ std::size_t count_charts(const std::vector<std::size_t> &chart) {
 
 BOOST_AUTO_TEST_CASE(segment_mesh_gives_the_same_charts_on_every_face_graph_model) {
   // Each model lists the soup's vertices and faces in its order, so every face has the same
-  // index, and the segmentation must be the same to the face.
+  // index, and the segmentation must be the same to the face, whichever corner a model
+  // starts a face at (OpenMesh's are rotated).
   const shapes::Soup soup = block_and_octahedron(false);
   const auto surface_mesh = build_mesh<Surface_mesh<Epick>>(soup);
   const auto polyhedron = build_mesh<Polyhedron>(soup);
@@ -155,14 +168,23 @@ BOOST_AUTO_TEST_CASE(segment_mesh_gives_the_same_charts_on_every_face_graph_mode
     BOOST_TEST((charts_of(lcc, automatic) == reference[automatic]),
                "Linear_cell_complex_for_combinatorial_map, auto " << automatic);
   }
-  // The metrics between the two segmentations, from the same areas and edge lengths.
+  // Stage 1 reads each face from its lowest vertex index on, so even its filtered normals,
+  // which the order of every sum changes, are the same to the bit.
+  const std::vector<Epick::Vector_3> normals = filtered_normals_of(surface_mesh);
+  BOOST_TEST((filtered_normals_of(polyhedron) == normals));
+  BOOST_TEST((filtered_normals_of(lcc) == normals));
+  // The metrics between the two segmentations: CGAL's face areas and edge lengths, the same
+  // to the bit where faces start at the same corner, and to rounding on OpenMesh's.
   const std::vector<double> metrics = metrics_of(surface_mesh, reference[0], reference[1]);
   BOOST_TEST(metrics[3] < 1.); // nine charts against eight: not the same segmentation
   BOOST_TEST((metrics_of(polyhedron, reference[0], reference[1]) == metrics));
-#ifdef MSSEG_TEST_WITH_OPENMESH
-  BOOST_TEST((metrics_of(open_mesh, reference[0], reference[1]) == metrics));
-#endif
   BOOST_TEST((metrics_of(lcc, reference[0], reference[1]) == metrics));
+#ifdef MSSEG_TEST_WITH_OPENMESH
+  BOOST_TEST((filtered_normals_of(open_mesh) == normals));
+  const std::vector<double> on_open_mesh = metrics_of(open_mesh, reference[0], reference[1]);
+  for (std::size_t i = 0; i < metrics.size(); ++i)
+    BOOST_TEST(on_open_mesh[i] == metrics[i], boost::test_tools::tolerance(1e-12));
+#endif
 }
 
 BOOST_AUTO_TEST_CASE(a_face_filtered_graph_segments_as_its_component_alone) {
