@@ -208,6 +208,8 @@ BOOST_AUTO_TEST_CASE(a_mesh_large_enough_for_threads_grows_the_same_charts_on_on
   for (int threads : {1, 2}) {
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+#else
+    (void)threads; // one thread without TBB
 #endif
     Growth growth(mesh, normals);
     growth.initialize(10);
