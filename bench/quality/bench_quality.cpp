@@ -6,8 +6,7 @@
 // per split); progress and timings go to stderr. --self-test checks the measures instead.
 #include "quality_families.h"
 #include "quality_methods.h"
-
-#include <tbb/global_control.h>
+#include "thread_limit.h"
 
 #include <boost/program_options.hpp>
 
@@ -166,10 +165,7 @@ int main(int argc, char **argv) {
     const std::vector<std::string> chosen = parse_families(lists.families);
     if (threads < 0)
       throw std::invalid_argument("--threads must be 0 or more");
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    std::size_t(threads));
+    const Thread_limit limit{std::size_t(threads)};
     if (options.random_seeds == 0)
       throw std::invalid_argument("--random-seeds must be at least 1");
     if (vm.count("self-test"))

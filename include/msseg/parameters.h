@@ -54,6 +54,10 @@ namespace parameters {
 // Each tag is documented in full (description, type, default) in the named-parameter blocks
 // of the functions that read it, which the comment on the tag names.
 
+/// \addtogroup PkgMSSegNamedParameters
+/// Each is also `NAME(value, np)`, which prepends it to the named parameters `np`.
+/// @{
+
 /// h_g, relative to the longest edge of the bounding box: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(geometric_bandwidth)
 /// h_n, on unit normals: `mean_shift_face_normals()`.
@@ -92,6 +96,8 @@ MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
 /// `false` seeds the charts as the paper does (one random seed, then the farthest faces)
 /// instead of at stage 1's regions merged to the charts wanted: `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(feature_seeding)
+
+/// @}
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 

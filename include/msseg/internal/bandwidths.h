@@ -7,6 +7,7 @@
 
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/Mean_shift_defaults.h>
 #include <msseg/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -19,23 +20,6 @@
 #include <vector>
 
 namespace msseg {
-
-/// Defaults of stage 1, in one place so the documentation and the tool can quote them.
-struct Mean_shift_defaults {
-  static constexpr double geometric_bandwidth_in_mean_edges = 3.0; ///< h_g = 3 x mean edge
-  /// the default h_n's floor, the paper's 0.3 (about 17 degrees); see
-  /// `internal::default_normal_bandwidth()`.
-  static constexpr double normal_bandwidth = 0.3;
-  /// the default h_n's multiple of the median normal difference across edges.
-  static constexpr double normal_noise_factor = 1.5;
-  /// below the 1.0 of a 60-degree crease, so creases of 60 degrees and more stay apart.
-  static constexpr double maximum_default_normal_bandwidth = 0.8;
-  static constexpr unsigned int number_of_iterations = 50;
-  static constexpr double convergence_tolerance = 1e-3;
-  static constexpr double mode_merge_tolerance = 0.5;
-  /// minimum region area: the area of a disc of this radius, as a fraction of h_g.
-  static constexpr double minimum_region_radius_in_windows = 1.0 / 3.0;
-};
 
 namespace internal {
 
