@@ -121,8 +121,11 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
     Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     auto normals = mesh.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
     msseg::mean_shift_face_normals(mesh, normals);
-    for (bool literal : {false, true}) {
-      Growth growth(mesh, normals, mp::literal(literal));
+    for (int setting : {0, 1, 2}) {
+      // The default, which places every seed at once; the paper's seeding, which adds one
+      // seed per iteration: 11 iterations at least; and the paper to the letter.
+      const bool literal = setting == 2, feature_seeding = setting == 0;
+      Growth growth(mesh, normals, mp::literal(literal, mp::feature_seeding(feature_seeding)));
       growth.initialize(12);
       std::size_t compared = 0, differ = 0;
       do {
@@ -133,8 +136,8 @@ BOOST_AUTO_TEST_CASE(partial_regrowth_gives_the_charts_of_a_full_growth) {
         ++compared;
       } while (growth.step());
       BOOST_TEST(differ == 0u,
-                 differ << " of " << compared << " iterations differ, literal " << literal);
-      BOOST_TEST(compared >= 11u);
+                 differ << " of " << compared << " iterations differ, setting " << setting);
+      BOOST_TEST(compared >= (feature_seeding ? 1u : 11u));
     }
   }
 }

@@ -103,16 +103,19 @@ BOOST_AUTO_TEST_CASE(a_thin_chamfer_and_a_shoulder_ring_get_their_own_charts) {
 }
 
 BOOST_AUTO_TEST_CASE(no_chart_is_a_noise_spot) {
-  // Twice as many charts as faces at a noise of 0.4 mean edges: the extra charts must split
-  // large faces, not hold a few faces that noise tilted. The smallest face here has 320
-  // faces; a chart of fewer than 20 holds no feature.
-  Soup soup = turned_shaft();
-  add_noise(soup, 0.4, 11);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  std::size_t count = 0;
-  const auto chart = checks::segment(mesh, 12, CGAL::parameters::default_values(), &count);
-  BOOST_TEST(count == 12u);
-  BOOST_TEST(checks::smallest_chart(chart) >= 20u);
+  // Two charts more than the shaft's six faces, at a noise of 0.4 mean edges: the extra charts
+  // must split large faces, not hold a few faces that noise tilted. The smallest face has 320
+  // faces; a chart of fewer than 20 holds no feature. Raw normals trusted on a noisy mesh
+  // (`recover_narrow_features` restoring them) made charts of 3 to 11 faces here.
+  for (unsigned seed : {11u, 12u, 13u}) {
+    Soup soup = turned_shaft();
+    add_noise(soup, 0.4, seed);
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    std::size_t count = 0;
+    const auto chart = checks::segment(mesh, 8, CGAL::parameters::default_values(), &count);
+    BOOST_TEST(count == 8u);
+    BOOST_TEST(checks::smallest_chart(chart) >= 20u, "noise seed " << seed);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_capped_cylinder_gives_its_side_and_two_caps) {

@@ -36,13 +36,15 @@ std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const Nam
 
 const std::vector<std::string> &quality_method_names() {
   static const std::vector<std::string> names = {
-      "default", "auto-count",   "fig4",          "feature", "crease", "mcgim", "auto",
-      "literal", "literal-fig4", "no-mean-shift", "vsa",     "sdf",    "sharp"};
+      "default", "paper-seeding", "auto-count", "fig4",          "feature", "crease", "mcgim",
+      "auto",    "literal",       "literal-fig4", "no-mean-shift", "vsa",     "sdf",    "sharp"};
   return names;
 }
 
 std::string quality_method_descriptions() {
   return "  default        msseg::segment_mesh with no parameter but N (the library's defaults)\n"
+         "  paper-seeding  feature_seeding(false): the defaults with the paper's seeding (one\n"
+         "                 random seed, then the farthest faces), the default before issue 27\n"
          "  auto-count     automatic_number_of_charts(true), N not given: at most 50 charts\n"
          "  fig4           the defaults with the bandwidths of the paper's Figure 4:\n"
          "                 geometric_bandwidth(0.3), normal_bandwidth(0.5)\n"
@@ -92,6 +94,8 @@ std::vector<std::size_t> run_quality_method(const std::string &name, const Mesh 
   const auto seed = CGAL::parameters::random_seed(random_seed);
   if (name == "default")
     return segment(mesh, charts, seed);
+  if (name == "paper-seeding")
+    return segment(mesh, charts, mp::feature_seeding(false, seed));
   if (name == "auto-count")
     return segment(mesh, msseg::Chart_count_defaults::maximum_number_of_charts,
                    mp::automatic_number_of_charts(true, seed));

@@ -47,7 +47,8 @@ struct Chart_growing_defaults {
   /// a disc of radius h_g is too small to be a face of the part, and merges first.
   static constexpr double least_region_faces = 20;
   /// feature seeding: a mesh with this share of coplanar edges or more is clean (a CAD
-  /// tessellation), where a region of two triangles is a face of the part.
+  /// tessellation), where a region of two triangles is a face of the part and a raw normal
+  /// can be trusted; below it, the mesh counts as noisy in proportion.
   static constexpr double clean_coplanar_share = 0.2;
 };
 
@@ -340,16 +341,17 @@ private:
     if (feature_seeding_) {
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
+      noise_ = 1. - std::min(1., internal::coplanar_edge_share(graph_, data_) /
+                                     Chart_growing_defaults::clean_coplanar_share);
       internal::recover_narrow_features(graph_, data_, normal, h_n,
-                                        Chart_growing_defaults::narrow_feature_sweeps);
+                                        Chart_growing_defaults::narrow_feature_sweeps,
+                                        noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
       region_count_ = internal::label_components(
           graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
             return (normal[a] - normal[b]).squaredNorm() < jump * jump;
           });
       region_normal_ = normal;
-      noise_ = 1. - std::min(1., internal::coplanar_edge_share(graph_, data_) /
-                                     Chart_growing_defaults::clean_coplanar_share);
     }
     return internal::Seeded_growth<Cost, ConcurrencyTag>(
         graph_, std::move(normal), data_.centroid,

@@ -17,10 +17,11 @@ namespace internal {
 /// normal, where that one is closer: mean shift pulls the faces of a feature narrower than its
 /// window into the larger mode beside it, but their raw normals still point the feature's way.
 /// Sweeps, each on the normals of the last, until nothing changes or `sweeps` are done; returns
-/// the faces changed. Then a face still 2 h_n or more from its raw normal takes its raw normal.
+/// the faces changed. Then, with `restore_raw` (a clean mesh), a face still 2 h_n or more from
+/// its raw normal takes its raw normal.
 inline std::size_t recover_narrow_features(const Face_graph &graph, const Face_data &data,
                                            std::vector<Vector3> &normal, double h_n,
-                                           unsigned sweeps) {
+                                           unsigned sweeps, bool restore_raw) {
   std::vector<char> changed(data.size(), 0);
   const double h_n2 = h_n * h_n;
   for (unsigned sweep = 0; sweep < sweeps; ++sweep) {
@@ -51,11 +52,12 @@ inline std::size_t recover_narrow_features(const Face_graph &graph, const Face_d
     if (moved == 0)
       break;
   }
-  // A face still 2 h_n or more from its raw normal, with no neighbour closer, was given a
-  // mode its own geometry contradicts (a small region of a clean mesh that stage 1 pruned
-  // into its surroundings: a hole's wall in a CAD export): it keeps its raw normal.
+  // On a clean mesh, a face still 2 h_n or more from its raw normal, with no neighbour
+  // closer, was given a mode its own geometry contradicts (a small region that stage 1 pruned
+  // into its surroundings: a hole's wall in a CAD export): it keeps its raw normal. On a noisy
+  // mesh noise tilts faces that far, and raw normals there made charts of noise spots.
   const double restore = 2 * h_n;
-  for (std::uint32_t f = 0; f < data.size(); ++f)
+  for (std::uint32_t f = 0; restore_raw && f < data.size(); ++f)
     if (!data.degenerate[f] && (data.normal[f] - normal[f]).norm() >= restore) {
       normal[f] = data.normal[f];
       changed[f] = 1;
