@@ -44,6 +44,17 @@ target_compile_features(msseg INTERFACE cxx_std_17)
 target_link_libraries(msseg INTERFACE CGAL::CGAL Eigen3::Eigen Boost::boost TBB::tbb)
 target_compile_definitions(msseg INTERFACE CGAL_EIGEN3_ENABLED)
 
+# The reading and repair of mesh and label files (include/msseg/io), a component of its own:
+# the segmentation headers take a FaceGraph and never include it.
+add_library(msseg_io INTERFACE)
+add_library(MSSeg::io ALIAS msseg_io)
+set_target_properties(msseg_io PROPERTIES EXPORT_NAME io)
+target_include_directories(msseg_io INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(msseg_io INTERFACE cxx_std_17)
+target_link_libraries(msseg_io INTERFACE CGAL::CGAL Boost::boost)
+
 # CGAL's data folder, shipped by Debian's libcgal-demo, gives the default real meshes.
 set(MSSEG_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
     "CGAL's data archive (Debian package libcgal-demo)")
@@ -66,7 +77,8 @@ if(MSSEG_BUILD_TOOL OR MSSEG_BUILD_BENCH OR MSSEG_BUILD_PYTHON)
   set_target_properties(msseg_tool_common PROPERTIES POSITION_INDEPENDENT_CODE ON
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(msseg_tool_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(msseg_tool_common PUBLIC MSSeg::msseg nlohmann_json::nlohmann_json)
+  target_link_libraries(msseg_tool_common PUBLIC MSSeg::msseg MSSeg::io
+                        nlohmann_json::nlohmann_json)
 endif()
 if(MSSEG_BUILD_TOOL)
   add_subdirectory(src)
@@ -88,7 +100,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/msseg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS msseg EXPORT MSSegTargets)
+install(TARGETS msseg msseg_io EXPORT MSSegTargets)
 install(EXPORT MSSegTargets NAMESPACE MSSeg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MSSeg)
 configure_package_config_file(cmake/MSSegConfig.cmake.in
   "${PROJECT_BINARY_DIR}/MSSegConfig.cmake"

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_from_arrays.h"
 
-#include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
+#include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <pybind11/stl.h>
 
@@ -9,7 +9,7 @@ namespace msseg_python {
 
 Loaded_mesh mesh_from_soup(Soup soup) {
   Loaded_mesh loaded;
-  loaded.report = msseg::polygon_soup_to_triangle_mesh_with_repair(
+  loaded.report = msseg::io::polygon_soup_to_triangle_mesh_with_repair(
       std::move(soup.points), std::move(soup.polygons), loaded.mesh);
   loaded.input_face_to_face = loaded.report.input_face_to_face;
   loaded.repairs = loaded.report.actions;
@@ -41,7 +41,7 @@ py::array_t<long long> face_array(const Mesh &mesh) {
 }
 
 py::dict report_dict(const Loaded_mesh &loaded) {
-  const msseg::Mesh_repair_report &r = loaded.report;
+  const msseg::io::Mesh_repair_report &r = loaded.report;
   py::dict d;
   d["input_vertices"] = r.input_vertices;
   d["input_faces"] = r.input_faces;

@@ -17,7 +17,7 @@ namespace msseg_python {
 using msseg_tool::Loaded_mesh;
 
 /// the repaired triangle mesh of `soup`, with the link from the soup's faces to the mesh's;
-/// throws `msseg::Input_error` (raised as ValueError) for an empty soup, an index out of
+/// throws `msseg::io::Input_error` (raised as ValueError) for an empty soup, an index out of
 /// range, NaN or infinite coordinates, or only degenerate faces.
 Loaded_mesh mesh_from_soup(Soup soup);
 

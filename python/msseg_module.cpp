@@ -6,7 +6,7 @@
 
 #include "exit_codes.h"
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 
 #include <pybind11/pybind11.h>
 
@@ -21,7 +21,7 @@ PYBIND11_MODULE(msseg, m) {
     try {
       if (error)
         std::rethrow_exception(error);
-    } catch (const msseg::Input_error &e) {
+    } catch (const msseg::io::Input_error &e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const msseg_tool::Usage_error &e) {
       PyErr_SetString(PyExc_ValueError, e.what());

@@ -9,7 +9,7 @@
 #include "segmentation_methods.h"
 #include "tool_options.h"
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -53,8 +53,8 @@ std::vector<std::size_t> read_segment_counts(const fs::path &path) {
     std::istringstream words(line);
     long value = 0;
     if (!(words >> value) || value < 0)
-      throw msseg::Input_error("'" + path.string() + "' line " + std::to_string(number) +
-                               ": expected a non-negative segment count");
+      throw msseg::io::Input_error("'" + path.string() + "' line " + std::to_string(number) +
+                                   ": expected a non-negative segment count");
     counts.push_back(std::size_t(value));
   }
   return counts;
@@ -214,7 +214,7 @@ bool run_model(int id, const std::string &counter, const Benchmark_options &o,
   const fs::path root(o.psb_dir);
   const std::string name = std::to_string(id);
   if (std::size_t(id) > segment_counts.size() || segment_counts[id - 1] == 0)
-    throw msseg::Input_error("nSeg-ByModel.txt has no segment count for model " + name);
+    throw msseg::io::Input_error("nSeg-ByModel.txt has no segment count for model " + name);
   const Loaded_mesh loaded = load_mesh((root / "off" / (name + ".off")).string());
   std::vector<std::vector<std::size_t>> references;
   for (int k = 0;; ++k) {

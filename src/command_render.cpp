@@ -8,7 +8,7 @@
 #include "render_png.h"
 #include "tool_options.h"
 
-#include <msseg/read_face_labels.h>
+#include <msseg/io/read_face_labels.h>
 
 #include <boost/program_options.hpp>
 
@@ -205,10 +205,10 @@ int render(const Arguments &args) {
   // Read every label file before the slow part, so that a bad one fails fast.
   std::vector<std::vector<std::size_t>> panel_labels;
   for (const Panel &panel : panels)
-    panel_labels.push_back(
-        panel.labels.empty()
-            ? std::vector<std::size_t>()
-            : msseg::read_face_labels(panel.labels, meshes[panel.mesh].input_face_to_face.size()));
+    panel_labels.push_back(panel.labels.empty()
+                               ? std::vector<std::size_t>()
+                               : msseg::io::read_face_labels(
+                                     panel.labels, meshes[panel.mesh].input_face_to_face.size()));
   const std::vector<Rgb_image> images =
       render_panels(panels, meshes, panel_labels, width, color, options);
   write_png(side_by_side(images), output);

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "evaluation_report.h"
 
-#include <msseg/read_face_labels.h>
+#include <msseg/io/read_face_labels.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -47,7 +47,8 @@ std::vector<std::size_t> mesh_face_labels(const Loaded_mesh &loaded,
 }
 
 std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const std::string &path) {
-  return mesh_face_labels(loaded, msseg::read_face_labels(path, loaded.input_face_to_face.size()));
+  return mesh_face_labels(loaded,
+                          msseg::io::read_face_labels(path, loaded.input_face_to_face.size()));
 }
 
 std::size_t count_segments(const std::vector<std::size_t> &labels) {

@@ -25,7 +25,7 @@ std::vector<std::size_t> mesh_face_labels(const Loaded_mesh &loaded,
                                           const std::vector<std::size_t> &file_labels);
 
 /// reads the `.seg` file `path` (input file order) and maps it to mesh faces; throws
-/// `msseg::Input_error` for a malformed file or a line count other than the input's faces.
+/// `msseg::io::Input_error` for a malformed file or a line count other than the input's faces.
 std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const std::string &path);
 
 /// the number of distinct labels.

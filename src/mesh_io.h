@@ -6,7 +6,7 @@
 
 #include "exit_codes.h"
 
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -31,10 +31,10 @@ struct Loaded_mesh {
   std::vector<std::string> repairs;
   /// the repairs counted one by one (`repairs` is `report.actions`, `input_face_to_face` is
   /// `report.input_face_to_face`).
-  msseg::Mesh_repair_report report;
+  msseg::io::Mesh_repair_report report;
 };
 
-/// reads `path` (OFF, OBJ, PLY or STL) with `msseg::read_triangle_mesh_with_repair()`;
+/// reads `path` (OFF, OBJ, PLY or STL) with `msseg::io::read_triangle_mesh_with_repair()`;
 /// throws `Usage_error` with its one-line message on failure (see doc/robustness.md).
 Loaded_mesh load_mesh(const std::string &path);
 

@@ -3,7 +3,7 @@
 
 #include "segmentation_methods.h"
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 #include <msseg/segment_mesh.h>
 
 #include <algorithm>
@@ -45,7 +45,7 @@ int run_reporting_errors(const std::string &name, const std::function<int()> &bo
     std::cerr << prefix << e.what() << " (see 'msseg " << name << " --help')\n";
   } catch (const Usage_error &e) {
     std::cerr << prefix << e.what() << "\n";
-  } catch (const msseg::Input_error &e) {
+  } catch (const msseg::io::Input_error &e) {
     std::cerr << prefix << e.what() << "\n";
   }
   return exit_usage;

@@ -45,7 +45,7 @@ struct Command_line {
   bool parse(const Arguments &args);
 };
 
-/// runs `body` of the subcommand `name`; a `Usage_error` or `msseg::Input_error` becomes one
+/// runs `body` of the subcommand `name`; a `Usage_error` or `msseg::io::Input_error` becomes one
 /// line "msseg NAME: ..." on stderr and exit status 2 (`Option_error` adds a pointer to --help).
 int run_reporting_errors(const std::string &name, const std::function<int()> &body);
 

@@ -20,7 +20,7 @@ foreach(source ${MSSEG_TEST_SOURCES})
   endif()
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE MSSeg::msseg Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE MSSeg::msseg MSSeg::io Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     MSSEG_CGAL_DATA_DIR="${MSSEG_CGAL_DATA_DIR}"
     MSSEG_SHARED_DATA_DIR="${MSSEG_SHARED_DATA_DIR}")
@@ -36,3 +36,8 @@ foreach(source ${MSSEG_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES LABELS "tool")
   endif()
 endforeach()
+
+# The segmentation headers never include include/msseg/io (a text check, nothing to compile).
+add_test(NAME segmentation_headers_exclude_io
+         COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/msseg
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_io_boundary.cmake)

@@ -5,17 +5,20 @@
 #define BOOST_TEST_MODULE polygon_soup_to_triangle_mesh_with_repair
 #include <boost/test/unit_test.hpp>
 
-#include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
+#include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -45,8 +48,8 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_every_step) {
       {5, 1, 2},    // collapses to (1 2) once 5 merges into 1: dropped (step 2)
   };
   Mesh mesh;
-  const msseg::Mesh_repair_report report =
-      msseg::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
+  const msseg::io::Mesh_repair_report report =
+      msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
   BOOST_CHECK_EQUAL(report.input_vertices, 7u);
   BOOST_CHECK_EQUAL(report.input_faces, 7u);
   BOOST_CHECK_EQUAL(report.merged_duplicate_vertices, 1u);
@@ -79,8 +82,8 @@ BOOST_AUTO_TEST_CASE(a_pentagon_whose_projection_crosses_itself_gets_a_fan) {
   const std::vector<Point> points = {Point(2, 2, 1), Point(1, 1, 1), Point(0, 2, 0), Point(0, 0, 0),
                                      Point(1, 2, 1)};
   Mesh mesh;
-  const msseg::Mesh_repair_report report =
-      msseg::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
+  const msseg::io::Mesh_repair_report report =
+      msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
   BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
   BOOST_REQUIRE_EQUAL(num_faces(mesh), 3u);
   std::vector<std::vector<std::size_t>> triangles;
@@ -101,7 +104,7 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_vertex_point_map)
   Mesh mesh;
   std::map<Mesh::Vertex_index, Point> store;
   boost::associative_property_map<std::map<Mesh::Vertex_index, Point>> vpm(store);
-  const msseg::Mesh_repair_report report = msseg::polygon_soup_to_triangle_mesh_with_repair(
+  const msseg::io::Mesh_repair_report report = msseg::io::polygon_soup_to_triangle_mesh_with_repair(
       square_and_apex, polygons, mesh, CGAL::parameters::vertex_point_map(vpm));
   BOOST_CHECK(report.empty());
   BOOST_REQUIRE_EQUAL(store.size(), 5u);
@@ -114,8 +117,8 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_errors) {
   Mesh mesh;
   auto message = [&](const std::vector<Point> &points, const Polygons &polygons) {
     try {
-      msseg::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
-    } catch (const msseg::Input_error &e) {
+      msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, polygons, mesh);
+    } catch (const msseg::io::Input_error &e) {
       return std::string(e.what());
     }
     return std::string();
@@ -128,4 +131,34 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_errors) {
                     "every face is degenerate (2 faces with fewer than 3 distinct vertices)");
   BOOST_CHECK_EQUAL(message({Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)}, {{0, 1, 2}}),
                     "every face has zero area (1 face with collinear vertices)");
+}
+
+// The repair's own test of an oriented manifold (the skip of step 6, and the check after it)
+// must agree with CGAL's `is_polygon_soup_a_polygon_mesh()` on every kind of soup.
+BOOST_AUTO_TEST_CASE(oriented_manifold_test_agrees_with_CGAL) {
+  using Triangles = std::vector<std::array<std::size_t, 3>>;
+  const Triangles tetrahedron = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  Triangles flipped = tetrahedron;
+  std::swap(flipped[3][0], flipped[3][1]);
+  Triangles fin = tetrahedron; // a third face on edge 0-1
+  fin.push_back({1, 0, 4});
+  Triangles pinched = tetrahedron; // a second tetrahedron sharing vertex 0 only
+  for (const auto &t : tetrahedron)
+    pinched.push_back(
+        {t[0] == 0 ? 0 : t[0] + 3, t[1] == 0 ? 0 : t[1] + 3, t[2] == 0 ? 0 : t[2] + 3});
+  const Triangles open_fan = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+  const Triangles bowtie = {{0, 1, 2}, {0, 3, 4}}; // two triangles meeting at vertex 0
+  const Triangles twin = {{0, 1, 2}, {0, 1, 2}};
+  const std::vector<std::pair<const char *, Triangles>> soups = {
+      {"tetrahedron", tetrahedron},     {"one face flipped", flipped}, {"fin", fin},
+      {"pinched vertex", pinched},      {"open fan", open_fan},        {"bowtie", bowtie},
+      {"the same triangle twice", twin}};
+  for (const auto &[name, triangles] : soups) {
+    std::size_t vertices = 0;
+    for (const auto &t : triangles)
+      vertices = std::max({vertices, t[0] + 1, t[1] + 1, t[2] + 1});
+    BOOST_TEST(msseg::io::internal::is_oriented_manifold_triangle_soup(vertices, triangles) ==
+                   CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(triangles),
+               name);
+  }
 }

@@ -4,7 +4,7 @@
 
 #include "metric_strips.h"
 
-#include <msseg/read_face_labels.h>
+#include <msseg/io/read_face_labels.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -33,8 +33,8 @@ std::string seg_error(const std::string &name, const std::string &contents, std:
   const auto path = temporary_file(name, contents);
   std::string message;
   try {
-    msseg::read_face_labels(path.string(), faces);
-  } catch (const msseg::Input_error &e) {
+    msseg::io::read_face_labels(path.string(), faces);
+  } catch (const msseg::io::Input_error &e) {
     message = e.what();
   }
   std::filesystem::remove(path);
@@ -49,7 +49,7 @@ std::string seg_error(const std::string &name, const std::string &contents, std:
 
 BOOST_AUTO_TEST_CASE(read_face_labels_reads_psb_files) {
   std::istringstream in("0\n1\r\n  3 \n2\n\n\n");
-  const std::vector<std::size_t> labels = msseg::read_face_labels(in, 4, "in.seg");
+  const std::vector<std::size_t> labels = msseg::io::read_face_labels(in, 4, "in.seg");
   BOOST_TEST(labels == (std::vector<std::size_t>{0, 1, 3, 2}), boost::test_tools::per_element());
 }
 
@@ -57,9 +57,9 @@ BOOST_AUTO_TEST_CASE(write_face_labels_round_trip) {
   Mesh mesh = six_faces();
   auto s = labels(mesh, issue_reference, "f:s");
   const auto path = temporary_file("round_trip.seg", "");
-  msseg::write_face_labels(path.string(), mesh, s);
+  msseg::io::write_face_labels(path.string(), mesh, s);
   auto read = mesh.add_property_map<face_descriptor, int>("f:read", -1).first;
-  msseg::read_face_labels(path.string(), mesh, read);
+  msseg::io::read_face_labels(path.string(), mesh, read);
   std::filesystem::remove(path);
   for (face_descriptor f : faces(mesh))
     BOOST_TEST(read[f] == s[f]);
@@ -79,5 +79,6 @@ BOOST_AUTO_TEST_CASE(read_face_labels_malformed_files) {
   const std::string many = seg_error("many.seg", "0\n1\n2\n3\n", 3);
   BOOST_TEST(many.find("line 4") != std::string::npos);
   BOOST_TEST(many.find("3 faces") != std::string::npos);
-  BOOST_CHECK_THROW(msseg::read_face_labels("/nonexistent/msseg.seg", 3), msseg::Input_error);
+  BOOST_CHECK_THROW(msseg::io::read_face_labels("/nonexistent/msseg.seg", 3),
+                    msseg::io::Input_error);
 }

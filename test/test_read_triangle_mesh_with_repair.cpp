@@ -5,7 +5,7 @@
 #define BOOST_TEST_MODULE read_triangle_mesh_with_repair
 #include <boost/test/unit_test.hpp>
 
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
@@ -56,13 +56,13 @@ struct Temp_dir {
 struct Loaded {
   Mesh mesh;
   std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
+  msseg::io::Mesh_repair_report report;
 };
 
 Loaded load(const std::string &name, const std::string &contents) {
   Temp_dir dir;
   Loaded l;
-  l.report = msseg::read_triangle_mesh_with_repair(dir.write(name, contents), l.mesh);
+  l.report = msseg::io::read_triangle_mesh_with_repair(dir.write(name, contents), l.mesh);
   l.map = l.report.input_face_to_face;
   return l;
 }
@@ -71,7 +71,7 @@ Loaded load(const std::string &name, const std::string &contents) {
 std::string error_of(const std::string &name, const std::string &contents) {
   try {
     load(name, contents);
-  } catch (const msseg::Input_error &e) {
+  } catch (const msseg::io::Input_error &e) {
     return e.what();
   }
   return "";
@@ -108,9 +108,9 @@ const std::string tetrahedron = "OFF\n4 4 0\n" + tetrahedron_vertices + tetrahed
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_missing_file) {
   Mesh mesh;
   try {
-    msseg::read_triangle_mesh_with_repair("/nonexistent/msseg/mesh.off", mesh);
+    msseg::io::read_triangle_mesh_with_repair("/nonexistent/msseg/mesh.off", mesh);
     BOOST_FAIL("no error");
-  } catch (const msseg::Input_error &e) {
+  } catch (const msseg::io::Input_error &e) {
     BOOST_CHECK_EQUAL(std::string(e.what()),
                       "cannot read '/nonexistent/msseg/mesh.off': no such file");
   }
@@ -121,9 +121,9 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_directory) {
   fs::create_directory(dir.path / "folder.off");
   Mesh mesh;
   BOOST_CHECK_EXCEPTION(
-      msseg::read_triangle_mesh_with_repair((dir.path / "folder.off").string(), mesh),
-      msseg::Input_error,
-      [](const msseg::Input_error &e) { return contains(e.what(), "it is a directory"); });
+      msseg::io::read_triangle_mesh_with_repair((dir.path / "folder.off").string(), mesh),
+      msseg::io::Input_error,
+      [](const msseg::io::Input_error &e) { return contains(e.what(), "it is a directory"); });
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {
@@ -373,7 +373,8 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
       "property double z\nelement face 2\nproperty list uchar int vertex_indices\n"
       "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 0 1\n");
-  msseg::Mesh_repair_report report = msseg::read_triangle_mesh_with_repair(ply, "PLY", mesh);
+  msseg::io::Mesh_repair_report report =
+      msseg::io::read_triangle_mesh_with_repair(ply, "PLY", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 2u);
   BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 0}));
   BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
@@ -389,12 +390,13 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_stream_formats) {
   const std::int32_t ids[3] = {0, 1, 2};
   bin.append(reinterpret_cast<const char *>(ids), sizeof ids);
   std::istringstream binary(bin);
-  report = msseg::read_triangle_mesh_with_repair(binary, ".ply", mesh);
+  report = msseg::io::read_triangle_mesh_with_repair(binary, ".ply", mesh);
   BOOST_CHECK_EQUAL(num_faces(mesh), 1u);
   BOOST_CHECK(report.empty());
 
   std::istringstream off(tetrahedron);
-  BOOST_CHECK_THROW(msseg::read_triangle_mesh_with_repair(off, "gltf", mesh), msseg::Input_error);
+  BOOST_CHECK_THROW(msseg::io::read_triangle_mesh_with_repair(off, "gltf", mesh),
+                    msseg::io::Input_error);
 }
 
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_polyhedron) {
@@ -402,8 +404,8 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_polyhedron) {
   const std::string soup = "OFF\n4 6 0\n" + tetrahedron_vertices +
                            "3 0 2 1\n3 0 0 3\n3 0 1 3\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   Polyhedron polyhedron;
-  const msseg::Mesh_repair_report report =
-      msseg::read_triangle_mesh_with_repair(dir.write("p.off", soup), polyhedron);
+  const msseg::io::Mesh_repair_report report =
+      msseg::io::read_triangle_mesh_with_repair(dir.write("p.off", soup), polyhedron);
   BOOST_CHECK_EQUAL(num_faces(polyhedron), 4u);
   BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 1, 1, 1, 2, 3}));
   // faces(polyhedron) is in insertion order: face 2 is the soup's (1 2 3)

@@ -5,7 +5,7 @@
 #define BOOST_TEST_MODULE shared_load_real_meshes
 #include "shared_data_main.h"
 
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -41,13 +41,13 @@ const std::map<std::string, Expected> meshes = {
 struct Loaded {
   Mesh mesh;
   std::vector<std::size_t> map;
-  msseg::Mesh_repair_report report;
+  msseg::io::Mesh_repair_report report;
 };
 
 Loaded load(const std::string &name) {
   Loaded l;
-  l.report = msseg::read_triangle_mesh_with_repair(msseg_test::shared_data_dir() + "meshes/" + name,
-                                                   l.mesh);
+  l.report = msseg::io::read_triangle_mesh_with_repair(
+      msseg_test::shared_data_dir() + "meshes/" + name, l.mesh);
   l.map = l.report.input_face_to_face;
   BOOST_TEST_MESSAGE(name << ": " << l.report.summary());
   BOOST_CHECK_EQUAL(l.report.input_faces, meshes.at(name).faces);
@@ -140,7 +140,7 @@ BOOST_AUTO_TEST_CASE(shared_load_real_meshes_stanford_bunny_unreferenced_vertice
 
 BOOST_AUTO_TEST_CASE(shared_load_real_meshes_polyhedron) {
   CGAL::Polyhedron_3<Kernel> polyhedron;
-  const msseg::Mesh_repair_report report = msseg::read_triangle_mesh_with_repair(
+  const msseg::io::Mesh_repair_report report = msseg::io::read_triangle_mesh_with_repair(
       msseg_test::shared_data_dir() + "meshes/crank.off", polyhedron);
   BOOST_CHECK_EQUAL(num_faces(polyhedron), 100016u);
   BOOST_CHECK_EQUAL(report.removed_duplicate_faces, 12u);

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Issue 6, "done when": every mesh of ../shared/data/meshes and every PSB mesh of
-// ../shared/data/psb/off loads through msseg::read_triangle_mesh_with_repair and segments with
+// ../shared/data/psb/off loads through msseg::io::read_triangle_mesh_with_repair and segments with
 // N_c = 20 without error. Each result keeps the invariants of test_segment_properties: every
 // face labelled, ids contiguous, charts edge-connected, a stop reason within the iteration
 // limit, one label per face of the file. Determinism (a second run) and Surface_mesh versus
@@ -15,7 +15,7 @@
 #include "segmentation_checks.h"
 #include "shapes.h"
 
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 #include <msseg/segment_mesh.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -79,8 +79,8 @@ void segment_file(const std::string &path, Summary &summary) {
   CGAL::Real_timer timer;
   timer.start();
   Surface_mesh mesh;
-  msseg::Mesh_repair_report report;
-  BOOST_REQUIRE_NO_THROW(report = msseg::read_triangle_mesh_with_repair(path, mesh));
+  msseg::io::Mesh_repair_report report;
+  BOOST_REQUIRE_NO_THROW(report = msseg::io::read_triangle_mesh_with_repair(path, mesh));
   const std::vector<std::size_t> &input_face_to_face = report.input_face_to_face;
   BOOST_TEST(input_face_to_face.size() == report.input_faces, name);
   BOOST_TEST(CGAL::is_valid_polygon_mesh(mesh), name);
@@ -123,7 +123,8 @@ void segment_file(const std::string &path, Summary &summary) {
     BOOST_TEST(run(mesh, again_stats, again_count) == chart, name << ": second run differs");
     BOOST_TEST(again_count == count, name);
     Polyhedron poly;
-    const msseg::Mesh_repair_report poly_report = msseg::read_triangle_mesh_with_repair(path, poly);
+    const msseg::io::Mesh_repair_report poly_report =
+        msseg::io::read_triangle_mesh_with_repair(path, poly);
     BOOST_TEST(poly_report.input_face_to_face == input_face_to_face, name);
     std::map<Polyhedron::Facet_const_handle, std::size_t> store;
     BOOST_TEST(msseg::segment_mesh(poly, charts_wanted, boost::make_assoc_property_map(store)) ==

@@ -2,10 +2,10 @@
 //
 // libFuzzer target: bytes -> read_triangle_mesh_with_repair (PLY when they start with "ply",
 // OFF otherwise) -> invariants of the result -> segment_mesh on small meshes. Any crash,
-// sanitizer report, hang, or exception other than msseg::Input_error (bad input) and
+// sanitizer report, hang, or exception other than msseg::io::Input_error (bad input) and
 // std::invalid_argument (segment_mesh's refusal) is a finding. scripts/ci_hardening.sh
 // builds and runs it.
-#include <msseg/read_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 #if __has_include(<msseg/segment_mesh.h>)
 #include <msseg/segment_mesh.h>
 #define MSSEG_FUZZ_SEGMENT 1
@@ -42,10 +42,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   const std::string format = bytes.compare(0, 3, "ply") == 0 ? "ply" : "off";
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   Mesh mesh;
-  msseg::Mesh_repair_report report;
+  msseg::io::Mesh_repair_report report;
   try {
-    report = msseg::read_triangle_mesh_with_repair(in, format, mesh);
-  } catch (const msseg::Input_error &e) {
+    report = msseg::io::read_triangle_mesh_with_repair(in, format, mesh);
+  } catch (const msseg::io::Input_error &e) {
     const std::string message = e.what();
     require(!message.empty() && message.find('\n') == std::string::npos, "one-line message");
     return 0;

@@ -2,14 +2,14 @@
 //
 // What loading a mesh changed: counts, one line per repair, and the link from every face of
 // the file to the mesh face that carries its label. doc/robustness.md lists every repair.
-#ifndef MSSEG_MESH_REPAIR_REPORT_H
-#define MSSEG_MESH_REPAIR_REPORT_H
+#ifndef MSSEG_IO_MESH_REPAIR_REPORT_H
+#define MSSEG_IO_MESH_REPAIR_REPORT_H
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 
 /// what `read_triangle_mesh_with_repair()` and `polygon_soup_to_triangle_mesh_with_repair()`
 /// changed, counted; `actions` has one line per repair that happened (what and how many), in
@@ -51,6 +51,6 @@ struct Mesh_repair_report {
   }
 };
 
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_MESH_REPAIR_REPORT_H
+#endif // MSSEG_IO_MESH_REPAIR_REPORT_H

@@ -7,10 +7,10 @@
 // entries were read past the numbers of a line); this one refuses all of that with one-line
 // messages and reads the same numbers: coordinates with `std::from_chars`, correctly rounded
 // like the `strtod` behind `operator>>`, and indices as CGAL did, as doubles cast to size_t.
-#ifndef MSSEG_INTERNAL_PARSE_OFF_TEXT_H
-#define MSSEG_INTERNAL_PARSE_OFF_TEXT_H
+#ifndef MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H
+#define MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H
 
-#include <msseg/internal/text_cursor.h>
+#include <msseg/io/internal/text_cursor.h>
 
 #include <algorithm>
 #include <array>
@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// reads the header keyword at `in` (after comments), refusing homogeneous, n-dimensional
@@ -185,7 +185,7 @@ inline void read_OFF_face_lines(Text_cursor &in, std::size_t nf, std::size_t nv,
 /// (`COFF`, `NOFF`, `STOFF`, ...) are ignored; binary, homogeneous and n-dimensional OFF are
 /// refused. Returns false where CGAL's `read_OFF()` failed on such text: a file without faces
 /// whose last vertex line ends without a line break (its stream hit the end in that line).
-/// \throws msseg::Input_error naming the problem and the line.
+/// \throws msseg::io::Input_error naming the problem and the line.
 template <class Point>
 bool parse_OFF_text(const std::string &text, std::vector<Point> &points,
                     std::vector<std::vector<std::size_t>> &polygons) {
@@ -201,6 +201,6 @@ bool parse_OFF_text(const std::string &text, std::vector<Point> &points,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_PARSE_OFF_TEXT_H
+#endif // MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H

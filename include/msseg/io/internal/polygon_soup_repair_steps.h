@@ -7,13 +7,13 @@
 // `merge_duplicate_polygons_in_polygon_soup()` erase polygons (shifting the rest) and
 // `split_pinched_polygons_in_polygon_soup()` appends pieces at the end, each returning only a
 // count, so nothing says which input polygon became which triangle. Steps 2 and 4 are msseg's.
-#ifndef MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
-#define MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#ifndef MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#define MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
 
-#include <msseg/Mesh_repair_report.h>
-#include <msseg/input_error.h>
-#include <msseg/internal/text_cursor.h>
-#include <msseg/internal/triangles_around_vertices.h>
+#include <msseg/io/Mesh_repair_report.h>
+#include <msseg/io/input_error.h>
+#include <msseg/io/internal/text_cursor.h>
+#include <msseg/io/internal/triangles_around_vertices.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -40,7 +40,7 @@
 #include <utility>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 using Triangle = std::array<std::size_t, 3>;
@@ -341,7 +341,9 @@ void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &tri
     report.actions.push_back("split " +
                              plural(report.non_manifold_vertices, "non-manifold vertex") +
                              ", adding " + plural(report.added_vertex_copies, "vertex copy"));
-  if (!PMP::is_polygon_soup_a_polygon_mesh(triangles))
+  // The test of PMP::is_polygon_soup_a_polygon_mesh(), which took as long as the orientation
+  // itself on crank (0.33-0.52 s against 0.02 s; doc/robustness.md).
+  if (!is_oriented_manifold_triangle_soup(points.size(), triangles))
     throw std::logic_error("msseg: the oriented soup is not a polygon mesh");
 }
 
@@ -362,6 +364,6 @@ void count_zero_area_triangles(const std::vector<Point> &points,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#endif // MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H

@@ -2,10 +2,10 @@
 //
 // Scanning the text of a mesh file the way CGAL's ASCII readers do, for the byte checks that
 // run before them: words, counts, numbers, and a cursor that knows its line for the messages.
-#ifndef MSSEG_INTERNAL_TEXT_CURSOR_H
-#define MSSEG_INTERNAL_TEXT_CURSOR_H
+#ifndef MSSEG_IO_INTERNAL_TEXT_CURSOR_H
+#define MSSEG_IO_INTERNAL_TEXT_CURSOR_H
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 
 #include <cctype>
 #include <cerrno>
@@ -18,7 +18,7 @@
 #include <system_error>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// throws the one-line `Input_error` "not a valid `format` file: `what`".
@@ -171,6 +171,6 @@ inline std::string plural(std::size_t n, const std::string &word) {
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_TEXT_CURSOR_H
+#endif // MSSEG_IO_INTERNAL_TEXT_CURSOR_H

@@ -2,10 +2,10 @@
 //
 // The Princeton Segmentation Benchmark's `.seg` format: plain text, one non-negative integer
 // label per line, one line per face, in the face order of the mesh file.
-#ifndef MSSEG_READ_FACE_LABELS_H
-#define MSSEG_READ_FACE_LABELS_H
+#ifndef MSSEG_IO_READ_FACE_LABELS_H
+#define MSSEG_IO_READ_FACE_LABELS_H
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 inline std::string seg_line_error(const std::string &name, std::size_t line,
@@ -42,7 +42,7 @@ inline std::string quoted_excerpt(const std::string &text) {
 /// \param number_of_faces the number of faces of the mesh, which must equal the number of labels
 /// \param name the file name quoted in error messages
 /// \returns the labels, the k-th for the k-th face of the mesh file
-/// \throws msseg::Input_error with a one-line message naming `name` and the line, for a
+/// \throws msseg::io::Input_error with a one-line message naming `name` and the line, for a
 ///         malformed line, a negative label, a label count other than `number_of_faces`, or
 ///         a read error
 inline std::vector<std::size_t> read_face_labels(std::istream &in, std::size_t number_of_faces,
@@ -99,7 +99,7 @@ inline std::vector<std::size_t> read_face_labels(std::istream &in, std::size_t n
 /// \param filename the file to read, also quoted in error messages
 /// \param number_of_faces the number of faces of the mesh, which must equal the number of labels
 /// \returns the labels, the k-th for the k-th face of the mesh file
-/// \throws msseg::Input_error as the stream overload, and when the file cannot be opened
+/// \throws msseg::io::Input_error as the stream overload, and when the file cannot be opened
 inline std::vector<std::size_t> read_face_labels(const std::string &filename,
                                                  std::size_t number_of_faces) {
   std::ifstream in(filename);
@@ -117,7 +117,7 @@ inline std::vector<std::size_t> read_face_labels(const std::string &filename,
 /// \param filename the file to read
 /// \param g the mesh, whose face count the file must match
 /// \param[out] labels receives the label of every face
-/// \throws msseg::Input_error as the file overload
+/// \throws msseg::io::Input_error as the file overload
 template <class FaceListGraph, class FaceLabelMap>
 void read_face_labels(const std::string &filename, const FaceListGraph &g, FaceLabelMap labels) {
   using Label = typename boost::property_traits<FaceLabelMap>::value_type;
@@ -162,6 +162,6 @@ void write_face_labels(const std::string &filename, const FaceListGraph &g, Face
   write_face_labels(filename, values);
 }
 
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_READ_FACE_LABELS_H
+#endif // MSSEG_IO_READ_FACE_LABELS_H

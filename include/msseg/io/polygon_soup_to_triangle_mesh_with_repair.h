@@ -2,12 +2,12 @@
 //
 // Repairing a polygon soup into a triangle mesh, keeping for every polygon the face of the
 // mesh that carries its label. doc/robustness.md lists every repair and every error.
-#ifndef MSSEG_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H
-#define MSSEG_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H
+#ifndef MSSEG_IO_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H
+#define MSSEG_IO_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H
 
-#include <msseg/Mesh_repair_report.h>
-#include <msseg/input_error.h>
-#include <msseg/internal/polygon_soup_repair_steps.h>
+#include <msseg/io/Mesh_repair_report.h>
+#include <msseg/io/input_error.h>
+#include <msseg/io/internal/polygon_soup_repair_steps.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 
 /// coordinates beyond this magnitude are rejected: products of up to six coordinates
 /// (squared areas, squared kernel distances, covariance entries) must stay below DBL_MAX.
@@ -69,7 +69,7 @@ constexpr double max_input_coordinate = 1e50;
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \throws msseg::Input_error with a one-line message for an empty soup, an index out of
+/// \throws msseg::io::Input_error with a one-line message for an empty soup, an index out of
 ///         range, a NaN, infinite or too large coordinate (see `max_input_coordinate`), a
 ///         soup whose every polygon is degenerate, or one whose every triangle has zero area.
 template <class PolygonMesh, class Point,
@@ -103,6 +103,6 @@ Mesh_repair_report polygon_soup_to_triangle_mesh_with_repair(
   return report;
 }
 
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H
+#endif // MSSEG_IO_POLYGON_SOUP_TO_TRIANGLE_MESH_WITH_REPAIR_H

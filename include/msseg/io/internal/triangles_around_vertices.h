@@ -4,8 +4,8 @@
 // the soup repair asks of them cheaply before the expensive CGAL steps: which triangles repeat
 // an earlier one, and whether the soup is already an oriented manifold (then
 // `orient_polygon_soup()` would change nothing, and is skipped).
-#ifndef MSSEG_INTERNAL_TRIANGLES_AROUND_VERTICES_H
-#define MSSEG_INTERNAL_TRIANGLES_AROUND_VERTICES_H
+#ifndef MSSEG_IO_INTERNAL_TRIANGLES_AROUND_VERTICES_H
+#define MSSEG_IO_INTERNAL_TRIANGLES_AROUND_VERTICES_H
 
 #include <algorithm>
 #include <array>
@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// the triangles around each vertex: those of vertex v are
@@ -135,6 +135,6 @@ bool is_oriented_manifold_triangle_soup(std::size_t number_of_vertices,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_TRIANGLES_AROUND_VERTICES_H
+#endif // MSSEG_IO_INTERNAL_TRIANGLES_AROUND_VERTICES_H

@@ -5,10 +5,10 @@
 // any `element` calls `back()` on an empty vector, and a coordinate declared as an integer
 // dereferences a null pointer. The header is parsed first, then the ASCII or binary data is
 // walked so that every list length is bounded by what remains of the file.
-#ifndef MSSEG_INTERNAL_CHECK_PLY_BYTES_H
-#define MSSEG_INTERNAL_CHECK_PLY_BYTES_H
+#ifndef MSSEG_IO_INTERNAL_CHECK_PLY_BYTES_H
+#define MSSEG_IO_INTERNAL_CHECK_PLY_BYTES_H
 
-#include <msseg/internal/text_cursor.h>
+#include <msseg/io/internal/text_cursor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// a property of a PLY element, as declared in the header.
@@ -251,7 +251,7 @@ inline void check_PLY_binary_data(const std::string &bytes, const Ply_header &he
 
 /// checks a PLY file's header and walks its data, so that CGAL's reader meets no undefined
 /// or unbounded case: every list length is checked against the bytes (or words) that remain.
-/// \throws msseg::Input_error naming the problem.
+/// \throws msseg::io::Input_error naming the problem.
 inline void check_PLY_bytes(const std::string &bytes) {
   const Ply_header header = read_PLY_header(bytes);
   if (header.ascii)
@@ -261,6 +261,6 @@ inline void check_PLY_bytes(const std::string &bytes) {
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_CHECK_PLY_BYTES_H
+#endif // MSSEG_IO_INTERNAL_CHECK_PLY_BYTES_H

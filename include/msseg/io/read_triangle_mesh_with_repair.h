@@ -4,16 +4,16 @@
 // bytes in memory (OFF and plain OBJ with msseg's checking parsers, PLY checked then read by
 // CGAL, STL and other OBJ by CGAL) and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
 // doc/robustness.md lists every repair, every error and every documented result.
-#ifndef MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
-#define MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
+#ifndef MSSEG_IO_READ_TRIANGLE_MESH_WITH_REPAIR_H
+#define MSSEG_IO_READ_TRIANGLE_MESH_WITH_REPAIR_H
 
-#include <msseg/Mesh_repair_report.h>
-#include <msseg/input_error.h>
-#include <msseg/internal/check_PLY_bytes.h>
-#include <msseg/internal/explain_reader_failure.h>
-#include <msseg/internal/parse_OBJ_text.h>
-#include <msseg/internal/parse_OFF_text.h>
-#include <msseg/polygon_soup_to_triangle_mesh_with_repair.h>
+#include <msseg/io/Mesh_repair_report.h>
+#include <msseg/io/input_error.h>
+#include <msseg/io/internal/check_PLY_bytes.h>
+#include <msseg/io/internal/explain_reader_failure.h>
+#include <msseg/io/internal/parse_OBJ_text.h>
+#include <msseg/io/internal/parse_OFF_text.h>
+#include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
@@ -35,7 +35,7 @@
 #include <utility>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 inline std::string lower_extension(std::string format) {
@@ -134,7 +134,7 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \throws msseg::Input_error as the path overload, without the path.
+/// \throws msseg::io::Input_error as the path overload, without the path.
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Mesh_repair_report
 read_triangle_mesh_with_repair(std::istream &in, const std::string &format, PolygonMesh &mesh,
@@ -189,7 +189,7 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \throws msseg::Input_error with a one-line message starting with the path, for a missing
+/// \throws msseg::io::Input_error with a one-line message starting with the path, for a missing
 ///         or unreadable file, a directory, an empty file, an unknown extension, malformed or
 ///         truncated content, NaN, infinite or too large coordinates, indices out of range,
 ///         no faces, or only degenerate faces.
@@ -217,6 +217,6 @@ read_triangle_mesh_with_repair(const std::string &path, PolygonMesh &mesh,
   }
 }
 
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_READ_TRIANGLE_MESH_WITH_REPAIR_H
+#endif // MSSEG_IO_READ_TRIANGLE_MESH_WITH_REPAIR_H

@@ -7,10 +7,10 @@
 // behind `operator>>`). Any other line, or a file that reader would refuse, makes it give up,
 // and the caller runs CGAL's reader, whose quirks (an index read by `operator>>` into an int,
 // then `ignore(256, ' ')`) stay where they are.
-#ifndef MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
-#define MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
+#ifndef MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H
+#define MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H
 
-#include <msseg/internal/text_cursor.h>
+#include <msseg/io/internal/text_cursor.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// reads the index of the `f` line word `word` as `operator>>` into an int reads it, when the
@@ -105,6 +105,6 @@ bool parse_plain_OBJ_text(const std::string &text, std::vector<Point> &points,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_PARSE_OBJ_TEXT_H
+#endif // MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H

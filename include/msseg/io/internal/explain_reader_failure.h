@@ -2,17 +2,17 @@
 //
 // Naming the problem after one of CGAL's readers failed: they return `false` for NaN or
 // infinite tokens and for OBJ indices out of range without saying why.
-#ifndef MSSEG_INTERNAL_EXPLAIN_READER_FAILURE_H
-#define MSSEG_INTERNAL_EXPLAIN_READER_FAILURE_H
+#ifndef MSSEG_IO_INTERNAL_EXPLAIN_READER_FAILURE_H
+#define MSSEG_IO_INTERNAL_EXPLAIN_READER_FAILURE_H
 
-#include <msseg/internal/text_cursor.h>
+#include <msseg/io/internal/text_cursor.h>
 
 #include <cstddef>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// on a failed ASCII read, names a NaN or infinite token if there is one (CGAL's readers
@@ -75,6 +75,6 @@ inline void throw_if_OBJ_index_out_of_range(const std::string &bytes) {
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_EXPLAIN_READER_FAILURE_H
+#endif // MSSEG_IO_INTERNAL_EXPLAIN_READER_FAILURE_H

@@ -1,0 +1,16 @@
+# The segmentation headers (include/msseg outside io/) never include the io component: they
+# take a FaceGraph and leave reading files to the caller (issue 29). Run with -DHEADERS=<dir>.
+file(GLOB_RECURSE headers "${HEADERS}/*.h")
+set(offenders "")
+foreach(header ${headers})
+  if(header MATCHES "/msseg/io/")
+    continue()
+  endif()
+  file(STRINGS "${header}" lines REGEX "#include <msseg/io/")
+  if(lines)
+    list(APPEND offenders "${header}: ${lines}")
+  endif()
+endforeach()
+if(offenders)
+  message(FATAL_ERROR "segmentation headers include the io component:\n${offenders}")
+endif()
