@@ -1,6 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "array_conversion.h"
 
+#include <msseg/io/input_error.h>
+
 #include <stdexcept>
 
 namespace msseg_python {
@@ -35,6 +37,41 @@ bool is_integer(const py::array &a) {
   return a.dtype().kind() == 'i' || a.dtype().kind() == 'u';
 }
 
+/// the rows of the signed integer array `faces`. A negative index wraps to a huge size_t,
+/// which the repair reports as written ("-1").
+std::vector<std::vector<std::size_t>> signed_polygons(const py::array &faces) {
+  using Indices = py::array_t<long long, py::array::c_style | py::array::forcecast>;
+  const Indices f = Indices::ensure(faces);
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(std::size_t(f.shape(0)));
+  const long long *q = f.data();
+  for (py::ssize_t i = 0; i < f.shape(0); ++i, q += 3)
+    polygons.push_back({std::size_t(q[0]), std::size_t(q[1]), std::size_t(q[2])});
+  return polygons;
+}
+
+/// the rows of the unsigned integer array `faces`, read as uint64 (a signed read would make
+/// 2^63 + 5 negative); an index of `vertices` or more is refused here, as written, in the
+/// repair's words (the repair would show such a size_t as a negative index).
+std::vector<std::vector<std::size_t>> unsigned_polygons(const py::array &faces,
+                                                        std::size_t vertices) {
+  using Indices = py::array_t<unsigned long long, py::array::c_style | py::array::forcecast>;
+  const Indices f = Indices::ensure(faces);
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(std::size_t(f.shape(0)));
+  const unsigned long long *q = f.data();
+  for (py::ssize_t i = 0; i < f.shape(0); ++i, q += 3) {
+    for (int c = 0; c < 3 && vertices > 0; ++c)
+      if (q[c] >= vertices)
+        throw msseg::io::Input_error("face " + std::to_string(i) + " has vertex index " +
+                                     std::to_string(q[c]) + ", out of range (" +
+                                     std::to_string(vertices) +
+                                     (vertices == 1 ? " vertex)" : " vertices)"));
+    polygons.push_back({std::size_t(q[0]), std::size_t(q[1]), std::size_t(q[2])});
+  }
+  return polygons;
+}
+
 } // namespace
 
 Soup soup_from_arrays(const py::handle &V, const py::handle &F) {
@@ -51,19 +88,16 @@ Soup soup_from_arrays(const py::handle &V, const py::handle &F) {
   require_columns(faces, "F", "m");
   // forcecast converts float32 and integers to float64 and copies strided arrays.
   using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
-  using Indices = py::array_t<long long, py::array::c_style | py::array::forcecast>;
   const Doubles v = Doubles::ensure(vertices);
-  const Indices f = Indices::ensure(faces);
   Soup soup;
   soup.points.reserve(std::size_t(v.shape(0)));
   const double *p = v.data();
   for (py::ssize_t i = 0; i < v.shape(0); ++i, p += 3)
     soup.points.emplace_back(p[0], p[1], p[2]);
-  soup.polygons.reserve(std::size_t(f.shape(0)));
-  const long long *q = f.data();
-  // A negative index wraps to a huge size_t, which the repair reports as written ("-1").
-  for (py::ssize_t i = 0; i < f.shape(0); ++i, q += 3)
-    soup.polygons.push_back({std::size_t(q[0]), std::size_t(q[1]), std::size_t(q[2])});
+  if (faces.dtype().kind() == 'u')
+    soup.polygons = unsigned_polygons(faces, soup.points.size());
+  else
+    soup.polygons = signed_polygons(faces);
   return soup;
 }
 
@@ -75,9 +109,16 @@ std::vector<std::size_t> labels_from_array(const py::handle &labels, std::size_t
   if (a.ndim() != 1 || std::size_t(a.shape(0)) != faces)
     throw std::invalid_argument(name + " must have shape (" + std::to_string(faces) +
                                 ",), one label per face of F, got " + shape_of(a));
+  std::vector<std::size_t> result(faces);
+  if (a.dtype().kind() == 'u') { // read as uint64: a signed read would make 2^64 - 1 negative
+    using Unsigned = py::array_t<unsigned long long, py::array::c_style | py::array::forcecast>;
+    const Unsigned values = Unsigned::ensure(a);
+    for (std::size_t k = 0; k < faces; ++k)
+      result[k] = std::size_t(values.data()[k]);
+    return result;
+  }
   using Integers = py::array_t<long long, py::array::c_style | py::array::forcecast>;
   const Integers values = Integers::ensure(a);
-  std::vector<std::size_t> result(faces);
   for (std::size_t k = 0; k < faces; ++k) {
     if (values.data()[k] < 0)
       throw std::invalid_argument(name + "[" + std::to_string(k) + "] is the negative label " +

@@ -15,6 +15,14 @@ namespace {
 using namespace pybind11::literals;
 
 py::tuple read_mesh(const std::string &path) {
+  // A C string would end at the NUL, and so would the message naming the file: show it as \0.
+  if (path.find('\0') != std::string::npos) {
+    std::string shown;
+    for (char c : path)
+      shown += c == '\0' ? std::string("\\0") : std::string(1, c);
+    throw std::invalid_argument("path '" + shown +
+                                "' contains a NUL character, which no file name can hold");
+  }
   Loaded_mesh loaded;
   {
     py::gil_scoped_release release;
@@ -66,13 +74,16 @@ py::dict evaluate(const py::object &V, const py::object &F, const py::object &la
   {
     py::gil_scoped_release release;
     const Loaded_mesh loaded = mesh_from_soup(std::move(soup));
-    const std::vector<std::size_t> mesh_labels = msseg_tool::mesh_face_labels(loaded, file_labels);
+    // Rows that the repair removed (duplicate, degenerate) are scored as faces of their own.
+    const msseg_tool::Scoring_mesh scoring = msseg_tool::scoring_mesh(loaded);
+    const std::vector<std::size_t> mesh_labels =
+        msseg_tool::scoring_labels_of_rows(scoring, file_labels);
     std::vector<std::vector<std::size_t>> mesh_references;
     for (const std::vector<std::size_t> &r : file_references) {
-      mesh_references.push_back(msseg_tool::mesh_face_labels(loaded, r));
+      mesh_references.push_back(msseg_tool::scoring_labels_of_rows(scoring, r));
       reference_segments.push_back(msseg_tool::count_segments(r));
     }
-    mean = msseg_tool::mean_against(loaded.mesh, mesh_labels, mesh_references, &per_reference);
+    mean = msseg_tool::mean_against(scoring.mesh, mesh_labels, mesh_references, &per_reference);
     segments = msseg_tool::count_segments(file_labels);
   }
   py::list per;

@@ -13,9 +13,12 @@
 
 #include <tbb/global_control.h>
 
+#include <charconv>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 
 namespace msseg_python {
@@ -46,9 +49,26 @@ struct Mean_shift_options {
   bool literal = false;
 };
 
+/// `x` as the shortest text that reads back as it (the library's message would print
+/// -1e-9 as -0.000000).
+std::string shortest_text(double x) {
+  char text[32];
+  const std::to_chars_result r = std::to_chars(text, text + sizeof text, x);
+  return std::string(text, r.ptr);
+}
+
+/// throws `std::invalid_argument` unless the bandwidth `h` given is positive and finite.
+void check_bandwidth(const std::optional<double> &h, const char *name) {
+  if (h && !(*h > 0 && std::isfinite(*h)))
+    throw std::invalid_argument(std::string(name) + " must be a positive finite number, got " +
+                                shortest_text(*h));
+}
+
 Mean_shift_options mean_shift_options(std::optional<double> hg, std::optional<double> hn,
                                       long long iterations, double tolerance, double merge,
                                       bool literal) {
+  check_bandwidth(hg, "geometric bandwidth h_g");
+  check_bandwidth(hn, "normal bandwidth h_n");
   Mean_shift_options o;
   o.geometric_bandwidth = hg;
   o.normal_bandwidth = hn;

@@ -6,10 +6,12 @@
 #include "evaluation_report.h"
 #include "exit_codes.h"
 #include "mesh_io.h"
+#include "output_files.h"
 #include "segmentation_methods.h"
 #include "tool_options.h"
 
 #include <msseg/io/input_error.h>
+#include <msseg/io/read_face_labels.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -200,6 +202,24 @@ std::set<int> model_ids(const Benchmark_options &o) {
   return ids;
 }
 
+/// the mesh of the model `id`.
+std::string model_path(const Benchmark_options &o, int id) {
+  return (fs::path(o.psb_dir) / "off" / (std::to_string(id) + ".off")).string();
+}
+
+/// the human segmentations of the model `id`: <id>_0.seg, <id>_1.seg, ... while they exist.
+std::vector<std::string> reference_paths(const Benchmark_options &o, int id) {
+  const std::string name = std::to_string(id);
+  std::vector<std::string> paths;
+  for (int k = 0;; ++k) {
+    const fs::path seg = fs::path(o.psb_dir) / "seg" / "Benchmark" / name /
+                         (name + "_" + std::to_string(k) + ".seg");
+    if (!fs::exists(seg))
+      return paths;
+    paths.push_back(seg.string());
+  }
+}
+
 /// What the run gathers: accumulators[method][category], with "all" for the overall means.
 struct Benchmark_results {
   std::map<std::string, std::map<std::string, Accumulator>> accumulators;
@@ -211,19 +231,16 @@ struct Benchmark_results {
 /// false when it has no references.
 bool run_model(int id, const std::string &counter, const Benchmark_options &o,
                const std::vector<std::size_t> &segment_counts, Benchmark_results &results) {
-  const fs::path root(o.psb_dir);
   const std::string name = std::to_string(id);
   if (std::size_t(id) > segment_counts.size() || segment_counts[id - 1] == 0)
     throw msseg::io::Input_error("nSeg-ByModel.txt has no segment count for model " + name);
-  const Loaded_mesh loaded = load_mesh((root / "off" / (name + ".off")).string());
+  const Loaded_mesh loaded = load_mesh(model_path(o, id));
+  // Rows that loading removed (duplicate and degenerate faces) are scored as faces of their own.
+  const Scoring_mesh scoring = scoring_mesh(loaded);
   std::vector<std::vector<std::size_t>> references;
-  for (int k = 0;; ++k) {
-    const fs::path seg =
-        root / "seg" / "Benchmark" / name / (name + "_" + std::to_string(k) + ".seg");
-    if (!fs::exists(seg))
-      break;
-    references.push_back(read_mesh_face_labels(loaded, seg.string()));
-  }
+  for (const std::string &seg : reference_paths(o, id))
+    references.push_back(scoring_labels_of_rows(
+        scoring, msseg::io::read_face_labels(seg, loaded.input_face_to_face.size())));
   if (references.empty())
     return false;
   const std::string category = category_of(id);
@@ -235,7 +252,8 @@ bool run_model(int id, const std::string &counter, const Benchmark_options &o,
   for (const std::string &method : o.methods) {
     const Method_result result = run_method(method, loaded.mesh, settings);
     const std::size_t segments = count_segments(result.labels);
-    const msseg::Segmentation_metrics mean = mean_against(loaded.mesh, result.labels, references);
+    const msseg::Segmentation_metrics mean =
+        mean_against(scoring.mesh, scoring_labels_of_faces(scoring, result.labels), references);
     results.accumulators[method][category].add(result, segments, mean);
     results.accumulators[method]["all"].add(result, segments, mean);
     results.per_model.push_back({{"model", id},
@@ -297,9 +315,17 @@ int benchmark(const Arguments &args) {
     return exit_ok;
   const std::vector<std::size_t> segment_counts =
       read_segment_counts(fs::path(o.psb_dir) / "nSeg-ByModel.txt");
-  if (!o.json_path.empty() && o.json_path != "-")
-    check_output_path(o.psb_dir, o.json_path);
   const std::set<int> ids = model_ids(o);
+  std::vector<std::string> inputs = {o.psb_dir,
+                                     (fs::path(o.psb_dir) / "nSeg-ByModel.txt").string()};
+  for (int id : ids) {
+    inputs.push_back(model_path(o, id));
+    for (const std::string &seg : reference_paths(o, id))
+      inputs.push_back(seg);
+  }
+  Output_files outputs(inputs);
+  if (!o.json_path.empty())
+    outputs.add("--json", o.json_path);
   Benchmark_results results;
   std::size_t done = 0;
   for (int id : ids) {
@@ -313,7 +339,8 @@ int benchmark(const Arguments &args) {
   if (o.json_path != "-")
     std::cout << results_table(o, results);
   if (!o.json_path.empty())
-    write_text_file(o.json_path, results_json(o, results).dump(2) + "\n");
+    outputs.write(o.json_path, results_json(o, results).dump(2) + "\n");
+  outputs.commit();
   return exit_ok;
 }
 

@@ -7,8 +7,11 @@
 #include "evaluation_report.h"
 #include "exit_codes.h"
 #include "mesh_io.h"
+#include "output_files.h"
 #include "segmentation_methods.h"
 #include "tool_options.h"
+
+#include <msseg/io/read_face_labels.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -92,11 +95,6 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
   if (!(o.settings.sharp_angle > 0 && o.settings.sharp_angle < 180))
     throw Usage_error("--sharp-angle must be in (0, 180)");
   o.methods = methods_text.empty() ? method_names() : parse_methods(methods_text);
-  if (!o.json_path.empty() && o.json_path != "-") {
-    check_output_path(o.mesh_path, o.json_path);
-    for (const std::string &r : o.reference_paths)
-      check_output_path(r, o.json_path);
-  }
   o.save_labels = line.vm.count("save-labels") > 0;
   std::error_code ec;
   if (o.save_labels) {
@@ -104,32 +102,20 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
       throw Usage_error("--save-labels needs a folder");
     if (fs::exists(o.labels_dir, ec) && !fs::is_directory(o.labels_dir, ec))
       throw Usage_error("--save-labels: '" + o.labels_dir + "' exists and is not a folder");
-    if (!fs::exists(o.labels_dir, ec))
-      check_output_path(o.mesh_path, o.labels_dir); // its parent exists and is writable
   }
   return true;
 }
 
-/// makes the --save-labels folder and checks every label file before any method runs;
-/// returns the label file of each method.
-std::vector<std::string> prepare_label_files(const Compare_options &o) {
+/// adds --json and, with --save-labels, the label file of every method to `outputs` (the
+/// folder is made when they are written); returns the label files.
+std::vector<std::string> add_outputs(const Compare_options &o, Output_files &outputs) {
   std::vector<std::string> label_paths;
-  if (!o.save_labels)
-    return label_paths;
-  std::error_code ec;
-  if (!fs::is_directory(o.labels_dir, ec) && !fs::create_directory(o.labels_dir, ec))
-    throw Usage_error("--save-labels: cannot create folder '" + o.labels_dir + "'" +
-                      (ec ? " (" + ec.message() + ")" : std::string()));
-  for (const std::string &method : o.methods) {
-    const std::string path = (fs::path(o.labels_dir) / (method + ".seg")).string();
-    check_output_path(o.mesh_path, path);
-    for (const std::string &r : o.reference_paths)
-      check_output_path(r, path);
-    if (!o.json_path.empty() && o.json_path != "-" &&
-        fs::weakly_canonical(o.json_path, ec) == fs::weakly_canonical(path, ec))
-      throw Usage_error("--json '" + o.json_path + "' is also a --save-labels file");
-    label_paths.push_back(path);
+  for (std::size_t m = 0; o.save_labels && m < o.methods.size(); ++m) {
+    label_paths.push_back((fs::path(o.labels_dir) / (o.methods[m] + ".seg")).string());
+    outputs.add("--save-labels", label_paths.back(), true);
   }
+  if (!o.json_path.empty())
+    outputs.add("--json", o.json_path);
   return label_paths;
 }
 
@@ -158,12 +144,21 @@ int compare(const Arguments &args) {
   Compare_options o;
   if (!parse_compare_options(args, o))
     return exit_ok;
+  std::vector<std::string> inputs = o.reference_paths;
+  inputs.push_back(o.mesh_path);
+  Output_files outputs(inputs);
+  const std::vector<std::string> label_paths = add_outputs(o, outputs);
   const Loaded_mesh loaded = load_mesh(o.mesh_path);
-  std::vector<std::vector<std::size_t>> references;
-  for (const std::string &path : o.reference_paths)
-    references.push_back(read_mesh_face_labels(loaded, path));
-  o.settings.charts = o.charts ? o.charts : references.empty() ? 8 : mode_segment_count(references);
-  const std::vector<std::string> label_paths = prepare_label_files(o);
+  // Rows that loading removed (duplicate and degenerate faces) are scored as faces of their own.
+  const Scoring_mesh scoring = scoring_mesh(loaded);
+  std::vector<std::vector<std::size_t>> references, file_references;
+  for (const std::string &path : o.reference_paths) {
+    file_references.push_back(msseg::io::read_face_labels(path, loaded.input_face_to_face.size()));
+    references.push_back(scoring_labels_of_rows(scoring, file_references.back()));
+  }
+  o.settings.charts = o.charts             ? o.charts
+                      : references.empty() ? 8
+                                           : mode_segment_count(file_references);
 
   std::string table = table_head(o, loaded, references.size());
   nlohmann::ordered_json json;
@@ -183,14 +178,15 @@ int compare(const Arguments &args) {
     nlohmann::ordered_json entry = {
         {"method", o.methods[m]}, {"seconds", json_number(result.seconds)}, {"segments", segments}};
     if (!references.empty()) {
-      const msseg::Segmentation_metrics mean = mean_against(loaded.mesh, result.labels, references);
+      const msseg::Segmentation_metrics mean =
+          mean_against(scoring.mesh, scoring_labels_of_faces(scoring, result.labels), references);
       for (const auto &v : metric_values(mean))
         table += format_cell(v, 8, 3);
       entry["metrics"] = metrics_json(mean);
     }
     table += "\n";
     if (!label_paths.empty()) {
-      write_labels(label_paths[m], labels_of_input_faces(loaded, result.labels));
+      outputs.write(label_paths[m], labels_text(labels_of_input_faces(loaded, result.labels)));
       entry["labels"] = label_paths[m];
     }
     json["methods"].push_back(entry);
@@ -199,7 +195,8 @@ int compare(const Arguments &args) {
   if (o.json_path != "-")
     std::cout << table;
   if (!o.json_path.empty())
-    write_text_file(o.json_path, json.dump(2) + "\n");
+    outputs.write(o.json_path, json.dump(2) + "\n");
+  outputs.commit();
   return exit_ok;
 }
 

@@ -6,7 +6,10 @@
 #include "evaluation_report.h"
 #include "exit_codes.h"
 #include "mesh_io.h"
+#include "output_files.h"
 #include "tool_options.h"
+
+#include <msseg/io/read_face_labels.h>
 
 #include <algorithm>
 #include <iostream>
@@ -87,39 +90,54 @@ int evaluate(const Arguments &args) {
   const std::string &mesh_path = inputs[0];
   const std::string &segmentation_path = inputs[1];
   const std::vector<std::string> reference_paths(inputs.begin() + 2, inputs.end());
-  if (!json_path.empty() && json_path != "-")
-    for (const std::string &input : inputs)
-      check_output_path(input, json_path);
+  Output_files outputs(inputs);
+  if (!json_path.empty())
+    outputs.add("--json", json_path);
 
   const Loaded_mesh loaded = load_mesh(mesh_path);
-  const std::vector<std::size_t> labels = read_mesh_face_labels(loaded, segmentation_path);
+  const std::size_t rows = loaded.input_face_to_face.size();
+  // Rows that loading removed (duplicate and degenerate faces) are scored as faces of their own.
+  const Scoring_mesh scoring = scoring_mesh(loaded);
+  const std::vector<std::size_t> file_labels = msseg::io::read_face_labels(segmentation_path, rows);
+  const std::vector<std::size_t> labels = scoring_labels_of_rows(scoring, file_labels);
   std::vector<std::vector<std::size_t>> references;
-  for (const std::string &path : reference_paths)
-    references.push_back(read_mesh_face_labels(loaded, path));
+  std::vector<std::size_t> reference_segments;
+  for (const std::string &path : reference_paths) {
+    const std::vector<std::size_t> r = msseg::io::read_face_labels(path, rows);
+    reference_segments.push_back(count_segments(r));
+    references.push_back(scoring_labels_of_rows(scoring, r));
+  }
   std::vector<msseg::Segmentation_metrics> per_reference;
   const msseg::Segmentation_metrics mean =
-      mean_against(loaded.mesh, labels, references, &per_reference);
+      mean_against(scoring.mesh, labels, references, &per_reference);
 
   if (json_path != "-")
-    std::cout << "mesh " << mesh_path << ": " << loaded.input_face_to_face.size() << " faces\n"
-              << "segmentation " << segmentation_path << ": " << count_segments(labels)
+    std::cout << "mesh " << mesh_path << ": " << rows << " faces"
+              << (scoring.removed_rows > 0
+                      ? " (" + std::to_string(scoring.removed_rows) +
+                            " that loading removed, as duplicate or degenerate, each scored as a "
+                            "face of its own)"
+                      : std::string())
+              << "\nsegmentation " << segmentation_path << ": " << count_segments(file_labels)
               << " segments, against " << references.size()
               << (references.size() == 1 ? " reference\n\n" : " references\n\n")
               << metrics_table(per_reference, mean);
   if (!json_path.empty()) {
     nlohmann::ordered_json json;
     json["mesh"] = mesh_path;
-    json["faces"] = loaded.input_face_to_face.size();
+    json["faces"] = rows;
+    json["faces_removed_by_loading"] = scoring.removed_rows;
     json["segmentation"] = segmentation_path;
-    json["segments"] = count_segments(labels);
+    json["segments"] = count_segments(file_labels);
     json["mean"] = metrics_json(mean);
     json["references"] = nlohmann::ordered_json::array();
     for (std::size_t r = 0; r < references.size(); ++r)
       json["references"].push_back({{"path", reference_paths[r]},
-                                    {"segments", count_segments(references[r])},
+                                    {"segments", reference_segments[r]},
                                     {"metrics", metrics_json(per_reference[r])}});
-    write_text_file(json_path, json.dump(2) + "\n");
+    outputs.write(json_path, json.dump(2) + "\n");
   }
+  outputs.commit();
   return exit_ok;
 }
 

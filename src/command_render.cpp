@@ -5,6 +5,7 @@
 #include "evaluation_report.h"
 #include "exit_codes.h"
 #include "mesh_io.h"
+#include "output_files.h"
 #include "render_png.h"
 #include "tool_options.h"
 
@@ -75,8 +76,7 @@ CGAL::IO::Color parse_color(const std::string &text) {
 }
 
 /// the chart of every mesh face from the input file's labels, renumbered to 0..k-1 in label
-/// order. Mesh faces that no input face names (should loading ever split faces) take a
-/// neighbour's chart.
+/// order (each mesh face takes the label of the face of the file it comes from).
 std::vector<std::size_t> face_charts(const Loaded_mesh &loaded,
                                      const std::vector<std::size_t> &labels,
                                      std::size_t &number_of_charts) {
@@ -87,12 +87,9 @@ std::vector<std::size_t> face_charts(const Loaded_mesh &loaded,
   for (auto &entry : chart_of_label)
     entry.second = number_of_charts++;
 
-  // The file-to-mesh mapping and the spreading to unnamed faces are evaluate's.
   std::vector<std::size_t> chart = mesh_face_labels(loaded, labels);
-  for (std::size_t &c : chart) {
-    const auto it = chart_of_label.find(c);
-    c = it == chart_of_label.end() ? 0 : it->second; // 0: a component no input face names
-  }
+  for (std::size_t &c : chart)
+    c = chart_of_label[c];
   return chart;
 }
 
@@ -184,6 +181,8 @@ int render(const Arguments &args) {
     throw Usage_error("missing MESH (" + std::string(usage_line) + ")");
   if (output.empty())
     throw Usage_error("missing -o OUT.png");
+  if (extension_of(output) != ".png")
+    throw Usage_error("-o must end in .png (msseg render writes PNG only), not '" + output + "'");
   options.views = parse_views(views_text, parse_up(up_text));
   const auto [width, height] = parse_size(size_text);
   const int n_panels = int(panels.size());
@@ -196,8 +195,8 @@ int render(const Arguments &args) {
   options.chart_boundaries = line.vm.count("no-boundaries") == 0;
   options.silhouette = line.vm.count("no-silhouette") == 0;
   const CGAL::IO::Color color = parse_color(color_text);
-  for (const std::string &input : inputs)
-    check_output_path(input, output);
+  Output_files outputs(inputs);
+  outputs.add("-o", output);
 
   std::vector<Loaded_mesh> meshes;
   for (const std::string &path : mesh_paths)
@@ -211,7 +210,8 @@ int render(const Arguments &args) {
                                      panel.labels, meshes[panel.mesh].input_face_to_face.size()));
   const std::vector<Rgb_image> images =
       render_panels(panels, meshes, panel_labels, width, color, options);
-  write_png(side_by_side(images), output);
+  outputs.write(output, png_bytes(side_by_side(images)));
+  outputs.commit();
   return exit_ok;
 }
 

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "mesh_io.h"
 #include "mesh_writers.h"
+#include "output_files.h"
 #include "peak_memory.h"
 #include "render_png.h"
 #include "tool_options.h"
@@ -16,7 +17,6 @@
 
 #include <tbb/global_control.h>
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -73,20 +73,29 @@ bool parse_segment_options(const Arguments &args, Segment_options &o) {
   finish_growth_settings(o.growth, line.vm);
   check_run_settings(o.run);
   check_bandwidths(o.bandwidths);
-  for (const std::string *path : {&o.output.path, &o.labels, &o.run.stats_path, &o.png})
-    if (!path->empty())
-      check_output_path(o.input, *path);
+  if (!o.png.empty() && extension_of(o.png) != ".png")
+    throw Usage_error("--png must end in .png (it writes PNG only), not '" + o.png + "'");
   return true;
 }
 
-/// the mesh with a colour and the chart id per face.
-void write_segmentation(const std::string &path, const Mesh &mesh, bool ascii,
-                        const std::vector<std::size_t> &chart, std::size_t count) {
+/// adds the outputs of `o` to `outputs`, which refuses clashes before any work.
+void add_outputs(const Segment_options &o, Output_files &outputs) {
+  outputs.add("-o", o.output.path);
+  for (const auto &[option, path] :
+       {std::pair{"--labels", &o.labels}, std::pair{"--stats", &o.run.stats_path},
+        std::pair{"--png", &o.png}})
+    if (!path->empty())
+      outputs.add(option, *path);
+}
+
+/// the file of the mesh with a colour and the chart id per face, in the format of `path`.
+std::string segmentation_bytes(const std::string &path, const Mesh &mesh, bool ascii,
+                               const std::vector<std::size_t> &chart, std::size_t count) {
   const std::vector<CGAL::IO::Color> palette = chart_colors(mesh, chart, count);
   std::vector<CGAL::IO::Color> colors(mesh.num_faces());
   for (auto f : faces(mesh))
     colors[f] = palette[chart[f]];
-  write_mesh(path, mesh, ascii, Face_attributes{&colors, &chart});
+  return mesh_bytes(extension_of(path), mesh, ascii, Face_attributes{&colors, &chart});
 }
 
 struct Timings {
@@ -151,6 +160,25 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
   return js;
 }
 
+/// why the run made other than the charts asked for, or "": the library lowers N_c to the
+/// number of faces, raises it to the number of connected components, and stops short when no
+/// face is left that may take a seed.
+std::string chart_count_note(const Segment_options &o, const Loaded_mesh &loaded, std::size_t count,
+                             const msseg::Segmentation_statistics &stats) {
+  const std::size_t asked = o.growth.charts;
+  if (o.growth.automatic_charts || count == asked)
+    return "";
+  const std::string head =
+      std::to_string(count) + " charts, not the " + std::to_string(asked) + " asked: ";
+  if (count > asked)
+    return head + "the mesh has " + std::to_string(count) +
+           " connected components, and each gets a chart of its own";
+  if (count == num_faces(loaded.mesh))
+    return head + "the mesh has only " + std::to_string(count) + " faces, one chart each";
+  return head + "no face was left that may take a seed (" + std::to_string(stats.removed_seeds) +
+         " seeds whose charts could not grow were removed, and their faces may not take one)";
+}
+
 /// segments `loaded` into `chart`; returns the number of charts.
 std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
                     msseg::Segmentation_statistics &stats, Progress &progress) {
@@ -184,12 +212,12 @@ std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<s
   }
 }
 
-} // namespace
-
-int run_segment(const Arguments &args) {
+int segment_command(const Arguments &args) {
   Segment_options o;
   if (!parse_segment_options(args, o))
     return exit_ok;
+  Output_files outputs({o.input});
+  add_outputs(o, outputs);
   const bool quiet = o.output.quiet;
   std::unique_ptr<tbb::global_control> limit;
   if (o.run.threads > 0)
@@ -214,20 +242,27 @@ int run_segment(const Arguments &args) {
   const std::size_t count = segment(o, loaded, chart, stats, progress);
   progress.done();
 
-  io_timer.reset();
-  write_segmentation(o.output.path, loaded.mesh, o.output.ascii, chart, count);
-  if (!o.labels.empty())
-    write_labels(o.labels, labels_of_input_faces(loaded, chart));
-  if (!o.png.empty())
-    render_segmentation_png(loaded.mesh, chart, count, o.png, Render_options());
-  timings.write = io_timer.time();
+  const std::string note = chart_count_note(o, loaded, count, stats);
+  if (!note.empty() && !quiet)
+    std::cerr << "msseg segment: note: " << note << "\n";
 
+  // Every output is written to its temporary file first; none replaces a file before all are.
+  io_timer.reset();
+  outputs.write(o.output.path,
+                segmentation_bytes(o.output.path, loaded.mesh, o.output.ascii, chart, count));
+  if (!o.labels.empty())
+    outputs.write(o.labels, labels_text(labels_of_input_faces(loaded, chart)));
+  if (!o.png.empty())
+    outputs.write(o.png,
+                  png_bytes(render_segmentation(loaded.mesh, chart, count, Render_options())));
+  timings.write = io_timer.time();
   if (!o.run.stats_path.empty()) {
-    std::ofstream js(o.run.stats_path);
-    js << statistics_json(o, loaded, count, stats, timings).dump(2) << "\n";
-    if (!js)
-      throw std::runtime_error("writing '" + o.run.stats_path + "' failed");
+    nlohmann::ordered_json js = statistics_json(o, loaded, count, stats, timings);
+    if (!note.empty())
+      js["note"] = note;
+    outputs.write(o.run.stats_path, js.dump(2) + "\n");
   }
+  outputs.commit();
   if (!quiet)
     std::cout << "msseg segment: " << num_faces(loaded.mesh) << " faces, " << stats.modes
               << " modes, " << count << " charts, " << stats.iterations << " iterations ("
@@ -235,6 +270,12 @@ int run_segment(const Arguments &args) {
               << std::setprecision(2) << stats.mean_shift_seconds << " s, growth "
               << stats.growth_seconds << " s; wrote " << o.output.path << "\n";
   return exit_ok;
+}
+
+} // namespace
+
+int run_segment(const Arguments &args) {
+  return run_reporting_errors("segment", [&] { return segment_command(args); });
 }
 
 } // namespace msseg_tool

@@ -7,6 +7,7 @@
 #include "exit_codes.h"
 #include "mesh_io.h"
 #include "mesh_writers.h"
+#include "output_files.h"
 #include "tool_options.h"
 
 #include <msseg/segmentation_statistics.h>
@@ -85,7 +86,6 @@ bool parse_smooth_options(const Arguments &args, Smooth_options &o) {
   if (!is_writable_mesh_extension(extension_of(o.output.path)))
     throw Usage_error("cannot write '" + o.output.path +
                       "': the extension must be .off, .obj, .ply or .stl");
-  check_output_path(o.input, o.output.path);
   return true;
 }
 
@@ -112,6 +112,8 @@ int smooth(const Arguments &args) {
   Smooth_options o;
   if (!parse_smooth_options(args, o))
     return exit_ok;
+  Output_files outputs({o.input});
+  outputs.add("-o", o.output.path);
   Loaded_mesh loaded = load_mesh(o.input);
   Mesh &mesh = loaded.mesh;
   if (!o.output.quiet)
@@ -130,7 +132,8 @@ int smooth(const Arguments &args) {
   } catch (const std::invalid_argument &e) { // e.g. non-finite coordinates
     throw Usage_error(e.what());
   }
-  write_mesh(o.output.path, mesh, o.output.ascii);
+  outputs.write(o.output.path, mesh_bytes(extension_of(o.output.path), mesh, o.output.ascii));
+  outputs.commit();
   if (!o.output.quiet)
     print_summary(o, mesh, before, stats, modes);
   return exit_ok;

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -17,38 +16,68 @@ namespace msseg_tool {
 
 std::vector<std::size_t> mesh_face_labels(const Loaded_mesh &loaded,
                                           const std::vector<std::size_t> &file_labels) {
-  const Mesh &mesh = loaded.mesh;
-  const std::size_t none = std::size_t(-1);
-  std::vector<std::size_t> labels(num_faces(mesh), none);
-  for (std::size_t k = 0; k < file_labels.size(); ++k) {
-    std::size_t &label = labels[loaded.input_face_to_face[k]];
-    if (label == none) // input faces merged into one mesh face: the first one wins
-      label = file_labels[k];
-  }
-  std::deque<Mesh::Face_index> queue;
-  for (auto f : faces(mesh))
-    if (labels[f] != none)
-      queue.push_back(f);
-  while (!queue.empty()) {
-    const auto f = queue.front();
-    queue.pop_front();
-    for (auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
-      const auto g = face(opposite(h, mesh), mesh);
-      if (g != Mesh::null_face() && labels[g] == none) {
-        labels[g] = labels[f];
-        queue.push_back(g);
-      }
-    }
-  }
-  for (std::size_t &label : labels) // a component with no labelled face at all
-    if (label == none)
-      label = 0;
+  std::vector<std::size_t> labels;
+  labels.reserve(loaded.report.face_to_input_face.size());
+  for (std::size_t row : loaded.report.face_to_input_face)
+    labels.push_back(file_labels[row]);
   return labels;
 }
 
 std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const std::string &path) {
   return mesh_face_labels(loaded,
                           msseg::io::read_face_labels(path, loaded.input_face_to_face.size()));
+}
+
+Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
+  const msseg::io::Mesh_repair_report &report = loaded.report;
+  Scoring_mesh s;
+  s.mesh = loaded.mesh;
+  s.face_row = report.face_to_input_face;
+  s.loaded_face.resize(s.face_row.size());
+  for (std::size_t f = 0; f < s.loaded_face.size(); ++f)
+    s.loaded_face[f] = f;
+  std::vector<bool> represented(loaded.input_face_to_face.size(), false), dropped = represented;
+  for (std::size_t row : s.face_row)
+    represented[row] = true;
+  for (std::size_t row : report.dropped_input_faces)
+    dropped[row] = true;
+  for (std::size_t row = 0; row < represented.size(); ++row) {
+    if (represented[row])
+      continue;
+    const std::size_t twin = loaded.input_face_to_face[row];
+    std::vector<Point> corner_points;
+    for (auto v :
+         vertices_around_face(halfedge(Mesh::Face_index(Mesh::size_type(twin)), s.mesh), s.mesh))
+      corner_points.push_back(s.mesh.point(v));
+    if (dropped[row]) // a degenerate face has no area: three copies of one corner
+      corner_points.assign(3, corner_points.front());
+    std::vector<Mesh::Vertex_index> corners;
+    for (const Point &p : corner_points)
+      corners.push_back(s.mesh.add_vertex(p));
+    s.mesh.add_face(corners);
+    s.face_row.push_back(row);
+    s.loaded_face.push_back(twin);
+    ++s.removed_rows;
+  }
+  return s;
+}
+
+std::vector<std::size_t> scoring_labels_of_rows(const Scoring_mesh &scoring,
+                                                const std::vector<std::size_t> &row_labels) {
+  std::vector<std::size_t> labels;
+  labels.reserve(scoring.face_row.size());
+  for (std::size_t row : scoring.face_row)
+    labels.push_back(row_labels[row]);
+  return labels;
+}
+
+std::vector<std::size_t> scoring_labels_of_faces(const Scoring_mesh &scoring,
+                                                 const std::vector<std::size_t> &face_labels) {
+  std::vector<std::size_t> labels;
+  labels.reserve(scoring.loaded_face.size());
+  for (std::size_t f : scoring.loaded_face)
+    labels.push_back(face_labels[f]);
+  return labels;
 }
 
 std::size_t count_segments(const std::vector<std::size_t> &labels) {
@@ -111,18 +140,6 @@ nlohmann::ordered_json metrics_json(const msseg::Segmentation_metrics &m) {
   for (std::size_t i = 0; i < values.size(); ++i)
     out[metric_json_keys[i]] = json_number(values[i]);
   return out;
-}
-
-void write_text_file(const std::string &path, const std::string &text) {
-  if (path == "-") {
-    std::cout << text;
-    return;
-  }
-  std::ofstream out(path);
-  out << text;
-  out.close();
-  if (!out)
-    throw Usage_error("cannot write '" + path + "'");
 }
 
 } // namespace msseg_tool

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -38,6 +39,9 @@ void print_usage(std::ostream &out) {
 
 int main(int argc, char **argv) {
   msseg_tool::restart_with_malloc_tunables(argv);
+  // Past a file size limit (RLIMIT_FSIZE) a write then fails with EFBIG, which the tool
+  // reports, instead of the signal killing it with a partial temporary file left.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc < 2) {
     print_usage(std::cerr);
     return msseg_tool::exit_usage;

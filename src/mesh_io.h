@@ -38,10 +38,6 @@ struct Loaded_mesh {
 /// throws `Usage_error` with its one-line message on failure (see doc/robustness.md).
 Loaded_mesh load_mesh(const std::string &path);
 
-/// throws `Usage_error` when `output` would overwrite `input`, is a directory, or cannot be
-/// written (missing or read-only folder); neither file is modified.
-void check_output_path(const std::string &input, const std::string &output);
-
 /// the labels of the input file's faces, in the input file's order.
 template <class FaceLabel>
 std::vector<FaceLabel> labels_of_input_faces(const Loaded_mesh &loaded,

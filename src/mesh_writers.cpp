@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_writers.h"
 
+#include "output_files.h"
 #include "tool_options.h"
 
 #include <CGAL/boost/graph/IO/STL.h>
@@ -9,8 +10,8 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace msseg_tool {
@@ -192,28 +193,31 @@ bool is_writable_mesh_extension(const std::string &extension) {
   return extension == ".ply" || extension == ".off" || extension == ".obj" || extension == ".stl";
 }
 
+std::string mesh_bytes(const std::string &extension, const Mesh &mesh, bool ascii,
+                       const Face_attributes &attributes) {
+  if (extension == ".ply")
+    return ply_bytes(mesh, ascii, attributes);
+  if (extension == ".off")
+    return off_text(mesh, attributes);
+  if (extension == ".obj")
+    return obj_text(mesh);
+  if (extension == ".stl") {
+    std::ostringstream out(std::ios::out | std::ios::binary);
+    if (!CGAL::IO::write_STL(out, mesh,
+                             CGAL::parameters::use_binary_mode(!ascii).stream_precision(17)))
+      throw std::runtime_error("CGAL's STL writer failed");
+    return out.str();
+  }
+  throw Usage_error("cannot write a mesh as '" + extension +
+                    "': the extension must be .ply, .off, .obj or .stl");
+}
+
 void write_mesh(const std::string &path, const Mesh &mesh, bool ascii,
                 const Face_attributes &attributes) {
-  const std::string ext = extension_of(path);
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-    throw Usage_error("cannot write '" + path + "'");
-  bool ok = true;
-  if (ext == ".ply")
-    out << ply_bytes(mesh, ascii, attributes);
-  else if (ext == ".off")
-    out << off_text(mesh, attributes);
-  else if (ext == ".obj")
-    out << obj_text(mesh);
-  else if (ext == ".stl")
-    ok = CGAL::IO::write_STL(out, mesh,
-                             CGAL::parameters::use_binary_mode(!ascii).stream_precision(17));
-  else
-    throw Usage_error("cannot write '" + path +
-                      "': the extension must be .ply, .off, .obj or .stl");
-  out.close();
-  if (!ok || !out)
-    throw std::runtime_error("writing '" + path + "' failed");
+  Output_files output;
+  output.add("output", path);
+  output.write(path, mesh_bytes(extension_of(path), mesh, ascii, attributes));
+  output.commit();
 }
 
 } // namespace msseg_tool

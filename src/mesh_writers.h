@@ -27,9 +27,14 @@ struct Face_attributes {
 /// the extensions `write_mesh` writes: .ply, .off and .obj (.stl through CGAL).
 bool is_writable_mesh_extension(const std::string &extension);
 
-/// writes `mesh` to `path`, in the format of its extension (PLY binary unless `ascii`; STL
-/// through CGAL, whose binary form holds floats); throws `Usage_error` when `path` cannot be
-/// opened and `std::runtime_error` when writing fails.
+/// the bytes of `mesh` in the format of `extension` (".ply", ".off", ".obj" or ".stl"): PLY
+/// binary unless `ascii`; STL through CGAL, whose binary form holds floats. Throws
+/// `Usage_error` for another extension.
+std::string mesh_bytes(const std::string &extension, const Mesh &mesh, bool ascii,
+                       const Face_attributes &attributes = {});
+
+/// writes `mesh` to `path` alone, atomically (`Output_files`), in the format of its extension.
+/// A run with several outputs adds them all to one `Output_files` and writes `mesh_bytes()`.
 void write_mesh(const std::string &path, const Mesh &mesh, bool ascii,
                 const Face_attributes &attributes = {});
 

@@ -4,6 +4,7 @@
 #include "chart_colors.h"
 
 #include "osmesa_library.h"
+#include "output_files.h"
 
 #include <png.h>
 
@@ -14,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace msseg_tool {
 
@@ -441,15 +443,28 @@ Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face
   return downsampled(context.pixels(), options.width, options.height, ss);
 }
 
-void write_png(const Rgb_image &image, const std::string &png_path) {
+std::string png_bytes(const Rgb_image &image) {
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
   png.width = png_uint_32(image.width);
   png.height = png_uint_32(image.height);
   png.format = PNG_FORMAT_RGB;
-  if (!png_image_write_to_file(&png, png_path.c_str(), 0, image.rgb.data(), 0, nullptr))
-    throw std::runtime_error("cannot write '" + png_path + "': " + png.message);
+  png_alloc_size_t size = 0; // the first call measures, the second writes
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.rgb.data(), 0, nullptr))
+    throw std::runtime_error(std::string("libpng cannot encode the image: ") + png.message);
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgb.data(), 0, nullptr))
+    throw std::runtime_error(std::string("libpng cannot encode the image: ") + png.message);
+  bytes.resize(size);
+  return bytes;
+}
+
+void write_png(const Rgb_image &image, const std::string &png_path) {
+  Output_files output;
+  output.add("output", png_path);
+  output.write(png_path, png_bytes(image));
+  output.commit();
 }
 
 Rgb_image render_segmentation(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
@@ -485,18 +500,6 @@ Rgb_image side_by_side(const std::vector<Rgb_image> &images) {
     x0 += image.width;
   }
   return all;
-}
-
-void render_segmentation_png(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
-                             std::size_t number_of_charts, const std::string &png_path,
-                             const Render_options &options) {
-  write_png(render_segmentation(mesh, face_chart, number_of_charts, options), png_path);
-}
-
-void render_mesh_png(const Mesh &mesh, const CGAL::IO::Color &color, const std::string &png_path,
-                     const Render_options &options) {
-  const std::vector<CGAL::IO::Color> face_color(num_faces(mesh), color);
-  write_png(render_mesh(mesh, face_color, {}, options), png_path);
 }
 
 } // namespace msseg_tool

@@ -67,18 +67,12 @@ Rgb_image render_segmentation(const Mesh &mesh, const std::vector<std::size_t> &
 /// places images of equal height next to each other, left to right.
 Rgb_image side_by_side(const std::vector<Rgb_image> &images);
 
-/// writes `image` to `png_path`; throws `std::runtime_error` on failure.
+/// the PNG file of `image`; throws `std::runtime_error` when libpng fails.
+std::string png_bytes(const Rgb_image &image);
+
+/// writes `image` to `png_path` alone, atomically (`Output_files`). A run with several
+/// outputs adds them all to one `Output_files` and writes `png_bytes()`.
 void write_png(const Rgb_image &image, const std::string &png_path);
-
-/// renders a segmentation as `render_segmentation()` does and writes it to `png_path`; this is
-/// what `msseg segment --png` calls.
-void render_segmentation_png(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
-                             std::size_t number_of_charts, const std::string &png_path,
-                             const Render_options &options = Render_options());
-
-/// renders `mesh` in the single colour `color` (silhouette lines only) and writes it to `png_path`.
-void render_mesh_png(const Mesh &mesh, const CGAL::IO::Color &color, const std::string &png_path,
-                     const Render_options &options = Render_options());
 
 } // namespace msseg_tool
 

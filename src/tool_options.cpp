@@ -4,6 +4,7 @@
 #include "segmentation_methods.h"
 
 #include <msseg/io/input_error.h>
+#include <msseg/io/read_face_labels.h>
 #include <msseg/segment_mesh.h>
 
 #include <algorithm>
@@ -38,7 +39,7 @@ bool Command_line::parse(const Arguments &args) {
 }
 
 int run_reporting_errors(const std::string &name, const std::function<int()> &body) {
-  const std::string prefix = "msseg " + name + ": ";
+  const std::string prefix = "msseg " + name + ": error: ";
   try {
     return body();
   } catch (const Option_error &e) {
@@ -47,6 +48,9 @@ int run_reporting_errors(const std::string &name, const std::function<int()> &bo
     std::cerr << prefix << e.what() << "\n";
   } catch (const msseg::io::Input_error &e) {
     std::cerr << prefix << e.what() << "\n";
+  } catch (const std::exception &e) {
+    std::cerr << prefix << e.what() << "\n";
+    return exit_failure;
   }
   return exit_usage;
 }
@@ -226,14 +230,10 @@ std::string extension_of(const std::string &path) {
   return ext;
 }
 
-void write_labels(const std::string &path, const std::vector<std::size_t> &labels) {
-  std::ofstream out(path);
-  if (!out)
-    throw Usage_error("cannot write '" + path + "'");
-  for (std::size_t l : labels)
-    out << l << '\n';
-  if (!out)
-    throw std::runtime_error("writing '" + path + "' failed");
+std::string labels_text(const std::vector<std::size_t> &labels) {
+  std::ostringstream out;
+  msseg::io::write_face_labels(out, labels);
+  return out.str();
 }
 
 Progress::Progress(bool quiet) : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0) {}

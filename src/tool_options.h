@@ -21,8 +21,7 @@
 
 namespace msseg_tool {
 
-/// A bad option as Boost.Program_options reports it; segment's messages are `Usage_error`'s,
-/// the other commands add a pointer to --help.
+/// A bad option as Boost.Program_options reports it; its message adds a pointer to --help.
 struct Option_error : Usage_error {
   using Usage_error::Usage_error;
 };
@@ -46,7 +45,8 @@ struct Command_line {
 };
 
 /// runs `body` of the subcommand `name`; a `Usage_error` or `msseg::io::Input_error` becomes one
-/// line "msseg NAME: ..." on stderr and exit status 2 (`Option_error` adds a pointer to --help).
+/// line "msseg NAME: error: ..." on stderr and exit status 2 (`Option_error` adds a pointer to
+/// --help); any other exception one such line and exit status 1.
 int run_reporting_errors(const std::string &name, const std::function<int()> &body);
 
 /// --hg and --hn; unset when not given, so that the library's defaults apply.
@@ -124,8 +124,8 @@ void reject_negative_values(const Arguments &args,
 /// the lower-case extension of `path`, with its dot ("" if none).
 std::string extension_of(const std::string &path);
 
-/// writes one label per line (the Princeton Segmentation Benchmark's .seg format).
-void write_labels(const std::string &path, const std::vector<std::size_t> &labels);
+/// one label per line (the Princeton Segmentation Benchmark's .seg format).
+std::string labels_text(const std::vector<std::size_t> &labels);
 
 /// Progress on stderr: a bar when stderr is a terminal, sparse plain lines otherwise.
 class Progress {

@@ -65,6 +65,9 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_every_step) {
   BOOST_CHECK(CGAL::is_closed(mesh));
   // the dropped (1 2) maps to the lowest triangle sharing edge 1-2: triangle 1
   BOOST_CHECK(report.input_face_to_face == std::vector<std::size_t>({0, 1, 2, 3, 4, 0, 1}));
+  // and back: the quad's two triangles name it; the duplicate and the dropped face own none
+  BOOST_CHECK(report.face_to_input_face == std::vector<std::size_t>({0, 1, 2, 3, 4, 4}));
+  BOOST_CHECK(report.dropped_input_faces == std::vector<std::size_t>({6}));
   BOOST_CHECK(report.actions ==
               std::vector<std::string>(
                   {"merged 1 vertex with the coordinates of an earlier vertex",

@@ -12,14 +12,17 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace {
@@ -126,6 +129,45 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_directory) {
       [](const msseg::io::Input_error &e) { return contains(e.what(), "it is a directory"); });
 }
 
+BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_refuses_files_that_are_not_regular) {
+  Temp_dir dir;
+  fs::create_symlink("/dev/zero", dir.path / "zero.off");
+  BOOST_TEST_REQUIRE(::mkfifo((dir.path / "pipe.obj").c_str(), 0600) == 0);
+  Mesh mesh;
+  for (const auto &[name, kind] :
+       {std::pair{"zero.off", "a character device"}, std::pair{"pipe.obj", "a pipe"}}) {
+    const std::string path = (dir.path / name).string();
+    try {
+      msseg::io::read_triangle_mesh_with_repair(path, mesh);
+      BOOST_FAIL("no error for " << name);
+    } catch (const msseg::io::Input_error &e) {
+      BOOST_TEST(std::string(e.what()) == "cannot read '" + path + "': not a regular file (" +
+                                              kind +
+                                              "); mesh files are read whole, so only regular "
+                                              "files are");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_reads_what_editors_leave) {
+  // A UTF-8 byte order mark before the text, and CR-only line ends, read as if absent.
+  std::string cr = tetrahedron;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  std::string cr_obj = obj;
+  std::replace(cr_obj.begin(), cr_obj.end(), '\n', '\r');
+  for (const auto &[name, contents] :
+       std::vector<std::pair<std::string, std::string>>{{"bom.off", "\xef\xbb\xbf" + tetrahedron},
+                                                        {"cr.off", cr},
+                                                        {"bom.obj", "\xef\xbb\xbf" + obj},
+                                                        {"cr.obj", cr_obj}}) {
+    const Loaded l = load(name, contents);
+    BOOST_TEST(num_faces(l.mesh) == 4u, name);
+    BOOST_TEST(l.report.empty(), name << ": " << l.report.summary());
+  }
+}
+
 BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {
   CHECK_ERROR("empty.off", "", "empty file");
   CHECK_ERROR("empty.obj", "", "empty file");
@@ -163,11 +205,37 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_bad_content_errors) {
               "does not start with a vertex count");
   CHECK_ERROR("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n",
               "announces 4 vertices but lists 3");
-  // CGAL's OBJ reader lets index n+1 through (off by one); the check after reading does not.
+  // OBJ indices are named as written, with their line: n + 1 (which CGAL's reader lets
+  // through), 0, a negative one reaching before the first vertex, and one beyond int.
   CHECK_ERROR("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
-              "face 0 has vertex index 3, out of range (3 vertices)");
-  // CGAL checks negative (relative) OBJ indices itself, without saying which.
-  CHECK_ERROR("negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n", "not a valid OBJ file");
+              "face 0 (line 4) has vertex index 4, out of range (3 vertices)");
+  CHECK_ERROR("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 0 3 4\n",
+              "face 0 (line 5) has vertex index 0, out of range (OBJ counts vertices from 1)");
+  CHECK_ERROR("negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n",
+              "face 0 (line 4) has vertex index -7, out of range (it counts back from the 3 "
+              "vertices before it)");
+  CHECK_ERROR("beyond_int.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 4294967300\n",
+              "face 0 (line 5) has vertex index 4294967300, out of range (4 vertices)");
+  // a file CGAL's reader reads (a "vp" line is not plain OBJ): the same names
+  CHECK_ERROR("zero_not_plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvp 1\nf 0 1 2\n",
+              "face 0 (line 5) has vertex index 0, out of range (OBJ counts vertices from 1)");
+  CHECK_ERROR("short_vertex.obj", "v 1 1\n", "vertex 0 (line 1) has 2 coordinates, not 3");
+  // counts beyond int are bounded by the bytes, as any other
+  CHECK_ERROR("faces_2e31.off", "OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+              "announces 3 vertices and 2147483648 faces, more than the remaining");
+  CHECK_ERROR("count_20_digits.off", "OFF\n99999999999999999999 1 0\n0 0 0\n",
+              "announces 18446744073709551615 vertices");
+  CHECK_ERROR("gzip.off", std::string("\x1f\x8b\x08\x00", 4) + "OFF",
+              "not a valid OFF file: the file is gzip-compressed; decompress it first (gunzip)");
+  CHECK_ERROR("cr_only.ply", "ply\rformat ascii 1.0\relement vertex 0\rend_header\r",
+              "its lines end in CR alone (classic Mac OS line ends); PLY needs LF or CRLF");
+  CHECK_ERROR("nan_ascii.stl",
+              "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\n"
+              "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n",
+              "not a valid STL file: NaN coordinate, line 5");
+  CHECK_ERROR("tiny.off", "OFF\n3 1 0\n0 0 0\n1e-120 0 0\n0 1e-120 0\n3 0 1 2\n",
+              "the mesh is 1e-120 across (its bounding box's longest side), below the supported "
+              "size 1e-100 (rescale the mesh)");
   CHECK_ERROR("no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces");
   CHECK_ERROR("no_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces");
   CHECK_ERROR("degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n2 1 2\n",

@@ -8,6 +8,7 @@
 
 #include "tool_sandbox.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -150,4 +151,58 @@ BOOST_AUTO_TEST_CASE(evaluate_usage) {
                        files.path("r.seg"));
   BOOST_TEST(run.status == 2);
   BOOST_TEST(run.err.find("missing.off") != std::string::npos, run.err);
+}
+
+BOOST_AUTO_TEST_CASE(evaluate_scores_every_row_of_the_file) {
+  // The unit cube, two triangles a side (rows 0-11), then each row again reversed (rows
+  // 12-23): loading removes the 12 duplicates, yet their labels must count. The reference
+  // labels each row by its side; the prediction agrees on rows 0-11 and gives rows 12-23 the
+  // next side's label. Scoring the 24 rows: each reference side (4 rows) meets two predicted
+  // segments in 2 rows each, and so does each predicted segment, so HD = Rm = Rf = 1 - 12/24;
+  // 1 - RI = (36 + 36 - 2 x 12) / C(24, 2) = 4 / 23. Scoring the mesh's 12 faces alone gave 0.
+  Files files;
+  std::string off = "OFF\n8 24 0\n";
+  for (int x = 0; x < 2; ++x)
+    for (int y = 0; y < 2; ++y)
+      for (int z = 0; z < 2; ++z)
+        off += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+  const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  std::string rows, reversed, reference, prediction, shifted;
+  for (int side = 0; side < 6; ++side) {
+    const int *q = quads[side];
+    for (const auto &t : {std::array<int, 3>{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}) {
+      rows += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
+              std::to_string(t[2]) + "\n";
+      reversed += "3 " + std::to_string(t[2]) + " " + std::to_string(t[1]) + " " +
+                  std::to_string(t[0]) + "\n";
+      reference += std::to_string(side) + "\n";
+      shifted += std::to_string((side + 1) % 6) + "\n";
+    }
+  }
+  files.write("cube_twice.off", off + rows + reversed);
+  files.write("reference.seg", reference + reference);
+  files.write("prediction.seg", reference + shifted);
+  const Run run =
+      files.evaluate(files.path("cube_twice.off") + " " + files.path("prediction.seg") + " " +
+                     files.path("reference.seg") + " --json " + files.path("cube.json"));
+  BOOST_TEST_REQUIRE(run.status == 0, run.err);
+  const nlohmann::json json = Files::read_json(files.path("cube.json"));
+  BOOST_TEST(json["faces"].get<int>() == 24);
+  BOOST_TEST(json["faces_removed_by_loading"].get<int>() == 12);
+  const nlohmann::json &mean = json["mean"];
+  check_close(mean["hamming_distance"].get<double>(), 0.5, 1e-12);
+  check_close(mean["hamming_rm"].get<double>(), 0.5, 1e-12);
+  check_close(mean["hamming_rf"].get<double>(), 0.5, 1e-12);
+  check_close(mean["one_minus_rand_index"].get<double>(), 4. / 23, 1e-12);
+  BOOST_TEST(mean["global_consistency_error"].get<double>() > 0);
+  // Against itself, every row agrees: 0 everywhere.
+  const Run same = files.evaluate(files.path("cube_twice.off") + " " + files.path("reference.seg") +
+                                  " " + files.path("reference.seg"));
+  BOOST_TEST_REQUIRE(same.status == 0, same.err);
+  check_close(table_mean(same.out, "1-RI"), 0, 1e-12);
+  check_close(table_mean(same.out, "HD"), 0, 1e-12);
+  BOOST_TEST(same.out.find("24 faces (12 that loading removed, as duplicate or degenerate, each "
+                           "scored as a face of its own)") != std::string::npos,
+             same.out);
 }

@@ -12,9 +12,12 @@
 #include "tool_sandbox.h"
 
 #include <sys/stat.h>
+#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -195,6 +198,37 @@ std::vector<Malformed_file> malformed_files() {
       {"binary.off", "OFF BINARY\n" + garbage.substr(0, 64), "not supported"},
       {"unknown.xyz", tet, "unsupported format"},
       {"noextension", tet, "no extension"},
+      // issue 28: indices beyond int, index 0 named as written, in plain and other OBJ
+      {"index_4294967300.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 4294967300\n",
+       "face 0 (line 5) has vertex index 4294967300, out of range (4 vertices)"},
+      {"index_zero_first.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 0 3 4\n",
+       "face 0 (line 5) has vertex index 0, out of range (OBJ counts vertices from 1)"},
+      {"index_zero_not_plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvp 0.5\nf 0 1 2\n",
+       "face 0 (line 5) has vertex index 0, out of range (OBJ counts vertices from 1)"},
+      {"index_20_digits.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n",
+       "has vertex index 99999999999999999999, out of range (3 vertices)"},
+      {"index_before_first.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n",
+       "has vertex index -3, out of range (it counts back from the 2 vertices before it)"},
+      // issue 28: messages that say what is wrong
+      {"short_vertex.obj", "v 1 1\n", "vertex 0 (line 1) has 2 coordinates, not 3"},
+      {"gzip.off", std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00", 8) + garbage.substr(0, 64),
+       "gzip-compressed; decompress it first"},
+      {"cr_only.ply",
+       "ply\rformat ascii 1.0\relement vertex 3\rproperty float x\rproperty float y\rproperty "
+       "float z\relement face 1\rproperty list uchar int vertex_indices\rend_header\r0 0 0\r1 0 "
+       "0\r0 1 0\r3 0 1 2\r",
+       "its lines end in CR alone"},
+      {"faces_2e31.off", "OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "announces 3 vertices and 2147483648 faces, more than the remaining"},
+      {"vertices_4e9.off", "OFF\n4000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "announces 4000000000 vertices and 1 faces, more than the remaining"},
+      {"nan_ascii.stl",
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\nvertex 0 1 0\n"
+       "endloop\nendfacet\nendsolid t\n",
+       "NaN coordinate, line 5"},
+      {"tiny.off", "OFF\n3 1 0\n0 0 0\n1e-120 0 0\n0 1e-120 0\n3 0 1 2\n",
+       "the mesh is 1e-120 across (its bounding box's longest side), below the supported size "
+       "1e-100 (rescale the mesh)"},
   };
 }
 
@@ -221,6 +255,73 @@ BOOST_AUTO_TEST_CASE(unreadable_and_malformed_files_are_refused) {
   run = box.segment(quote(box.path("folder.off")) + " -o " + quote(box.out("o.ply")) + " --quiet");
   expect_error(run, "it is a directory", "directory input");
   BOOST_TEST(!fs::exists(box.out("o.ply")));
+}
+
+BOOST_AUTO_TEST_CASE(files_that_are_not_regular_are_refused_without_reading) {
+  // A link to /dev/zero was read until memory ran out; a pipe with no writer would block.
+  Sandbox box;
+  fs::create_symlink("/dev/zero", box.dir / "zero.off");
+  Run run =
+      box.segment(quote(box.path("zero.off")) + " -o " + quote(box.out("z.ply")) + " --quiet");
+  expect_error(run, "not a regular file (a character device)", "/dev/zero");
+  BOOST_TEST_REQUIRE(mkfifo((box.dir / "pipe.off").c_str(), 0600) == 0);
+  run = box.segment(quote(box.path("pipe.off")) + " -o " + quote(box.out("p.ply")) + " --quiet");
+  expect_error(run, "not a regular file (a pipe)", "FIFO");
+  BOOST_TEST(!fs::exists(box.out("z.ply")));
+}
+
+BOOST_AUTO_TEST_CASE(text_that_editors_leave_is_read) {
+  // A UTF-8 byte order mark, and CR-only (classic Mac OS) line ends, in OFF and OBJ.
+  Sandbox box;
+  const std::string off(tetrahedron), obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                            "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  std::string cr_off = off, cr_obj = obj;
+  std::replace(cr_off.begin(), cr_off.end(), '\n', '\r');
+  std::replace(cr_obj.begin(), cr_obj.end(), '\n', '\r');
+  for (const auto &[name, bytes] :
+       std::vector<std::pair<std::string, std::string>>{{"bom.off", "\xef\xbb\xbf" + off},
+                                                        {"bom.obj", "\xef\xbb\xbf" + obj},
+                                                        {"cr.off", cr_off},
+                                                        {"cr.obj", cr_obj}}) {
+    const nlohmann::json json = expect_success(box, box.write(name, bytes), "--charts 2", 4, name);
+    BOOST_TEST(json["faces"].get<int>() == 4, name);
+    BOOST_TEST(json["repairs"].empty(), name << ": " << json.dump());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(fewer_charts_than_asked_say_why) {
+  Sandbox box;
+  const std::string tet = box.write("tetrahedron.off", tetrahedron);
+  const Run run = box.segment(quote(tet) + " -o " + quote(box.out("t.ply")) + " --charts 7");
+  BOOST_TEST(run.status == 0, run.err);
+  BOOST_TEST(run.err.find("msseg segment: note: 4 charts, not the 7 asked: the mesh has only 4 "
+                          "faces, one chart each\n") != std::string::npos,
+             run.err);
+  const nlohmann::json json = expect_success(box, tet, "--charts 7", 4, "--charts 7");
+  BOOST_TEST(json["note"].get<std::string>() ==
+                 "4 charts, not the 7 asked: the mesh has only 4 faces, one chart each",
+             json.dump());
+}
+
+BOOST_AUTO_TEST_CASE(tiny_coordinates_give_the_labels_of_the_unscaled_mesh) {
+  // Scaling by a power of two is exact, and every step of the segmentation is relative to the
+  // mesh's size: 2^-300 (about 5e-91) must give the labels of the unscaled mesh, bit for bit.
+  // The degeneracy test squared the cross product of the edges, which underflowed to 0 there
+  // ("every face of the mesh is degenerate").
+  Sandbox box;
+  shapes::Soup soup = shapes::subdivided_octahedron(6);
+  const std::string unscaled =
+      box.write("octahedron.off", tool_test::off_text(soup.points, soup.triangles));
+  for (auto &p : soup.points)
+    p = shapes::Point(std::ldexp(p.x(), -300), std::ldexp(p.y(), -300), std::ldexp(p.z(), -300));
+  const std::string scaled =
+      box.write("tiny.off", tool_test::off_text(soup.points, soup.triangles));
+  const nlohmann::json a = expect_success(box, unscaled, "--charts 6", 288, "unscaled");
+  const std::string labels = read_file(box.out("result.seg"));
+  const nlohmann::json b = expect_success(box, scaled, "--charts 6", 288, "scaled by 2^-300");
+  BOOST_TEST(read_file(box.out("result.seg")) == labels);
+  BOOST_TEST(b["degenerate_faces"].get<int>() == 0);
+  BOOST_TEST(b["modes"].get<int>() == a["modes"].get<int>());
 }
 
 BOOST_AUTO_TEST_CASE(repairable_input_gives_the_documented_result) {
@@ -458,11 +559,16 @@ BOOST_AUTO_TEST_CASE(output_paths_that_must_be_refused) {
   fs::create_hard_link(box.dir / "octahedron.off", box.dir / "hardlink.off");
   run = box.segment(quote(octa) + " -o " + quote(box.path("hardlink.off")) + " --quiet");
   expect_error(run, "is the input file", "output = hard link to input");
-  for (const char *option : {"--labels", "--stats", "--png"}) {
+  for (const char *option : {"--labels", "--stats"}) {
     run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " " + option + " " +
                       quote(octa) + " --quiet");
     expect_error(run, "is the input file", std::string(option) + " = input");
   }
+  // --png writes PNG only: a .png name that is the input, through a symlink
+  fs::create_symlink(box.dir / "octahedron.off", box.scratch / "input.png");
+  run = box.segment(quote(octa) + " -o " + quote(box.out("o.ply")) + " --png " +
+                    quote(box.out("input.png")) + " --quiet");
+  expect_error(run, "is the input file", "--png = input");
   // an output format that is not written
   run = box.segment(quote(octa) + " -o " + quote(box.out("o.obj")) + " --quiet");
   expect_error(run, "must end in .ply or .off", "output .obj");

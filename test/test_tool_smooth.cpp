@@ -110,7 +110,7 @@ struct Cube_box : tool_test::Sandbox {
 /// status 2 and exactly one line on stderr, from smooth, containing `needle`.
 void expect_error(const tool_test::Run &run, const std::string &needle) {
   BOOST_TEST(run.status == 2, needle << ": " << run.err);
-  BOOST_TEST(run.err.rfind("msseg smooth: ", 0) == 0, run.err);
+  BOOST_TEST(run.err.rfind("msseg smooth: error: ", 0) == 0, run.err);
   BOOST_TEST(run.err.find('\n') == run.err.size() - 1, "not one line: " << run.err);
   BOOST_TEST(run.err.find(needle) != std::string::npos,
              "expected '" << needle << "' in " << run.err);

@@ -79,7 +79,9 @@ def test_empty_meshes():
     ({"chart_cost": "fast"},
      "chart_cost must be 'crease-concavity', 'feature', 'crease', 'mcgim' or 'auto', not 'fast'"),
     ({"geometric_bandwidth": -0.5},
-     "geometric bandwidth h_g must be a positive finite number, got -0.500000"),
+     "geometric bandwidth h_g must be a positive finite number, got -0.5"),
+    ({"geometric_bandwidth": -1e-9},
+     "geometric bandwidth h_g must be a positive finite number, got -1e-09"),
     ({"normal_bandwidth": float("nan")},
      "normal bandwidth h_n must be a positive finite number, got nan"),
 ])
@@ -123,3 +125,24 @@ def test_read_mesh_messages_are_the_tools(tool, tmp_path):
         result = tool("segment", path, "-o", tmp_path / "out.ply", "--quiet", check=False)
         assert result.returncode == 2
         assert result.stderr.strip() == "msseg segment: error: " + str(error.value)
+
+
+def test_unsigned_indices_and_labels_keep_their_value():
+    # Read as int64, the uint64 index 2^63 + 5 was reported as a negative index, and the
+    # uint64 label 2^64 - 1 as "negative label -1".
+    bad = F.astype(np.uint64)
+    bad[3, 1] = 2**63 + 5
+    raises_everywhere(V, bad, "face 3 has vertex index 9223372036854775813, out of range "
+                              "(8 vertices)")
+    labels = np.zeros(len(F), np.uint64)
+    labels[4] = 2**64 - 1
+    result = msseg.evaluate(V, F, labels, [labels])
+    assert result["segments"] == 2
+    assert result["mean"]["hamming_distance"] == 0
+
+
+def test_a_nul_in_a_path_is_named():
+    with pytest.raises(ValueError) as error:
+        msseg.read_mesh("mesh\0hidden.off")
+    assert str(error.value) == ("path 'mesh\\0hidden.off' contains a NUL character, which no file "
+                                "name can hold")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import msseg
-from conftest import grid
+from conftest import cube, grid
 
 KEYS = {"cut_discrepancy", "hamming_distance", "hamming_rm", "hamming_rf",
         "one_minus_rand_index", "global_consistency_error", "local_consistency_error"}
@@ -61,3 +61,32 @@ def test_the_tools_metrics(tool, fandisk, fandisk_path, tmp_path):
     assert result["mean"] == expected["mean"]
     assert result["references"][0]["metrics"] == expected["references"][0]["metrics"]
     assert result["segments"] == expected["segments"]
+
+
+def rand_index_error(a, b):
+    """1 - RI by its definition: the share of pairs of faces on which a and b disagree."""
+    n, disagree = len(a), 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            disagree += (a[i] == a[j]) != (b[i] == b[j])
+    return disagree / (n * (n - 1) / 2)
+
+
+def test_rows_that_loading_removes_are_scored():
+    # The cube's 12 rows, then each again reversed (duplicates) and one degenerate row (a
+    # repeated index): the repair removes 13 rows, yet each keeps its own label. The prediction
+    # agrees with the reference on the cube's rows only. Scored on the cube's faces alone, every
+    # metric was 0.
+    V, F = cube()
+    F2 = np.vstack([F, F[:, ::-1], [[0, 0, 1]]])
+    side = np.arange(len(F)) // 2
+    reference = np.concatenate([side, side, [6]])
+    prediction = np.concatenate([side, (side + 1) % 6, [0]])
+    result = msseg.evaluate(V, F2, prediction, reference)
+    assert result["faces"] == 25
+    assert result["mean"]["one_minus_rand_index"] == pytest.approx(
+        rand_index_error(prediction, reference), abs=1e-12)
+    # by area (the degenerate row has none): as for the tool's 24 rows, half is matched
+    assert result["mean"]["hamming_distance"] == pytest.approx(0.5, abs=1e-12)
+    same = msseg.evaluate(V, F2, reference, reference)
+    assert all(v == pytest.approx(0, abs=1e-12) for v in same["mean"].values() if v is not None)

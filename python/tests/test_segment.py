@@ -132,3 +132,22 @@ def test_automatic_chart_count_gives_the_tools_labels(tool, fandisk, fandisk_pat
         assert py_stats["chart_count"][key] == stats["chart_count"][key], key
     with pytest.raises(ValueError, match="minimum_patch_share"):
         msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True, minimum_patch_share=0)
+
+
+def test_tiny_coordinates_give_the_labels_of_the_unscaled_mesh(fandisk):
+    # A power of two scales exactly, and each step of the segmentation is relative to the
+    # mesh's size, so 2^-266 (about 1e-80) must give the same labels, bit for bit. The
+    # degeneracy test squared the cross product of two edges, which underflowed there.
+    V, F, _ = fandisk
+    labels, stats = msseg.segment_mesh(V, F, 20, return_stats=True)
+    tiny, tiny_stats = msseg.segment_mesh(V * 2.0**-266, F, 20, return_stats=True)
+    np.testing.assert_array_equal(tiny, labels)
+    assert tiny_stats["degenerate_faces"] == stats["degenerate_faces"] == 0
+    # 1e-80 is no power of two: the coordinates round, but no face may turn degenerate
+    _, decimal_stats = msseg.segment_mesh(V * 1e-80, F, 20, return_stats=True)
+    assert decimal_stats["degenerate_faces"] == 0
+    # below what doubles can square: refused, saying so
+    with pytest.raises(ValueError) as error:
+        msseg.segment_mesh(V * 1e-120, F, 20)
+    assert str(error.value) == ("the mesh is 1e-120 across (its bounding box's longest side), "
+                                "below the supported size 1e-100 (rescale the mesh)")

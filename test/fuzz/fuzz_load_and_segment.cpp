@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // libFuzzer target: bytes -> read_triangle_mesh_with_repair (PLY when they start with "ply",
-// OFF otherwise) -> invariants of the result -> segment_mesh on small meshes. Any crash,
+// OBJ when they start with an OBJ keyword, OFF otherwise) -> invariants of the result ->
+// segment_mesh on small meshes. Any crash,
 // sanitizer report, hang, or exception other than msseg::io::Input_error (bad input) and
 // std::invalid_argument (segment_mesh's refusal) is a finding. scripts/ci_hardening.sh
 // builds and runs it.
@@ -39,7 +40,11 @@ void require(bool condition, const char *what) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char *>(data), size);
-  const std::string format = bytes.compare(0, 3, "ply") == 0 ? "ply" : "off";
+  const std::size_t bom = bytes.compare(0, 3, "\xef\xbb\xbf") == 0 ? 3 : 0;
+  const char first = bytes.size() > bom ? bytes[bom] : '\0';
+  const std::string format = bytes.compare(0, 3, "ply") == 0                                ? "ply"
+                             : first == 'v' || first == 'f' || first == '#' || first == 'o' ? "obj"
+                                                                                            : "off";
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   Mesh mesh;
   msseg::io::Mesh_repair_report report;
@@ -53,6 +58,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   require(report.input_face_to_face.size() == report.input_faces, "one entry per input face");
   for (std::size_t f : report.input_face_to_face)
     require(f < num_faces(mesh), "entries are faces of the mesh");
+  require(report.face_to_input_face.size() == num_faces(mesh), "one origin per mesh face");
+  for (std::size_t k : report.face_to_input_face)
+    require(k < report.input_faces, "origins are faces of the file");
+  require(std::is_sorted(report.dropped_input_faces.begin(), report.dropped_input_faces.end()),
+          "dropped faces ascending");
+  for (std::size_t k : report.dropped_input_faces)
+    require(k < report.input_faces, "dropped faces are faces of the file");
   require(num_faces(mesh) > 0, "a mesh has faces");
   require(CGAL::is_valid_polygon_mesh(mesh), "valid halfedge mesh");
   require(CGAL::is_triangle_mesh(mesh), "triangle mesh");

@@ -81,13 +81,21 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
     for (int e = 0; e < 3; ++e)
       edge_sum += (p[e] - p[(e + 1) % 3]).norm();
     edge_count += 3;
-    const Vector3 cross = (p[1] - p[0]).cross(p[2] - p[0]);
+    // The edges scaled by a power of two to at most 1, exactly: squares of tiny edges would
+    // underflow (a mesh scaled by 1e-80 had 384 "degenerate" faces), and the normal, the area
+    // and the test below are the same, bit for bit, as unscaled wherever nothing underflows.
+    Vector3 u = p[1] - p[0], v = p[2] - p[0];
+    int exponent = 0;
+    std::frexp(std::max(u.cwiseAbs().maxCoeff(), v.cwiseAbs().maxCoeff()), &exponent);
+    u *= std::ldexp(1.0, -exponent);
+    v *= std::ldexp(1.0, -exponent);
+    const Vector3 cross = u.cross(v);
     const double twice_area = cross.norm();
     data.centroid[i] = (p[0] + p[1] + p[2]) / 3.0;
-    data.area[i] = 0.5 * twice_area;
+    data.area[i] = std::ldexp(0.5 * twice_area, 2 * exponent);
     // Relative test: a sliver whose cross product is lost in rounding has no usable normal.
-    const double scale = (p[1] - p[0]).squaredNorm() + (p[2] - p[0]).squaredNorm();
-    data.degenerate[i] = !(twice_area > 1e-14 * scale) || !std::isfinite(twice_area);
+    const double scale = u.squaredNorm() + v.squaredNorm();
+    data.degenerate[i] = !(twice_area > 1e-14 * scale) || !std::isfinite(data.area[i]);
     data.normal[i] = data.degenerate[i] ? Vector3::Zero() : Vector3(cross / twice_area);
   }
   if (std::find(data.degenerate.begin(), data.degenerate.end(), false) == data.degenerate.end())

@@ -37,6 +37,12 @@ struct Mesh_repair_report {
   /// for the k-th face of the file (or polygon of the soup), the index, in `faces(mesh)`
   /// order, of the mesh face that carries its label; `input_faces` entries.
   std::vector<std::size_t> input_face_to_face;
+  /// for each mesh face, in `faces(mesh)` order, the face of the file it comes from: the
+  /// polygon it is a triangle of (the first one, for a triangle several faces repeat).
+  std::vector<std::size_t> face_to_input_face;
+  /// the faces of the file dropped as degenerate, ascending; `input_face_to_face` maps each to
+  /// a neighbouring mesh face.
+  std::vector<std::size_t> dropped_input_faces;
 
   /// `true` when the file loaded as it is.
   bool empty() const { return actions.empty(); }

@@ -23,10 +23,16 @@ namespace msseg::io {
 /// coordinates beyond this magnitude are rejected: products of up to six coordinates
 /// (squared areas, squared kernel distances, covariance entries) must stay below DBL_MAX.
 constexpr double max_input_coordinate = 1e50;
+/// meshes whose longest bounding-box side is below this are rejected: squared distances
+/// between neighbouring faces (a thousandth of the size, on a mesh of a million faces) must
+/// stay far above the smallest normal double, 2.2e-308 (here 1e-206). CGAL's fandisk, 1 across,
+/// keeps its labels scaled down to 2^-520 and loses them from 2^-525 on (doc/robustness.md).
+constexpr double min_input_extent = 1e-100;
 
 /// builds the triangle mesh `mesh` from a polygon soup, repairing it, and returns what it
 /// changed; `report.input_face_to_face[k]` is the index, in `faces(mesh)` order, of the mesh
-/// face that carries the label of the k-th polygon of `polygons`.
+/// face that carries the label of the k-th polygon of `polygons`, and
+/// `report.face_to_input_face[f]` the polygon that mesh face `f` comes from.
 ///
 /// The repairs, in order (each counted in the report, with one line in `report.actions`):
 /// 1. vertices with identical coordinates are merged
@@ -71,7 +77,8 @@ constexpr double max_input_coordinate = 1e50;
 ///
 /// \throws msseg::io::Input_error with a one-line message for an empty soup, an index out of
 ///         range, a NaN, infinite or too large coordinate (see `max_input_coordinate`), a
-///         soup whose every polygon is degenerate, or one whose every triangle has zero area.
+///         soup whose every polygon is degenerate, one whose every triangle has zero area, or
+///         one too small to compute with (see `min_input_extent`).
 template <class PolygonMesh, class Point,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Mesh_repair_report polygon_soup_to_triangle_mesh_with_repair(
@@ -90,8 +97,10 @@ Mesh_repair_report polygon_soup_to_triangle_mesh_with_repair(
       internal::remove_duplicate_triangles(pieces, points.size(), report); // 4
   internal::map_dropped_polygons_to_neighbours(polygons, dropped, triangles, points.size(),
                                                report.input_face_to_face); // 2, now 4 is done
-  internal::remove_isolated_vertices(points, triangles, report);           // 5
-  internal::orient_triangle_soup(points, triangles, report);               // 6
+  report.dropped_input_faces = dropped;
+  internal::remove_isolated_vertices(points, triangles, report); // 5
+  internal::check_extent(points, min_input_extent);
+  internal::orient_triangle_soup(points, triangles, report); // 6
   internal::count_zero_area_triangles(points, triangles, report);
 
   // 7. Triangles are added in order: triangle i becomes the i-th face of faces(mesh).

@@ -22,6 +22,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstddef>
@@ -30,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -65,6 +67,35 @@ inline std::string read_all_bytes(std::istream &in) {
   return bytes;
 }
 
+/// whether any polygon of `polygons` has an index of `points` or more.
+inline bool has_index_out_of_range(const std::vector<std::vector<std::size_t>> &polygons,
+                                   std::size_t points) {
+  for (const std::vector<std::size_t> &polygon : polygons)
+    for (std::size_t index : polygon)
+      if (index >= points)
+        return true;
+  return false;
+}
+
+/// prepares the `bytes` of a file in the format `type` for reading, or refuses them with a
+/// message that says what they are: a gzip stream is refused, a UTF-8 byte order mark before
+/// a text header is dropped, and an OFF or OBJ file whose lines end in CR alone (classic Mac
+/// OS) gets LF line ends; a PLY file with such lines is refused (its binary data may hold
+/// CR bytes, which no conversion may touch).
+inline void prepare_bytes(std::string &bytes, const std::string &type, const std::string &upper) {
+  if (bytes.size() >= 2 && bytes[0] == '\x1f' && bytes[1] == '\x8b')
+    fail_file(upper, "the file is gzip-compressed; decompress it first (gunzip)");
+  const bool bom = bytes.size() >= 3 && bytes.compare(0, 3, "\xef\xbb\xbf") == 0;
+  if (bom && (type != "stl" || bytes.compare(3, 5, "solid") == 0)) // not a binary STL header
+    bytes.erase(0, 3);
+  if (bytes.find('\r') == std::string::npos || bytes.find('\n') != std::string::npos)
+    return;
+  if (type == "ply")
+    fail_file(upper, "its lines end in CR alone (classic Mac OS line ends); PLY needs LF or CRLF");
+  if (type == "off" || type == "obj")
+    std::replace(bytes.begin(), bytes.end(), '\r', '\n');
+}
+
 /// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"):
 /// OFF with msseg's checking parser, plain OBJ with msseg's parser, the rest with the
 /// per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes.
@@ -88,6 +119,9 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
         polygons.clear();
         std::istringstream text(bytes);
         ok = CGAL::IO::read_OBJ(text, points, polygons, CGAL::parameters::verbose(false));
+        // it reads index 0 as the vertex after the last: name the index as written
+        if (ok && has_index_out_of_range(polygons, points.size()))
+          throw_if_OBJ_index_out_of_range(bytes);
       }
     } else {
       std::istringstream data(bytes, std::ios::in | std::ios::binary);
@@ -100,7 +134,7 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
   }
   if (ok)
     return;
-  if (type != "stl")
+  if (type != "stl" || bytes.compare(0, 5, "solid") == 0) // text, not binary STL
     throw_if_non_finite_word(bytes, upper);
   if (type == "obj")
     throw_if_OBJ_index_out_of_range(bytes);
@@ -145,12 +179,18 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
   if (type != "off" && type != "obj" && type != "ply" && type != "stl")
     throw Input_error("unsupported format '" + format.substr(0, 30) +
                       "' (expected off, obj, ply or stl)");
-  const std::string bytes = internal::read_all_bytes(in);
+  std::string bytes;
+  try {
+    bytes = internal::read_all_bytes(in);
+  } catch (const std::bad_alloc &) {
+    throw Input_error("the file does not fit in memory");
+  }
   if (bytes.empty())
     throw Input_error("empty file");
   std::string upper = type;
   for (char &c : upper)
     c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  internal::prepare_bytes(bytes, type, upper);
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
@@ -199,10 +239,19 @@ read_triangle_mesh_with_repair(const std::string &path, PolygonMesh &mesh,
                                const NamedParameters &np = CGAL::parameters::default_values()) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec))
+  const fs::file_status status = fs::status(path, ec); // through symlinks
+  if (!fs::exists(status))
     throw Input_error("cannot read '" + path + "': no such file");
-  if (fs::is_directory(path, ec))
+  if (fs::is_directory(status))
     throw Input_error("cannot read '" + path + "': it is a directory");
+  // A device, a pipe or a socket may never end (a link to /dev/zero read until memory ran out).
+  if (!fs::is_regular_file(status))
+    throw Input_error("cannot read '" + path + "': not a regular file (" +
+                      (fs::is_character_file(status) ? "a character device"
+                       : fs::is_block_file(status)   ? "a block device"
+                       : fs::is_fifo(status)         ? "a pipe"
+                                                     : "a socket") +
+                      "); mesh files are read whole, so only regular files are");
   std::ifstream in(path, std::ios::in | std::ios::binary);
   if (!in)
     throw Input_error("cannot read '" + path + "': " + std::strerror(errno));

@@ -57,18 +57,23 @@ inline void throw_if_OBJ_index_out_of_range(const std::string &bytes) {
       continue;
     for (std::size_t w = 1; w < words.size(); ++w) {
       const std::string index = words[w].substr(0, words[w].find('/'));
-      if (index.empty() || index.size() > 18 ||
-          index.find_first_not_of("0123456789-+") != std::string::npos)
+      const std::size_t sign = !index.empty() && (index[0] == '-' || index[0] == '+') ? 1 : 0;
+      if (index.size() == sign || index.find_first_not_of("0123456789", sign) != std::string::npos)
         continue;
-      char *end = nullptr;
-      const long long i = std::strtoll(index.c_str(), &end, 10);
-      if (end != index.c_str() + index.size())
-        continue;
+      // more than 18 digits: beyond any file, and beyond what strtoll reads
+      const long long i = index.size() - sign > 18 ? (index[0] == '-' ? -1 : 1) * (1LL << 62)
+                                                   : std::strtoll(index.c_str(), nullptr, 10);
       const bool in_range = i > 0 ? static_cast<std::size_t>(i) <= vertices
                                   : i < 0 && static_cast<std::size_t>(-i) <= vertices_so_far;
+      const std::string head = "face " + std::to_string(face) + " (" + where +
+                               ") has vertex index " + index.substr(0, 30) + ", out of range (";
+      if (i == 0)
+        fail_file("OBJ", head + "OBJ counts vertices from 1)");
+      if (i < 0 && !in_range)
+        fail_file("OBJ", head + "it counts back from the " + plural(vertices_so_far, "vertex") +
+                             " before it)");
       if (!in_range)
-        fail_file("OBJ", "face " + std::to_string(face) + " (" + where + ") has vertex index " +
-                             index + ", out of range (" + plural(vertices, "vertex") + ")");
+        fail_file("OBJ", head + plural(vertices, "vertex") + ")");
     }
     ++face;
   }

@@ -10,6 +10,7 @@
 #ifndef MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H
 #define MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H
 
+#include <msseg/io/internal/explain_reader_failure.h>
 #include <msseg/io/internal/text_cursor.h>
 
 #include <algorithm>
@@ -22,33 +23,35 @@ namespace msseg::io {
 namespace internal {
 
 /// reads the index of the `f` line word `word` as `operator>>` into an int reads it, when the
-/// word is plain: an optional '-', at most 9 digits, then nothing or '/' and at most 254 more
-/// characters (which `ignore(256, ' ')` skips with the space after them).
-inline bool read_plain_OBJ_index(std::string_view word, int &index) {
+/// word is plain: an optional '-', digits, then nothing or '/' and at most 254 more characters
+/// (which `ignore(256, ' ')` skips with the space after them). An index of more than 9 digits
+/// reads as 10^9, out of the range of any file.
+inline bool read_plain_OBJ_index(std::string_view word, long long &index) {
   const std::size_t sign = !word.empty() && word[0] == '-' ? 1 : 0;
   std::size_t k = sign;
-  while (k < word.size() && k - sign < 10 && word[k] >= '0' && word[k] <= '9')
+  while (k < word.size() && word[k] >= '0' && word[k] <= '9')
     ++k;
-  if (k == sign || k - sign > 9 || (k < word.size() && word[k] != '/') || word.size() - k > 254)
+  if (k == sign || (k < word.size() && word[k] != '/') || word.size() - k > 254)
     return false;
   index = 0;
   for (std::size_t d = sign; d < k; ++d)
-    index = 10 * index + (word[d] - '0');
+    index = std::min(10 * index + (word[d] - '0'), 1000000000LL);
   if (sign)
     index = -index;
   return true;
 }
 
 /// reads the words after `f` on `line` (from `i`) into `polygon` as CGAL's reader does, with
-/// `points` vertices read so far; keeps the lowest and highest index met in `lowest`, `highest`.
-/// Returns false when the line is not plain.
+/// `points` vertices read so far; keeps the highest index met in `highest`, and sets `bad`
+/// for an index 0 or a negative one reaching before the first vertex. Returns false when the
+/// line is not plain.
 inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_t points,
-                                std::vector<std::size_t> &polygon, int &lowest, int &highest) {
+                                std::vector<std::size_t> &polygon, long long &highest, bool &bad) {
   for (;;) {
     const std::string_view word = next_word_in(line, i);
     if (word.empty())
       return true;
-    int index = 0;
+    long long index = 0;
     if (!read_plain_OBJ_index(word, index))
       return false;
     // the word must end the line or be followed by a space: ignore(256, ' ') skips to one
@@ -57,9 +60,9 @@ inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_
       if (!next_word_in(line, j).empty())
         return false;
     }
-    if (index < 1) {
-      polygon.push_back(static_cast<std::size_t>(static_cast<int>(points) + index)); // relative
-      lowest = std::min(lowest, index);
+    if (index < 1) { // relative to the vertices so far; 0 is no vertex at all
+      bad = bad || index == 0 || static_cast<long long>(points) + index < 0;
+      polygon.push_back(static_cast<std::size_t>(static_cast<long long>(points) + index));
     } else {
       polygon.push_back(static_cast<std::size_t>(index - 1));
       highest = std::max(highest, index - 1);
@@ -70,29 +73,39 @@ inline bool read_plain_OBJ_face(std::string_view line, std::size_t i, std::size_
 /// reads the plain OBJ text `text` into a polygon soup, as CGAL's `read_OBJ()` would; returns
 /// false, with `points` and `polygons` in any state, when `text` is not plain or that reader
 /// would fail on it.
+/// \throws msseg::io::Input_error naming the line of a vertex with fewer than 3 coordinates,
+///         and the face, line and index of an index out of range (0, beyond the vertices, or
+///         a negative one reaching before the first vertex).
 template <class Point>
 bool parse_plain_OBJ_text(const std::string &text, std::vector<Point> &points,
                           std::vector<std::vector<std::size_t>> &polygons) {
   const std::string_view all(text);
-  int lowest = 1, highest = -1;
+  long long highest = -1;
+  bool bad = false;
+  std::size_t line_number = 0;
   for (std::size_t begin = 0; begin < all.size();) {
     std::size_t end = all.find('\n', begin);
     if (end == std::string_view::npos)
       end = all.size();
     const std::string_view line = all.substr(begin, end - begin);
     begin = end + 1;
+    ++line_number;
     std::size_t i = 0;
     const std::string_view keyword = next_word_in(line, i);
     if (keyword == "v") {
       double xyz[3] = {0, 0, 0};
-      for (double &c : xyz) {
+      for (int c = 0; c < 3; ++c) {
         const std::string_view word = next_word_in(line, i);
-        if (word.empty() || word[0] == '+' || classify_number(word, c) != Number_kind::number)
+        if (word.empty())
+          fail_file("OBJ", "vertex " + std::to_string(points.size()) + " (line " +
+                               std::to_string(line_number) + ") has " + std::to_string(c) +
+                               (c == 1 ? " coordinate" : " coordinates") + ", not 3");
+        if (word[0] == '+' || classify_number(word, xyz[c]) != Number_kind::number)
           return false;
       }
       points.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f") {
-      if (!read_plain_OBJ_face(line, i, points.size(), polygons.emplace_back(), lowest, highest))
+      if (!read_plain_OBJ_face(line, i, points.size(), polygons.emplace_back(), highest, bad))
         return false;
     } else if (!(keyword.empty() || keyword[0] == '#' || keyword == "vt" || keyword == "vn" ||
                  keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" ||
@@ -100,8 +113,10 @@ bool parse_plain_OBJ_text(const std::string &text, std::vector<Point> &points,
       return false;
     }
   }
-  const int n = static_cast<int>(points.size());
-  return !points.empty() && !polygons.empty() && highest <= n && lowest >= -n;
+  if (bad || highest >= static_cast<long long>(points.size()))
+    throw_if_OBJ_index_out_of_range(text);
+  return !points.empty() && !polygons.empty() && !bad &&
+         highest < static_cast<long long>(points.size());
 }
 
 } // namespace internal

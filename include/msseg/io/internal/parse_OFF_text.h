@@ -60,16 +60,16 @@ inline std::string read_OFF_keyword(Text_cursor &in, std::size_t &keyword_begin)
 inline std::array<std::size_t, 2> read_OFF_counts(Text_cursor &in) {
   std::size_t counts[3] = {0, 0, 0};
   for (std::size_t &count : counts)
-    if (!parse_count(in.next_word(), count) || count > 2147483647u)
+    if (!parse_count(in.next_word(), count))
       fail_file(
           "OFF",
           "the header needs three counts (vertices, faces, edges) as non-negative integers, " +
               in.where());
   const std::size_t nv = counts[0], nf = counts[1];
-  // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 2 ("0\n"). This bounds
-  // what CGAL allocates from the header (it resizes to these counts before reading).
+  // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 2 ("0\n"): this bounds
+  // what is reserved from the header. The first two tests keep the sum from overflowing.
   const std::size_t remaining = in.text.size() - in.pos;
-  if (6 * nv + 2 * nf > remaining + 1)
+  if (nv > remaining || nf > remaining || 6 * nv + 2 * nf > remaining + 1)
     fail_file("OFF", "the header announces " + std::to_string(nv) + " vertices and " +
                          std::to_string(nf) + " faces, more than the remaining " +
                          std::to_string(remaining) + " bytes can hold (truncated file?)");

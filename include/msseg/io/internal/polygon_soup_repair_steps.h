@@ -95,6 +95,24 @@ void check_polygon_soup(const std::vector<Point> &points, const Polygons &polygo
     }
 }
 
+/// throws `Input_error` when the bounding box of `points` (those of the faces) is smaller than
+/// `min_extent` on its longest side: squared areas and distances would lose their digits.
+template <class Point> void check_extent(const std::vector<Point> &points, double min_extent) {
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Point &p : points)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], CGAL::to_double(p[c]));
+      hi[c] = std::max(hi[c], CGAL::to_double(p[c]));
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (extent < min_extent) {
+    std::ostringstream s;
+    s << "the mesh is " << extent << " across (its bounding box's longest side), below the "
+      << "supported size " << min_extent << " (rescale the mesh)";
+    throw Input_error(s.str());
+  }
+}
+
 /// step 1: merges vertices with identical coordinates. CGAL's merge renumbers vertices but
 /// keeps polygon order and count, so polygon i is still input face i.
 template <class Point>
@@ -239,7 +257,7 @@ Polygon_triangles triangulate_polygons(const std::vector<Point> &points, const P
 /// step 4: the triangles of `pieces` (indices below `number_of_points`) without those that
 /// have the same three vertices as an earlier one (either orientation). Sets
 /// `report.input_face_to_face[i]` to the triangle that polygon i's first triangle became
-/// (itself or its twin), `no_face` for a dropped polygon.
+/// (itself or its twin), `no_face` for a dropped polygon, and `report.face_to_input_face`.
 inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles &pieces,
                                                         std::size_t number_of_points,
                                                         Mesh_repair_report &report) {
@@ -250,10 +268,15 @@ inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles 
   std::vector<std::size_t> kept(pieces.triangles.size()); // piece -> triangle
   std::vector<Triangle> triangles;
   triangles.reserve(pieces.triangles.size());
+  report.face_to_input_face.clear();
+  std::size_t polygon = 0; // the polygon of piece p
   for (std::size_t p = 0; p < pieces.triangles.size(); ++p) {
+    while (pieces.first[polygon + 1] <= p)
+      ++polygon;
     if (twin[p] == p) {
       kept[p] = triangles.size();
       triangles.push_back(pieces.triangles[p]);
+      report.face_to_input_face.push_back(polygon);
     } else {
       kept[p] = kept[twin[p]];
       ++report.removed_duplicate_faces;

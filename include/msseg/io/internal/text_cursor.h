@@ -97,11 +97,14 @@ inline std::vector<std::string> split_words(const std::string &line) {
   return std::vector<std::string>(views.begin(), views.end());
 }
 
-/// a non-negative decimal count of at most 12 digits.
+/// a non-negative decimal count; one beyond 2^64 - 1 reads as that largest value, which no
+/// file can hold.
 inline bool parse_count(const std::string &word, std::size_t &value) {
-  if (word.empty() || word.size() > 12 || word.find_first_not_of("0123456789") != std::string::npos)
+  if (word.empty() || word.find_first_not_of("0123456789") != std::string::npos)
     return false;
-  value = std::stoull(word);
+  const std::from_chars_result r = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (r.ec == std::errc::result_out_of_range)
+    value = static_cast<std::size_t>(-1);
   return true;
 }
 
