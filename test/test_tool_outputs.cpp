@@ -256,6 +256,8 @@ BOOST_AUTO_TEST_CASE(a_file_size_limit_changes_no_output) {
                {all, std::max({size["ply"], size["seg"], size["json"]}), "t.png"}, // --png
                {no_png, std::max(size["ply"], size["seg"]), "t.json"}};            // --stats
   for (const auto &c : cases) {
+    // Each case starts from the old files: a case that replaced them would hide the next one's.
+    previous_outputs(box, {"t.ply", "t.seg", "t.json", "t.png"});
     const auto before = box.outputs();
     const Run run = box.run_limited(c.limit, "segment", tet + c.options + " --charts 2 --quiet");
     expect_write_failure(run, "segment", before, box.outputs(), "File too large",
