@@ -2,14 +2,14 @@
 //
 // What loading a mesh changed: counts, one line per repair, and the link from every face of
 // the file to the mesh face that carries its label. doc/robustness.md lists every repair.
-#ifndef MSSEG_MESH_REPAIR_REPORT_H
-#define MSSEG_MESH_REPAIR_REPORT_H
+#ifndef MSSEG_IO_MESH_REPAIR_REPORT_H
+#define MSSEG_IO_MESH_REPAIR_REPORT_H
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 
 /// what `read_triangle_mesh_with_repair()` and `polygon_soup_to_triangle_mesh_with_repair()`
 /// changed, counted; `actions` has one line per repair that happened (what and how many), in
@@ -37,6 +37,12 @@ struct Mesh_repair_report {
   /// for the k-th face of the file (or polygon of the soup), the index, in `faces(mesh)`
   /// order, of the mesh face that carries its label; `input_faces` entries.
   std::vector<std::size_t> input_face_to_face;
+  /// for each mesh face, in `faces(mesh)` order, the face of the file it comes from: the
+  /// polygon it is a triangle of (the first one, for a triangle several faces repeat).
+  std::vector<std::size_t> face_to_input_face;
+  /// the faces of the file dropped as degenerate, ascending; `input_face_to_face` maps each to
+  /// a neighbouring mesh face.
+  std::vector<std::size_t> dropped_input_faces;
 
   /// `true` when the file loaded as it is.
   bool empty() const { return actions.empty(); }
@@ -51,6 +57,6 @@ struct Mesh_repair_report {
   }
 };
 
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_MESH_REPAIR_REPORT_H
+#endif // MSSEG_IO_MESH_REPAIR_REPORT_H
