@@ -20,7 +20,7 @@ foreach(source ${MSSEG_TEST_SOURCES})
   endif()
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE MSSeg::msseg Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE MSSeg::msseg MSSeg::io Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     MSSEG_CGAL_DATA_DIR="${MSSEG_CGAL_DATA_DIR}"
     MSSEG_SHARED_DATA_DIR="${MSSEG_SHARED_DATA_DIR}")
@@ -53,3 +53,8 @@ if(TARGET test_genericity)
     message(STATUS "OpenMesh not found: test_genericity leaves out TriMesh_ArrayKernelT")
   endif()
 endif()
+
+# The segmentation headers never include include/msseg/io (a text check, nothing to compile).
+add_test(NAME segmentation_headers_exclude_io
+         COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/msseg
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_io_boundary.cmake)

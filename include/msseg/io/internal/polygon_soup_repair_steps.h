@@ -7,13 +7,13 @@
 // `merge_duplicate_polygons_in_polygon_soup()` erase polygons (shifting the rest) and
 // `split_pinched_polygons_in_polygon_soup()` appends pieces at the end, each returning only a
 // count, so nothing says which input polygon became which triangle. Steps 2 and 4 are msseg's.
-#ifndef MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
-#define MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#ifndef MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#define MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
 
-#include <msseg/Mesh_repair_report.h>
-#include <msseg/input_error.h>
-#include <msseg/internal/text_cursor.h>
-#include <msseg/internal/triangles_around_vertices.h>
+#include <msseg/io/Mesh_repair_report.h>
+#include <msseg/io/input_error.h>
+#include <msseg/io/internal/text_cursor.h>
+#include <msseg/io/internal/triangles_around_vertices.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -40,7 +40,7 @@
 #include <utility>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 using Triangle = std::array<std::size_t, 3>;
@@ -93,6 +93,24 @@ void check_polygon_soup(const std::vector<Point> &points, const Polygons &polygo
         throw Input_error(s.str());
       }
     }
+}
+
+/// throws `Input_error` when the bounding box of `points` (those of the faces) is smaller than
+/// `min_extent` on its longest side: squared areas and distances would lose their digits.
+template <class Point> void check_extent(const std::vector<Point> &points, double min_extent) {
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Point &p : points)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], CGAL::to_double(p[c]));
+      hi[c] = std::max(hi[c], CGAL::to_double(p[c]));
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (extent < min_extent) {
+    std::ostringstream s;
+    s << "the mesh is " << extent << " across (its bounding box's longest side), below the "
+      << "supported size " << min_extent << " (rescale the mesh)";
+    throw Input_error(s.str());
+  }
 }
 
 /// step 1: merges vertices with identical coordinates. CGAL's merge renumbers vertices but
@@ -239,7 +257,7 @@ Polygon_triangles triangulate_polygons(const std::vector<Point> &points, const P
 /// step 4: the triangles of `pieces` (indices below `number_of_points`) without those that
 /// have the same three vertices as an earlier one (either orientation). Sets
 /// `report.input_face_to_face[i]` to the triangle that polygon i's first triangle became
-/// (itself or its twin), `no_face` for a dropped polygon.
+/// (itself or its twin), `no_face` for a dropped polygon, and `report.face_to_input_face`.
 inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles &pieces,
                                                         std::size_t number_of_points,
                                                         Mesh_repair_report &report) {
@@ -250,10 +268,15 @@ inline std::vector<Triangle> remove_duplicate_triangles(const Polygon_triangles 
   std::vector<std::size_t> kept(pieces.triangles.size()); // piece -> triangle
   std::vector<Triangle> triangles;
   triangles.reserve(pieces.triangles.size());
+  report.face_to_input_face.clear();
+  std::size_t polygon = 0; // the polygon of piece p
   for (std::size_t p = 0; p < pieces.triangles.size(); ++p) {
+    while (pieces.first[polygon + 1] <= p)
+      ++polygon;
     if (twin[p] == p) {
       kept[p] = triangles.size();
       triangles.push_back(pieces.triangles[p]);
+      report.face_to_input_face.push_back(polygon);
     } else {
       kept[p] = kept[twin[p]];
       ++report.removed_duplicate_faces;
@@ -341,7 +364,9 @@ void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &tri
     report.actions.push_back("split " +
                              plural(report.non_manifold_vertices, "non-manifold vertex") +
                              ", adding " + plural(report.added_vertex_copies, "vertex copy"));
-  if (!PMP::is_polygon_soup_a_polygon_mesh(triangles))
+  // The test of PMP::is_polygon_soup_a_polygon_mesh(), which took as long as the orientation
+  // itself on crank (0.33-0.52 s against 0.02 s; doc/robustness.md).
+  if (!is_oriented_manifold_triangle_soup(points.size(), triangles))
     throw std::logic_error("msseg: the oriented soup is not a polygon mesh");
 }
 
@@ -362,6 +387,6 @@ void count_zero_area_triangles(const std::vector<Point> &points,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H
+#endif // MSSEG_IO_INTERNAL_POLYGON_SOUP_REPAIR_STEPS_H

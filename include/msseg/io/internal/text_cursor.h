@@ -2,10 +2,10 @@
 //
 // Scanning the text of a mesh file the way CGAL's ASCII readers do, for the byte checks that
 // run before them: words, counts, numbers, and a cursor that knows its line for the messages.
-#ifndef MSSEG_INTERNAL_TEXT_CURSOR_H
-#define MSSEG_INTERNAL_TEXT_CURSOR_H
+#ifndef MSSEG_IO_INTERNAL_TEXT_CURSOR_H
+#define MSSEG_IO_INTERNAL_TEXT_CURSOR_H
 
-#include <msseg/input_error.h>
+#include <msseg/io/input_error.h>
 
 #include <cctype>
 #include <cerrno>
@@ -18,7 +18,7 @@
 #include <system_error>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// throws the one-line `Input_error` "not a valid `format` file: `what`".
@@ -97,11 +97,14 @@ inline std::vector<std::string> split_words(const std::string &line) {
   return std::vector<std::string>(views.begin(), views.end());
 }
 
-/// a non-negative decimal count of at most 12 digits.
+/// a non-negative decimal count; one beyond 2^64 - 1 reads as that largest value, which no
+/// file can hold.
 inline bool parse_count(const std::string &word, std::size_t &value) {
-  if (word.empty() || word.size() > 12 || word.find_first_not_of("0123456789") != std::string::npos)
+  if (word.empty() || word.find_first_not_of("0123456789") != std::string::npos)
     return false;
-  value = std::stoull(word);
+  const std::from_chars_result r = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (r.ec == std::errc::result_out_of_range)
+    value = static_cast<std::size_t>(-1);
   return true;
 }
 
@@ -171,6 +174,6 @@ inline std::string plural(std::size_t n, const std::string &word) {
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_TEXT_CURSOR_H
+#endif // MSSEG_IO_INTERNAL_TEXT_CURSOR_H
