@@ -148,7 +148,7 @@ struct Segment_request {
   Mean_shift_options mean_shift;
   msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::crease_concavity;
   unsigned int seed = 0;
-  bool use_mean_shift = true;
+  bool use_mean_shift = true, feature_seeding = true;
   std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
   long long threads = 0;
 };
@@ -169,11 +169,13 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
         request.automatic,
         mp::minimum_patch_share(
             request.patch_share,
-            mp::use_mean_shift(
-                request.use_mean_shift,
-                mp::maximum_growth_iterations(
-                    request.max_iterations,
-                    mp::statistics(&stats, CGAL::parameters::random_seed(request.seed))))));
+            mp::feature_seeding(
+                request.feature_seeding,
+                mp::use_mean_shift(
+                    request.use_mean_shift,
+                    mp::maximum_growth_iterations(
+                        request.max_iterations,
+                        mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
       count = msseg_tool::run_with_chart_cost(request.distance, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
@@ -193,8 +195,8 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
   d["parameters"] = py::dict(
       "charts"_a = request.charts, "distance"_a = msseg_tool::chart_distance_name(request.distance),
       "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
-      "seed"_a = request.seed, "threads"_a = request.threads,
-      "max_iterations"_a = request.max_iterations);
+      "seeding"_a = request.feature_seeding ? "features" : "paper", "seed"_a = request.seed,
+      "threads"_a = request.threads, "max_iterations"_a = request.max_iterations);
   if (request.automatic) {
     const msseg::Chart_count_estimate &c = stats.chart_count;
     d["chart_count"] =
@@ -215,7 +217,8 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
                         bool literal, bool use_mean_shift, long long maximum_growth_iterations,
                         long long number_of_iterations, double convergence_tolerance,
                         double mode_merge_tolerance, bool automatic_number_of_charts,
-                        double minimum_patch_share, long long threads, bool return_stats) {
+                        double minimum_patch_share, const std::optional<std::string> &seeding,
+                        long long threads, bool return_stats) {
   Segment_request request;
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
   request.automatic = automatic_number_of_charts;
@@ -226,6 +229,11 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
   request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
                                           mode_merge_tolerance, literal);
   request.distance = parse_chart_cost(chart_cost, literal);
+  // As the tool's --seeding: the paper's under literal unless given.
+  const std::string seeding_name = seeding.value_or(literal ? "paper" : "features");
+  if (seeding_name != "features" && seeding_name != "paper")
+    throw py::value_error("seeding must be 'features' or 'paper', got '" + seeding_name + "'");
+  request.feature_seeding = seeding_name == "features";
   request.seed = unsigned(checked_integer(random_seed, 0, 4294967295LL, "random_seed"));
   request.use_mean_shift = use_mean_shift;
   request.max_iterations = std::size_t(
@@ -333,7 +341,7 @@ void bind_segmentation(py::module_ &m) {
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
         py::arg("automatic_number_of_charts") = false,
         py::arg("minimum_patch_share") = msseg::Chart_count_defaults::minimum_patch_share,
-        py::arg("threads") = 0, py::arg("return_stats") = false,
+        py::arg("seeding") = py::none(), py::arg("threads") = 0, py::arg("return_stats") = false,
         "segment_mesh(V, F, charts=20, *, ...) -> labels, or (labels, stats) with "
         "return_stats=True\n\n"
         "Cuts the triangle mesh (V, F) into charts exactly as `msseg segment` does: labels is\n"

@@ -150,6 +150,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                       {"distance", chart_distance_name(o.growth.chart_distance)},
                       {"mean_shift", o.growth.use_mean_shift},
                       {"literal", o.growth.literal},
+                      {"seeding", o.growth.seeding},
                       {"seed", o.growth.seed},
                       {"threads", o.run.threads},
                       {"max_iterations", o.growth.max_iterations}};
@@ -195,12 +196,14 @@ std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<s
       mp::minimum_patch_share(
           g.patch_share,
           mp::literal(g.literal,
-                      mp::use_mean_shift(
-                          g.use_mean_shift,
-                          mp::maximum_growth_iterations(
-                              g.max_iterations,
-                              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(
-                                                         callback)))))));
+                      mp::feature_seeding(
+                          g.feature_seeding,
+                          mp::use_mean_shift(
+                              g.use_mean_shift,
+                              mp::maximum_growth_iterations(
+                                  g.max_iterations,
+                                  mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
+                                                             .callback(callback))))))));
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
       return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {

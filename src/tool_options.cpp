@@ -107,8 +107,13 @@ po::options_description growth_options(Growth_settings &g) {
        "feature (the paper's eq. 3; the default under --literal), crease (squared normal "
        "difference), mcgim (eq. 4) or auto (crease on CAD-like meshes, else feature)")
       ("no-mean-shift", "grow charts on the raw face normals")
-      ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair")
-      ("seed", po::value(&g.seed)->default_value(g.seed), "random seed for the first chart seed")
+      ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair, the "
+       "paper's seeding")
+      ("seeding", po::value(&g.seeding)->default_value(g.seeding),
+       "features (every seed at once, in stage 1's regions merged to N_c) or paper (one random "
+       "seed, then the farthest faces; the default under --literal)")
+      ("seed", po::value(&g.seed)->default_value(g.seed),
+       "random seed for the first chart seed (with --seeding paper)")
       ("max-iterations", po::value(&g.max_iterations)->default_value(g.max_iterations),
        "limit on Lloyd iterations once all seeds are placed");
   // clang-format on
@@ -150,6 +155,11 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
   parse_chart_count(g, vm);
   if (g.literal && vm["distance"].defaulted())
     g.distance = "feature"; // the paper to the letter, its eq. 3 included
+  if (g.literal && vm["seeding"].defaulted())
+    g.seeding = "paper";
+  if (g.seeding != "features" && g.seeding != "paper")
+    throw Usage_error("--seeding must be features or paper, not '" + g.seeding + "'");
+  g.feature_seeding = g.seeding == "features";
   g.chart_distance = parse_chart_distance(g.distance);
 }
 

@@ -82,6 +82,8 @@ struct Growth_settings {
   std::string distance = "crease-concavity"; ///< `feature` under --literal unless given
   Chart_distance chart_distance = Chart_distance::crease_concavity; ///< `distance`, parsed
   bool literal = false, use_mean_shift = true;
+  std::string seeding = "features"; ///< `paper` under --literal unless given
+  bool feature_seeding = true;      ///< `seeding`, parsed
   unsigned int seed = 0;
   std::size_t max_iterations = 0; ///< set to the library's default by `growth_options`
 };

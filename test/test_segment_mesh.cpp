@@ -63,7 +63,8 @@ BOOST_AUTO_TEST_CASE(the_figure_4_settings_give_the_eight_faces_on_every_noise_s
     Soup soup = subdivided_octahedron(21);
     add_noise(soup, 0.2, seed);
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-    const auto paper = checks::segment(mesh, 8, mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5)));
+    const auto paper =
+        checks::segment(mesh, 8, mp::geometric_bandwidth(0.3, mp::normal_bandwidth(0.5)));
     const auto defaults = checks::segment(mesh, 8, CGAL::parameters::default_values());
     BOOST_TEST(checks::matched_area(mesh, paper, soup.true_face) == 1.,
                boost::test_tools::tolerance(1e-12));
@@ -78,8 +79,8 @@ namespace {
 // 45-degree chamfer 0.14 long (two rows of faces), top cap: six faces, every crease 45 degrees
 // or more.
 Soup turned_shaft() {
-  return revolved_profile(
-      {{0, 0}, {1, 0}, {1, 1.6}, {0.7, 1.6}, {0.7, 2.8}, {0.6, 2.9}, {0, 2.9}}, 80, 0.07);
+  return revolved_profile({{0, 0}, {1, 0}, {1, 1.6}, {0.7, 1.6}, {0.7, 2.8}, {0.6, 2.9}, {0, 2.9}},
+                          80, 0.07);
 }
 
 } // namespace

@@ -36,7 +36,7 @@ std::vector<std::size_t> segment(const Mesh &mesh, std::size_t charts, const Nam
 
 const std::vector<std::string> &quality_method_names() {
   static const std::vector<std::string> names = {
-      "default", "paper-seeding", "auto-count", "fig4",          "feature", "crease", "mcgim",
+      "default", "paper-seeding", "auto-count",   "fig4",          "feature", "crease", "mcgim",
       "auto",    "literal",       "literal-fig4", "no-mean-shift", "vsa",     "sdf",    "sharp"};
   return names;
 }

@@ -336,19 +336,17 @@ private:
     if (!std::all_of(normal.begin(), normal.end(),
                      [](const internal::Vector3 &n) { return n.allFinite(); }))
       throw std::invalid_argument("a face normal given to chart growth is not finite");
-    feature_seeding_ =
-        choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal_);
+    feature_seeding_ = choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal_);
     if (feature_seeding_) {
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
       noise_ = 1. - std::min(1., internal::coplanar_edge_share(graph_, data_) /
                                      Chart_growing_defaults::clean_coplanar_share);
       internal::recover_narrow_features(graph_, data_, normal, h_n,
-                                        Chart_growing_defaults::narrow_feature_sweeps,
-                                        noise_ == 0);
+                                        Chart_growing_defaults::narrow_feature_sweeps, noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
-      region_count_ = internal::label_components(
-          graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
+      region_count_ =
+          internal::label_components(graph_, regions_, [&](std::uint32_t a, std::uint32_t b) {
             return (normal[a] - normal[b]).squaredNorm() < jump * jump;
           });
       region_normal_ = normal;

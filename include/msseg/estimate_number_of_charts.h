@@ -202,10 +202,10 @@ estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t
   // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
   // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
   const double total = std::accumulate(patches.area.begin(), patches.area.end(), 0.);
-  estimate.counted_patches = internal::count_patches_with_interior(
-      patches.area, patches.depth, patches.crease_bounded,
-      internal::Least_patch_depth{h_g, data.mean_edge_length}, share * total / double(maximum),
-      estimate);
+  estimate.counted_patches =
+      internal::count_patches_with_interior(patches.area, patches.depth, patches.crease_bounded,
+                                            internal::Least_patch_depth{h_g, data.mean_edge_length},
+                                            share * total / double(maximum), estimate);
   if (estimate.counted_patches == 0)
     estimate.counted_patches = internal::count_significant_patches(patches.area, share, estimate);
   estimate.number_of_charts = std::min(estimate.counted_patches, maximum);

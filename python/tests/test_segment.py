@@ -52,6 +52,16 @@ def test_no_mean_shift_and_literal_give_the_tools_labels(tool, fandisk, fandisk_
     np.testing.assert_array_equal(file_order(labels, report), expected)
 
 
+def test_the_papers_seeding_gives_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
+    V, F, report = fandisk
+    expected, _ = tool_labels(tool, fandisk_path, tmp_path, "--charts", 9, "--seeding", "paper",
+                              "--seed", 3)
+    labels = msseg.segment_mesh(V, F, 9, seeding="paper", random_seed=3)
+    np.testing.assert_array_equal(file_order(labels, report), expected)
+    with pytest.raises(ValueError, match="seeding must be 'features' or 'paper'"):
+        msseg.segment_mesh(V, F, 9, seeding="farthest")
+
+
 def test_array_layouts_and_dtypes_give_the_same_labels(fandisk):
     V, F, _ = fandisk
     expected = msseg.segment_mesh(V, F, 10)

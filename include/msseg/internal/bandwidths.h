@@ -5,9 +5,9 @@
 #ifndef MSSEG_INTERNAL_BANDWIDTHS_H
 #define MSSEG_INTERNAL_BANDWIDTHS_H
 
+#include <msseg/Mean_shift_defaults.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
-#include <msseg/Mean_shift_defaults.h>
 #include <msseg/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>

@@ -159,8 +159,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
       between.bend += sign * (data.centroid[b] - data.centroid[a]).dot(normal[b] - normal[a]);
     }
   }
-  const std::size_t classes =
-      patch.empty() ? 0 : *std::max_element(patch.begin(), patch.end()) + 1;
+  const std::size_t classes = patch.empty() ? 0 : *std::max_element(patch.begin(), patch.end()) + 1;
   Index_sets index_sets(classes);
   auto sets = index_sets.sets();
   for (auto &[pair, between] : boundary) {
@@ -170,8 +169,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
     if (double(turn.size()) >= shortest && *middle < threshold && between.bend >= 0)
       sets.union_set(pair.first, pair.second);
   }
-  return renumber_by_lowest_face(patch, classes,
-                                 [&](std::uint32_t x) { return sets.find_set(x); });
+  return renumber_by_lowest_face(patch, classes, [&](std::uint32_t x) { return sets.find_set(x); });
 }
 
 /// the feature patches of the filtered normals `normal` (see `Feature_patches`), at stage 1's
@@ -188,16 +186,15 @@ inline Feature_patches find_feature_patches(const Face_graph &graph, const Face_
   });
   // A boundary of fewer edges than h_g spans is below stage 1's resolution (patches touching
   // at a corner), and says nothing about the turning between them.
-  out.count = join_smooth_boundaries(graph, data, normal, out.patch, h_n,
-                                     h_g / data.mean_edge_length);
+  out.count =
+      join_smooth_boundaries(graph, data, normal, out.patch, h_n, h_g / data.mean_edge_length);
   out.area.assign(out.count, 0.);
   for (std::size_t f = 0; f < data.size(); ++f)
     out.area[out.patch[f]] += data.area[f];
   Patch_depths depths = patch_depths_and_faces(graph, data, out.patch, out.count);
   out.depth = std::move(depths.depth);
   out.deepest_face = std::move(depths.deepest_face);
-  out.crease_bounded =
-      crease_bounded_patches(graph, data, out.patch, out.count, h_n, crease_share);
+  out.crease_bounded = crease_bounded_patches(graph, data, out.patch, out.count, h_n, crease_share);
   return out;
 }
 

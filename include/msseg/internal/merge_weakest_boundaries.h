@@ -74,9 +74,8 @@ inline std::size_t merge_weakest_boundaries(const Face_graph &graph, const Face_
   const auto size_of = [&](std::uint32_t a) {
     const double by_area = least_area > 0 ? area[a] / least_area : 0.;
     const double by_faces = least_faces > 0 ? faces[a] / least_faces : 0.;
-    const double size = least_area > 0 || least_faces > 0
-                            ? std::min(1., std::max(by_area, by_faces))
-                            : 1.;
+    const double size =
+        least_area > 0 || least_faces > 0 ? std::min(1., std::max(by_area, by_faces)) : 1.;
     return 1. - noise * (1. - size);
   };
   const auto strength = [&](std::uint32_t a, std::uint32_t b, const Boundary &between) {
