@@ -53,6 +53,8 @@ struct Output_files::Identity {
 };
 
 struct Output_files::Output {
+  Output(std::string option_given, Identity identity_given)
+      : option(std::move(option_given)), identity(std::move(identity_given)) {}
   std::string option;
   Identity identity;
   bool standard_output = false;
@@ -121,7 +123,7 @@ void Output_files::add(const std::string &option, const std::string &path, bool 
       if (o.standard_output)
         throw Usage_error(option + " and " + o.option +
                           " both write to standard output ('-'); give one of them a file");
-    Output o{option, Identity(path)};
+    Output o(option, Identity(path));
     o.standard_output = true;
     outputs_.push_back(std::move(o));
     return;
@@ -153,7 +155,7 @@ void Output_files::add(const std::string &option, const std::string &path, bool 
     refuse(path, reason(errno));
   ::close(fd);
   ::unlink(probe.c_str());
-  Output o{option, std::move(id)};
+  Output o(option, std::move(id));
   o.create_folder = create_folder && !folder_exists;
   outputs_.push_back(std::move(o));
 }
