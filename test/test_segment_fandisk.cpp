@@ -26,17 +26,13 @@ double dihedral_degrees(const Surface_mesh &mesh, Surface_mesh::Halfedge_index h
   return std::acos(std::max(-1., std::min(1., a * b))) * 180. / CGAL_PI;
 }
 
-} // namespace
-
-BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
-  Surface_mesh mesh;
-  const std::string path = MSSEG_CGAL_DATA_DIR "/meshes/fandisk.off";
-  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh), "cannot read " << path);
-
-  // Reference patches: flood fill across edges whose dihedral angle is below 30 degrees.
+/// the crease patches of `mesh`: a flood fill across the edges whose dihedral angle is below
+/// `degrees`; `patch_area` receives each patch's area.
+std::vector<int> crease_patches(const Surface_mesh &mesh, double degrees,
+                                std::vector<double> &patch_area) {
   std::vector<int> patch(num_faces(mesh), -1);
   int patches = 0;
-  std::vector<double> patch_area;
+  patch_area.clear();
   for (auto f0 : faces(mesh)) {
     if (patch[f0] >= 0)
       continue;
@@ -49,7 +45,7 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
       patch_area.back() += PMP::face_area(f, mesh);
       for (auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
         auto g = face(opposite(h, mesh), mesh);
-        if (g != Surface_mesh::null_face() && patch[g] < 0 && dihedral_degrees(mesh, h) < 30.) {
+        if (g != Surface_mesh::null_face() && patch[g] < 0 && dihedral_degrees(mesh, h) < degrees) {
           patch[g] = patches;
           stack.push_back(g);
         }
@@ -57,6 +53,19 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
     }
     ++patches;
   }
+  return patch;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
+  Surface_mesh mesh;
+  const std::string path = MSSEG_CGAL_DATA_DIR "/meshes/fandisk.off";
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh), "cannot read " << path);
+
+  // Reference patches: flood fill across edges whose dihedral angle is below 30 degrees.
+  std::vector<double> patch_area;
+  const std::vector<int> patch = crease_patches(mesh, 30., patch_area);
   const double total = PMP::area(mesh);
   std::size_t big = 0;
   for (double a : patch_area)
@@ -98,8 +107,32 @@ BOOST_AUTO_TEST_CASE(fandisk_charts_follow_its_creases) {
   const auto [on_crease, matched] = score(chart, "default");
   BOOST_TEST(on_crease == 1., boost::test_tools::tolerance(1e-12));
   BOOST_TEST(matched == 1., boost::test_tools::tolerance(1e-12));
-  // Eq. 3 adds up the turning of the curved faces and cuts them: the reason for the default.
-  const auto eq3 =
-      checks::segment(mesh, big, mp::chart_cost(msseg::Feature_sensitive_chart_cost()));
+  // With the paper's seeding, eq. 3 adds up the turning of the curved faces and cuts them:
+  // the reason for the default cost. (Feature seeding starts every chart in its patch, which
+  // spares eq. 3 most of it: 0.92.)
+  const auto eq3 = checks::segment(
+      mesh, big, mp::chart_cost(msseg::Feature_sensitive_chart_cost(), mp::feature_seeding(false)));
   BOOST_TEST(score(eq3, "eq. 3").second < 0.9);
+}
+
+BOOST_AUTO_TEST_CASE(cad_meshes_as_they_ship_give_every_crease_patch_its_chart) {
+  // CGAL's CAD meshes are clean CAD tessellations: long slivers, holes whose walls are a few
+  // triangles. Asked for one chart per crease patch (25-degree flood fill), the charts must be
+  // the patches, small ones included: on a clean mesh every crease bounds a face of the part.
+  // Stage 1 prunes the smallest patches into their surroundings; feature seeding gives their
+  // faces their raw normals back (`recover_narrow_features`), or they get no chart.
+  for (const char *name : {"anchor", "joint", "part"}) {
+    Surface_mesh mesh;
+    const std::string path = std::string(MSSEG_CGAL_DATA_DIR "/meshes/") + name + ".off";
+    BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh), "cannot read " << path);
+    std::vector<double> patch_area;
+    const std::vector<int> patch = crease_patches(mesh, 25., patch_area);
+    std::size_t count = 0;
+    const auto chart =
+        checks::segment(mesh, patch_area.size(), CGAL::parameters::default_values(), &count);
+    BOOST_TEST(count == patch_area.size(), name);
+    const double matched = checks::matched_area(mesh, chart, patch);
+    BOOST_TEST(std::abs(matched - 1.) <= 1e-12,
+               name << ": matched " << matched << " over " << patch_area.size() << " patches");
+  }
 }
