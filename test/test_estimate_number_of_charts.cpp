@@ -168,7 +168,9 @@ BOOST_AUTO_TEST_CASE(a_patch_depth_is_its_distance_from_the_other_patches) {
   const auto data = msseg::internal::collect_face_data(plane, CGAL::parameters::default_values());
   const auto graph = msseg::internal::build_face_graph(plane, CGAL::parameters::default_values());
   for (int width : {2, 6}) {
-    const auto depth = msseg::internal::patch_depths(graph, data, strip_labels(plane, n, width), 2);
+    const auto depth =
+        msseg::internal::patch_depths_and_faces(graph, data, strip_labels(plane, n, width), 2)
+            .depth;
     const double cell = 1. / n;
     for (const auto &[patch, d] : {std::make_pair(1, width), std::make_pair(0, n - width)}) {
       BOOST_TEST(depth[patch] >= (d - 1) * cell, "width " << width << " patch " << patch);
@@ -176,8 +178,9 @@ BOOST_AUTO_TEST_CASE(a_patch_depth_is_its_distance_from_the_other_patches) {
     }
   }
   // One patch: no boundary, infinitely deep.
-  const auto whole = msseg::internal::patch_depths(
-      graph, data, std::vector<std::uint32_t>(num_faces(plane), 0u), 1);
+  const auto whole = msseg::internal::patch_depths_and_faces(
+                         graph, data, std::vector<std::uint32_t>(num_faces(plane), 0u), 1)
+                         .depth;
   BOOST_TEST(std::isinf(whole[0]));
 }
 
