@@ -32,6 +32,14 @@ enum number_of_fitting_iterations_t { number_of_fitting_iterations };
 enum face_mode_map_t { face_mode_map };
 enum automatic_number_of_charts_t { automatic_number_of_charts };
 enum minimum_patch_share_t { minimum_patch_share };
+// The texture atlas (`parameterize_charts()` and its steps).
+enum parameterization_t { parameterization };
+enum maximum_stretch_t { maximum_stretch };
+enum atlas_resolution_t { atlas_resolution };
+enum atlas_gutter_t { atlas_gutter };
+enum seam_edge_map_t { seam_edge_map };
+enum atlas_statistics_t { atlas_statistics };
+enum crease_angle_t { crease_angle };
 } // namespace internal_np
 
 namespace parameters {
@@ -88,6 +96,24 @@ MSSEG_ADD_NAMED_PARAMETER(automatic_number_of_charts)
 /// the smallest feature patch that counts as a chart, a share of the mean chart area of the most
 /// charts allowed: `estimate_number_of_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(minimum_patch_share)
+/// `msseg::Parameterization::lscm` or `arap`, how each chart is flattened:
+/// `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(parameterization)
+/// the largest L-infinity stretch a chart may keep before it is split: `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(maximum_stretch)
+/// the atlas's side in texels: `pack_charts()`, `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(atlas_resolution)
+/// the texels kept free between charts and around the atlas: `pack_charts()`,
+/// `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(atlas_gutter)
+/// receives `true` on the edges the atlas cuts: `cut_charts_to_disks()`,
+/// `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(seam_edge_map)
+/// a `msseg::Atlas_statistics*` to fill: `parameterize_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(atlas_statistics)
+/// the dihedral angle, in degrees, above which an edge is a crease:
+/// `compute_atlas_metrics()`.
+MSSEG_ADD_NAMED_PARAMETER(crease_angle)
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 
