@@ -6,7 +6,7 @@ find_package(Boost 1.74 REQUIRED)
 # NO_EXTRAS: no link-time optimisation, whose serial link takes minutes for no measured gain.
 pybind11_add_module(msseg_python NO_EXTRAS
   msseg_module.cpp array_conversion.cpp mesh_from_arrays.cpp bind_segmentation.cpp
-  bind_evaluation.cpp)
+  bind_evaluation.cpp bind_atlas.cpp)
 set_target_properties(msseg_python PROPERTIES OUTPUT_NAME msseg
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(msseg_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

@@ -15,6 +15,9 @@ void bind_segmentation(pybind11::module_ &m);
 /// read_mesh and evaluate.
 void bind_evaluation(pybind11::module_ &m);
 
+/// atlas and atlas_metrics.
+void bind_atlas(pybind11::module_ &m);
+
 } // namespace msseg_python
 
 #endif

@@ -29,5 +29,6 @@ PYBIND11_MODULE(msseg, m) {
   });
   msseg_python::bind_segmentation(m);
   msseg_python::bind_evaluation(m);
+  msseg_python::bind_atlas(m);
   m.attr("__version__") = MSSEG_VERSION;
 }

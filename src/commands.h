@@ -18,6 +18,7 @@ int run_evaluate(const Arguments &args);
 int run_render(const Arguments &args);
 int run_compare(const Arguments &args);
 int run_benchmark(const Arguments &args);
+int run_atlas(const Arguments &args);
 
 } // namespace msseg_tool
 

@@ -23,6 +23,7 @@ const Subcommand subcommands[] = {
     {"render", msseg_tool::run_render, "draw a segmentation to a PNG image"},
     {"compare", msseg_tool::run_compare, "run several segmenters on one mesh, side by side"},
     {"benchmark", msseg_tool::run_benchmark, "score segmenters over a Princeton benchmark folder"},
+    {"atlas", msseg_tool::run_atlas, "build a texture atlas (UVs) from the charts"},
 };
 
 void print_usage(std::ostream &out) {

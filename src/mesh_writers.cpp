@@ -163,7 +163,7 @@ std::string off_text(const Mesh &mesh, const Face_attributes &attributes) {
   return out;
 }
 
-std::string obj_text(const Mesh &mesh) {
+std::string obj_text(const Mesh &mesh, const Face_attributes &attributes) {
   std::string out;
   for (auto v : vertices(mesh)) {
     const Point &p = mesh.point(v);
@@ -174,12 +174,28 @@ std::string obj_text(const Mesh &mesh) {
     }
     out += '\n';
   }
+  const Texture_coordinates *texture = attributes.texture;
+  if (texture)
+    for (const std::array<double, 2> &uv : texture->uv) {
+      out += "vt ";
+      append_text(out, uv[0]);
+      out += ' ';
+      append_text(out, uv[1]);
+      out += '\n';
+    }
   const std::vector<int> number = vertex_numbers(mesh);
   for (auto f : faces(mesh)) {
     out += 'f';
-    for (int i : corners(mesh, f, number)) {
+    const std::vector<int> c = corners(mesh, f, number);
+    if (texture && c.size() != 3)
+      throw std::runtime_error("texture coordinates are written for triangles only");
+    for (std::size_t k = 0; k < c.size(); ++k) {
       out += ' ';
-      append_text(out, i + 1); // OBJ counts from 1
+      append_text(out, c[k] + 1); // OBJ counts from 1
+      if (texture) {
+        out += '/';
+        append_text(out, texture->corner[std::size_t(f)][k] + 1);
+      }
     }
     out += '\n';
   }
@@ -204,7 +220,7 @@ void write_mesh(const std::string &path, const Mesh &mesh, bool ascii,
   else if (ext == ".off")
     out << off_text(mesh, attributes);
   else if (ext == ".obj")
-    out << obj_text(mesh);
+    out << obj_text(mesh, attributes);
   else if (ext == ".stl")
     ok = CGAL::IO::write_STL(out, mesh,
                              CGAL::parameters::use_binary_mode(!ascii).stream_precision(17));

@@ -10,18 +10,27 @@
 
 #include <CGAL/IO/Color.h>
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace msseg_tool {
 
-/// What is written per face besides its vertices; either may be null. Both are indexed by
-/// face index.
+/// Texture coordinates: the `vt` lines of an OBJ file, and for each face (by face index) the
+/// `vt` number of each corner, in the order of `vertices_around_face(halfedge(f))`.
+struct Texture_coordinates {
+  std::vector<std::array<double, 2>> uv;
+  std::vector<std::array<std::size_t, 3>> corner;
+};
+
+/// What is written per face besides its vertices; any may be null. All are indexed by face
+/// index.
 struct Face_attributes {
   const std::vector<CGAL::IO::Color> *colors =
       nullptr; ///< PLY: uchar red, green, blue, alpha; OFF: r g b
   const std::vector<std::size_t> *charts = nullptr; ///< PLY only: int chart
+  const Texture_coordinates *texture = nullptr;     ///< OBJ only: vt lines and f v/vt
 };
 
 /// the extensions `write_mesh` writes: .ply, .off and .obj (.stl through CGAL).

@@ -13,10 +13,12 @@ namespace msseg_tool {
   X(OSMesaCreateContextAttribs)                                                                    \
   X(OSMesaMakeCurrent)                                                                             \
   X(OSMesaDestroyContext)                                                                          \
+  X(glBindTexture)                                                                                 \
   X(glClear)                                                                                       \
   X(glClearColor)                                                                                  \
   X(glColor3ub)                                                                                    \
   X(glColorPointer)                                                                                \
+  X(glDeleteTextures)                                                                              \
   X(glDepthFunc)                                                                                   \
   X(glDisable)                                                                                     \
   X(glDisableClientState)                                                                          \
@@ -24,14 +26,20 @@ namespace msseg_tool {
   X(glEnable)                                                                                      \
   X(glEnableClientState)                                                                           \
   X(glFinish)                                                                                      \
+  X(glGenTextures)                                                                                 \
   X(glGetError)                                                                                    \
   X(glLineWidth)                                                                                   \
   X(glLoadIdentity)                                                                                \
   X(glLoadMatrixd)                                                                                 \
   X(glMatrixMode)                                                                                  \
   X(glOrtho)                                                                                       \
+  X(glPixelStorei)                                                                                 \
   X(glPolygonOffset)                                                                               \
   X(glShadeModel)                                                                                  \
+  X(glTexCoordPointer)                                                                             \
+  X(glTexEnvi)                                                                                     \
+  X(glTexImage2D)                                                                                  \
+  X(glTexParameteri)                                                                               \
   X(glVertexPointer)                                                                               \
   X(glViewport)
 

@@ -355,16 +355,54 @@ std::vector<double> silhouette_lines(const Mesh &mesh, const Flat_mesh &flat, co
   return silhouette_xyz;
 }
 
-void draw_triangles(const Flat_mesh &flat, const std::vector<unsigned char> &triangle_rgb) {
+/// A texture and the UV of each vertex of `Flat_mesh::triangle_xyz` (two per vertex).
+struct Flat_texture {
+  const Rgb_image *image = nullptr;
+  std::vector<double> triangle_uv;
+};
+
+void draw_triangles(const Flat_mesh &flat, const std::vector<unsigned char> &triangle_rgb,
+                    const Flat_texture *texture = nullptr) {
   // Faces pushed back a little so that lines on them pass the depth test.
   osmesa().glEnable(GL_POLYGON_OFFSET_FILL);
   osmesa().glPolygonOffset(1.f, 1.f);
   osmesa().glEnableClientState(GL_COLOR_ARRAY);
   osmesa().glVertexPointer(3, GL_DOUBLE, 0, flat.triangle_xyz.data());
   osmesa().glColorPointer(3, GL_UNSIGNED_BYTE, 0, triangle_rgb.data());
+  if (texture) { // the shade (a grey per face) modulates the texture
+    osmesa().glEnable(GL_TEXTURE_2D);
+    osmesa().glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    osmesa().glTexCoordPointer(2, GL_DOUBLE, 0, texture->triangle_uv.data());
+  }
   osmesa().glDrawArrays(GL_TRIANGLES, 0, GLsizei(flat.triangle_xyz.size() / 3));
+  if (texture) {
+    osmesa().glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    osmesa().glDisable(GL_TEXTURE_2D);
+  }
   osmesa().glDisableClientState(GL_COLOR_ARRAY);
   osmesa().glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+/// uploads `image` as the current 2-D texture, sampled nearest, modulating the face colour.
+unsigned int upload_texture(const Rgb_image &image) {
+  GLuint name = 0;
+  osmesa().glGenTextures(1, &name);
+  osmesa().glBindTexture(GL_TEXTURE_2D, name);
+  osmesa().glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  osmesa().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  osmesa().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  osmesa().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  osmesa().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  osmesa().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  // Rows of Rgb_image run top to bottom; OpenGL's t = 0 is the first row: v up means the
+  // image's last row is t = 0.
+  std::vector<unsigned char> rows(image.rgb.size());
+  const std::size_t stride = std::size_t(3) * image.width;
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(&image.rgb[stride * y], stride, &rows[stride * (image.height - 1 - y)]);
+  osmesa().glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, image.width, image.height, 0, GL_RGB,
+                        GL_UNSIGNED_BYTE, rows.data());
+  return name;
 }
 
 void draw_lines(const std::vector<const std::vector<double> *> &all_lines,
@@ -404,8 +442,11 @@ Rgb_image downsampled(const std::vector<unsigned char> &px, int width, int heigh
 
 } // namespace
 
-Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
-                      const std::vector<std::size_t> &face_group, const Render_options &options) {
+namespace {
+
+Rgb_image render_flat_or_textured(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
+                                  const std::vector<std::size_t> &face_group,
+                                  const Render_options &options, Flat_texture *texture) {
   check_render_input(mesh, face_color, face_group, options);
   const int ss = feasible_supersampling(options.width, options.height, options.supersampling);
   Offscreen_context context(options.width * ss, options.height * ss);
@@ -425,20 +466,49 @@ Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face
   osmesa().glShadeModel(GL_FLAT);
   osmesa().glEnableClientState(GL_VERTEX_ARRAY);
 
+  GLuint texture_name = 0;
+  if (texture)
+    texture_name = upload_texture(*texture->image);
   std::vector<unsigned char> triangle_rgb(9 * num_faces(mesh));
   for (int i = 0; i < int(layout.frames.size()); ++i) {
     const Frame &fr = layout.frames[std::size_t(i)];
     set_view(layout, i, flat, options, ss);
     shade_faces(flat, face_color, fr, triangle_rgb);
-    draw_triangles(flat, triangle_rgb);
+    draw_triangles(flat, triangle_rgb, texture);
     const std::vector<double> silhouette_xyz =
         options.silhouette ? silhouette_lines(mesh, flat, fr) : std::vector<double>();
     draw_lines({&boundary_xyz, &silhouette_xyz}, options, ss);
   }
   osmesa().glFinish();
+  if (texture)
+    osmesa().glDeleteTextures(1, &texture_name);
   if (const GLenum error = osmesa().glGetError(); error != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
   return downsampled(context.pixels(), options.width, options.height, ss);
+}
+
+} // namespace
+
+Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face_color,
+                      const std::vector<std::size_t> &face_group, const Render_options &options) {
+  return render_flat_or_textured(mesh, face_color, face_group, options, nullptr);
+}
+
+Rgb_image render_textured_mesh(const Mesh &mesh,
+                               const std::vector<std::array<std::array<double, 2>, 3>> &corner_uv,
+                               const Rgb_image &texture, const Render_options &options) {
+  if (corner_uv.size() < num_faces(mesh))
+    throw std::invalid_argument("render_textured_mesh: fewer corner UVs than faces");
+  if (texture.width <= 0 || texture.height <= 0)
+    throw std::invalid_argument("render_textured_mesh: an empty texture");
+  Flat_texture flat_texture;
+  flat_texture.image = &texture;
+  flat_texture.triangle_uv.reserve(6 * num_faces(mesh));
+  for (auto f : faces(mesh)) // the order of flat_mesh()'s vertices
+    for (const std::array<double, 2> &uv : corner_uv[std::size_t(f)])
+      flat_texture.triangle_uv.insert(flat_texture.triangle_uv.end(), uv.begin(), uv.end());
+  const std::vector<CGAL::IO::Color> white(num_faces(mesh), CGAL::IO::Color(255, 255, 255));
+  return render_flat_or_textured(mesh, white, {}, options, &flat_texture);
 }
 
 void write_png(const Rgb_image &image, const std::string &png_path) {

@@ -64,6 +64,14 @@ Rgb_image render_mesh(const Mesh &mesh, const std::vector<CGAL::IO::Color> &face
 Rgb_image render_segmentation(const Mesh &mesh, const std::vector<std::size_t> &face_chart,
                               std::size_t number_of_charts, const Render_options &options);
 
+/// renders `mesh` with `texture` mapped through `corner_uv` (for each face, by face index, the
+/// UV of its corners in the order of `vertices_around_face(halfedge(f))`, in [0, 1]^2 with v
+/// up), shaded as `render_mesh()` shades, with silhouette lines only. Texels are not filtered
+/// (nearest), so that seams and stretch show as they are.
+Rgb_image render_textured_mesh(const Mesh &mesh,
+                               const std::vector<std::array<std::array<double, 2>, 3>> &corner_uv,
+                               const Rgb_image &texture, const Render_options &options);
+
 /// places images of equal height next to each other, left to right.
 Rgb_image side_by_side(const std::vector<Rgb_image> &images);
 

@@ -1,0 +1,362 @@
+// Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// msseg atlas INPUT -o OUT.obj: segments INPUT (as msseg segment does), then builds a texture
+// atlas from the charts with msseg::parameterize_charts and writes the mesh with its UVs (OBJ
+// `vt`, `f v/vt`). --png draws the UV layout, --checker the mesh with a checkerboard through
+// the UVs. See doc/manual.md, section "Atlas".
+#include "chart_colors.h"
+#include "commands.h"
+#include "mesh_io.h"
+#include "mesh_writers.h"
+#include "peak_memory.h"
+#include "render_png.h"
+#include "tool_options.h"
+
+#include <msseg/atlas_metrics.h>
+#include <msseg/internal/atlas_uv_vertices.h>
+#include <msseg/parameterize_charts.h>
+#include <msseg/segment_mesh.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <nlohmann/json.hpp>
+
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+namespace msseg_tool {
+namespace {
+
+namespace po = boost::program_options;
+
+/// Everything `msseg atlas` reads from its command line.
+struct Atlas_options {
+  std::string input, png, checker, method = "lscm";
+  Bandwidths bandwidths;
+  Growth_settings growth;
+  Mesh_output output;
+  Run_settings run;
+  int resolution = msseg::Atlas_defaults::resolution;
+  int gutter = msseg::Atlas_defaults::gutter;
+  double max_stretch = msseg::Atlas_defaults::maximum_stretch;
+};
+
+const char *const usage_line = "usage: msseg atlas INPUT -o OUT.obj [options]";
+
+/// parses and checks `args`; returns false on --help.
+bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
+  Command_line line(
+      usage_line,
+      "Builds a texture atlas: segments INPUT into charts (as msseg segment), cuts each chart\n"
+      "to a disk, flattens it (LSCM with a free boundary, or ARAP), splits charts with flipped\n"
+      "or overlapping triangles or stretch above --max-stretch, and packs the charts into the\n"
+      "unit square. OUT.obj holds the positions bit for bit, the UVs (vt) and f v/vt.");
+  line.visible.add_options()("help,h", "print this help and exit");
+  line.visible.add(mesh_output_options(o.output, ".obj"))
+      .add(growth_options(o.growth))
+      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
+                                           "edges where larger, at most 0.8"))
+      .add(run_options(o.run));
+  po::options_description atlas("atlas");
+  atlas.add_options()("resolution", po::value(&o.resolution)->default_value(o.resolution),
+                      "the atlas's side in texels")(
+      "gutter", po::value(&o.gutter)->default_value(o.gutter),
+      "texels kept free between charts and along the sides")(
+      "method", po::value(&o.method)->default_value(o.method)->value_name("lscm|arap"),
+      "how charts are flattened")(
+      "max-stretch", po::value(&o.max_stretch)->default_value(o.max_stretch),
+      "split charts whose L-infinity stretch is above this (>= 1; inf: never)")(
+      "png", po::value(&o.png), "draw the UV layout, charts coloured as in segment")(
+      "checker", po::value(&o.checker), "render the mesh with a checkerboard through the UVs");
+  line.visible.add(atlas);
+  line.hidden.add_options()("input", po::value(&o.input));
+  line.positional.add("input", 1);
+  reject_negative_values(args, {{"--charts", "-n"},
+                                {"--seed", ""},
+                                {"--threads", ""},
+                                {"--max-iterations", ""},
+                                {"--max-charts", ""}});
+  if (!line.parse(args))
+    return false;
+  finish_mesh_output(o.output, line.vm);
+  if (o.input.empty())
+    throw Usage_error("missing INPUT mesh (see 'msseg atlas --help')");
+  if (o.output.path.empty())
+    throw Usage_error("missing -o OUT.obj (see 'msseg atlas --help')");
+  if (extension_of(o.output.path) != ".obj")
+    throw Usage_error("OUTPUT must end in .obj, not '" + o.output.path + "'");
+  if (o.method != "lscm" && o.method != "arap")
+    throw Usage_error("--method must be lscm or arap, not '" + o.method + "'");
+  if (o.gutter < 0)
+    throw Usage_error("--gutter must be at least 0");
+  if (o.resolution <= 2 * o.gutter || o.resolution > 65536)
+    throw Usage_error("--resolution must be above twice the gutter and at most 65536");
+  if (!(o.max_stretch >= 1))
+    throw Usage_error("--max-stretch must be at least 1");
+  finish_growth_settings(o.growth, line.vm);
+  check_run_settings(o.run);
+  check_bandwidths(o.bandwidths);
+  for (const std::string *path : {&o.output.path, &o.run.stats_path, &o.png, &o.checker})
+    if (!path->empty())
+      check_output_path(o.input, *path);
+  return true;
+}
+
+/// segments `loaded` into `chart`, as msseg segment does; returns the number of charts.
+std::size_t segment(const Atlas_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
+                    msseg::Segmentation_statistics &stats, Progress &progress) {
+  auto chart_map =
+      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
+  std::function<bool(double)> callback = [&](double p) {
+    progress.fraction(p);
+    return true;
+  };
+  namespace mp = msseg::parameters;
+  const Growth_settings &g = o.growth;
+  auto np = mp::automatic_number_of_charts(
+      g.automatic_charts,
+      mp::minimum_patch_share(
+          g.patch_share,
+          mp::literal(g.literal,
+                      mp::use_mean_shift(
+                          g.use_mean_shift,
+                          mp::maximum_growth_iterations(
+                              g.max_iterations,
+                              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(
+                                                         callback)))))));
+  try {
+    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
+      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
+        return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
+      });
+    });
+  } catch (const std::invalid_argument &e) {
+    throw Usage_error("'" + o.input + "': " + e.what());
+  }
+}
+
+/// The atlas as the writers and renderers take it: per face the UV of each corner (in the
+/// order of vertices_around_face) and the OBJ numbering.
+struct Corner_atlas {
+  std::vector<std::array<std::array<double, 2>, 3>> corner_uv;
+  Texture_coordinates texture;
+};
+
+Corner_atlas corner_atlas(const Mesh &mesh,
+                          const Mesh::Property_map<Mesh::Halfedge_index, Kernel::Point_2> &uv) {
+  Corner_atlas a;
+  a.corner_uv.resize(mesh.num_faces());
+  std::vector<std::array<std::size_t, 3>> face_vertices(mesh.num_faces());
+  for (auto f : faces(mesh)) {
+    int k = 0;
+    for (auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
+      a.corner_uv[f][k] = {{uv[h].x(), uv[h].y()}};
+      face_vertices[f][k] = std::size_t(target(h, mesh));
+      ++k;
+    }
+  }
+  msseg::internal::Uv_vertices numbered =
+      msseg::internal::number_uv_vertices(face_vertices, a.corner_uv, mesh.num_vertices());
+  a.texture.uv = std::move(numbered.uv);
+  a.texture.corner = std::move(numbered.corner);
+  return a;
+}
+
+/// the UV layout: the charts' triangles in the unit square, coloured as msseg segment colours
+/// them, outlined.
+void write_layout_png(const Mesh &mesh, const std::vector<std::size_t> &chart, std::size_t count,
+                      const Corner_atlas &a, const std::string &path) {
+  Mesh layout;
+  for (const auto &uv : a.texture.uv)
+    layout.add_vertex(Point(uv[0], uv[1], 0));
+  for (auto f : faces(mesh)) {
+    const auto &c = a.texture.corner[f];
+    layout.add_face(Mesh::Vertex_index(std::uint32_t(c[0])),
+                    Mesh::Vertex_index(std::uint32_t(c[1])),
+                    Mesh::Vertex_index(std::uint32_t(c[2])));
+  }
+  // Two unused corners, so that the picture frames the whole unit square.
+  layout.add_vertex(Point(0, 0, 0));
+  layout.add_vertex(Point(1, 1, 0));
+  const std::vector<CGAL::IO::Color> palette = chart_colors(mesh, chart, count);
+  std::vector<CGAL::IO::Color> colors(layout.num_faces());
+  std::vector<std::size_t> groups(layout.num_faces());
+  for (auto f : faces(mesh)) {
+    colors[std::size_t(f)] = palette[chart[f]];
+    groups[std::size_t(f)] = chart[f];
+  }
+  Render_options options;
+  options.width = options.height = 1024;
+  options.views = parse_views("front");
+  options.supersampling = 2;
+  write_png(render_mesh(layout, colors, groups, options), path);
+}
+
+/// the mesh rendered with a checkerboard of 32 x 32 squares through its UVs.
+void write_checker_png(const Mesh &mesh, const Corner_atlas &a, const std::string &path) {
+  Rgb_image checker;
+  checker.width = checker.height = 512;
+  checker.rgb.resize(std::size_t(3) * 512 * 512);
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x) {
+      const bool dark = ((x / 16) + (y / 16)) % 2 == 0;
+      const unsigned char rgb[3] = {dark ? (unsigned char)60 : (unsigned char)235,
+                                    dark ? (unsigned char)70 : (unsigned char)225,
+                                    dark ? (unsigned char)110 : (unsigned char)200};
+      std::copy_n(rgb, 3, &checker.rgb[3 * (std::size_t(y) * 512 + x)]);
+    }
+  write_png(render_textured_mesh(mesh, a.corner_uv, checker, Render_options()), path);
+}
+
+nlohmann::ordered_json
+statistics_json(const Atlas_options &o, const Loaded_mesh &loaded, std::size_t segments,
+                const msseg::Segmentation_statistics &s, const msseg::Atlas_statistics &a,
+                const msseg::Atlas_metrics &m, double read, double write, double total) {
+  nlohmann::ordered_json js;
+  js["input"] = o.input;
+  js["input_faces"] = loaded.input_face_to_face.size();
+  js["faces"] = num_faces(loaded.mesh);
+  js["segmentation_charts"] = segments;
+  js["charts"] = a.charts;
+  js["metrics"] = {{"l2_stretch", m.l2_stretch},
+                   {"linf_stretch", m.linf_stretch},
+                   {"angle_distortion_degrees", m.angle_distortion},
+                   {"packing_efficiency", m.packing_efficiency},
+                   {"charts", m.charts},
+                   {"seam_length_ratio", m.seam_length_ratio},
+                   {"seam_share_on_creases", m.seam_share_on_creases},
+                   {"flipped_triangles", m.flipped_triangles},
+                   {"overlapping_triangle_pairs", m.overlapping_triangle_pairs},
+                   {"overlapping_charts", m.overlapping_charts}};
+  js["atlas"] = {{"input_charts", a.input_charts},
+                 {"disconnected_charts_split", a.disconnected_charts_split},
+                 {"charts_cut", a.charts_cut},
+                 {"cut_edges", a.cut_edges},
+                 {"cut_length", a.cut_length},
+                 {"closed_charts_split", a.closed_charts_split},
+                 {"disk_rule_splits", a.disk_rule_splits},
+                 {"parameterizations", a.parameterizations},
+                 {"splits_for_flips", a.splits_for_flips},
+                 {"splits_for_stretch", a.splits_for_stretch},
+                 {"splits_for_overlaps", a.splits_for_overlaps},
+                 {"splits_for_failures", a.splits_for_failures},
+                 {"unresolved_charts", a.unresolved_charts},
+                 {"texels_per_unit", a.texels_per_unit}};
+  js["repairs"] = loaded.repairs;
+  js["seconds"] = {{"read", read},
+                   {"mean_shift", s.mean_shift_seconds},
+                   {"growth", s.growth_seconds},
+                   {"cut", a.cut_seconds},
+                   {"parameterization", a.parameterization_seconds},
+                   {"packing", a.packing_seconds},
+                   {"write", write},
+                   {"total", total}};
+  js["peak_resident_megabytes"] = peak_resident_megabytes();
+  nlohmann::ordered_json charts = o.growth.charts;
+  if (o.growth.automatic_charts)
+    charts = "auto";
+  js["parameters"] = {{"charts", charts},
+                      {"hg", s.geometric_bandwidth},
+                      {"hn", s.normal_bandwidth},
+                      {"distance", chart_distance_name(o.growth.chart_distance)},
+                      {"seed", o.growth.seed},
+                      {"threads", o.run.threads},
+                      {"method", o.method},
+                      {"resolution", o.resolution},
+                      {"gutter", o.gutter},
+                      {"max_stretch", std::isfinite(o.max_stretch)
+                                          ? nlohmann::ordered_json(o.max_stretch)
+                                          : nlohmann::ordered_json("inf")}};
+  return js;
+}
+
+int atlas(const Arguments &args) {
+  Atlas_options o;
+  if (!parse_atlas_options(args, o))
+    return exit_ok;
+  const bool quiet = o.output.quiet;
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.run.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  o.run.threads);
+  CGAL::Real_timer total, io;
+  total.start();
+  io.start();
+  Progress progress(quiet);
+  progress.line("reading " + o.input);
+  Loaded_mesh loaded = load_mesh(o.input);
+  for (const std::string &r : loaded.repairs)
+    if (!quiet)
+      std::cerr << "msseg atlas: repaired: " << r << "\n";
+  const double read_seconds = io.time();
+
+  msseg::Segmentation_statistics seg_stats;
+  std::vector<std::size_t> chart(num_faces(loaded.mesh));
+  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
+                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
+                " charts");
+  const std::size_t segments = segment(o, loaded, chart, seg_stats, progress);
+  progress.done();
+
+  progress.line("building the atlas");
+  const Mesh &mesh = loaded.mesh;
+  auto uv = loaded.mesh.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  auto chart_map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh));
+  msseg::Atlas_statistics atlas_stats;
+  namespace mp = msseg::parameters;
+  try {
+    msseg::parameterize_charts(
+        mesh, chart_map, uv,
+        mp::parameterization(
+            o.method == "arap" ? msseg::Parameterization::arap : msseg::Parameterization::lscm,
+            mp::maximum_stretch(o.max_stretch,
+                                mp::atlas_resolution(
+                                    o.resolution, mp::atlas_gutter(o.gutter, mp::atlas_statistics(
+                                                                                 &atlas_stats))))));
+  } catch (const std::invalid_argument &e) {
+    throw Usage_error("'" + o.input + "': " + e.what());
+  }
+  const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, chart_map, uv);
+  const Corner_atlas corners = corner_atlas(mesh, uv);
+
+  io.reset();
+  Face_attributes attributes;
+  attributes.texture = &corners.texture;
+  write_mesh(o.output.path, mesh, o.output.ascii, attributes);
+  if (!o.png.empty())
+    write_layout_png(mesh, chart, atlas_stats.charts, corners, o.png);
+  if (!o.checker.empty())
+    write_checker_png(mesh, corners, o.checker);
+  const double write_seconds = io.time();
+  if (!o.run.stats_path.empty()) {
+    std::ofstream js(o.run.stats_path);
+    js << statistics_json(o, loaded, segments, seg_stats, atlas_stats, metrics, read_seconds,
+                          write_seconds, total.time())
+              .dump(2)
+       << "\n";
+    if (!js)
+      throw std::runtime_error("writing '" + o.run.stats_path + "' failed");
+  }
+  if (!quiet)
+    std::cout << "msseg atlas: " << num_faces(mesh) << " faces, " << segments
+              << " segmentation charts, " << atlas_stats.charts << " atlas charts; L2 stretch "
+              << std::fixed << std::setprecision(3) << metrics.l2_stretch << ", packing "
+              << metrics.packing_efficiency << ", " << metrics.flipped_triangles << " flips, "
+              << metrics.overlapping_charts << " overlapping charts; " << std::setprecision(2)
+              << total.time() << " s; wrote " << o.output.path << "\n";
+  return exit_ok;
+}
+
+} // namespace
+
+int run_atlas(const Arguments &args) {
+  return run_reporting_errors("atlas", [&] { return atlas(args); });
+}
+
+} // namespace msseg_tool
