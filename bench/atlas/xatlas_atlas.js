@@ -9,8 +9,8 @@
 // xatlas-web targets browsers: under Node it loads once `window` and `document` exist and the
 // .wasm bytes are given as Module.wasmBinary. Its embind functions are createAtlas,
 // createMesh(vertexCount, indexCount, normals, uvs) -> buffer offsets, addMesh, generateAtlas
-// (all defaults), getMeshData(meshId) -> offsets of the new vertices (uv in [0, 1], the
-// original vertex of each) and indices, destroyAtlas.
+// (all defaults), getMeshData(meshId) -> offsets of the new vertices' uv (in [0, 1]), of the
+// new index buffer, and of the original vertex index of each corner; destroyAtlas.
 'use strict';
 const fs = require('fs');
 
@@ -67,7 +67,8 @@ async function main() {
   const d = m.getMeshData(info.meshId);
   const generated = process.hrtime.bigint();
   const uv = m.HEAPF32.slice(d.uvOffset / 4, d.uvOffset / 4 + 2 * d.newVertexCount);
-  const xref = m.HEAPU32.slice(d.originalIndexOffset / 4, d.originalIndexOffset / 4 + d.newVertexCount);
+  const original = m.HEAPU32.slice(d.originalIndexOffset / 4,
+                                   d.originalIndexOffset / 4 + d.newIndexCount);
   const index = m.HEAPU32.slice(d.indexOffset / 4, d.indexOffset / 4 + d.newIndexCount);
   m.destroyAtlas();
   const out = [];
@@ -75,8 +76,8 @@ async function main() {
   for (let v = 0; v < p.length / 3; ++v) out.push(`v ${p[3 * v]} ${p[3 * v + 1]} ${p[3 * v + 2]}`);
   for (let v = 0; v < d.newVertexCount; ++v) out.push(`vt ${uv[2 * v]} ${uv[2 * v + 1]}`);
   for (let f = 0; f < index.length / 3; ++f) {
-    const c = [0, 1, 2].map(k => index[3 * f + k]);
-    out.push('f ' + c.map(k => `${xref[k] + 1}/${k + 1}`).join(' '));
+    const c = [0, 1, 2].map(k => 3 * f + k);
+    out.push('f ' + c.map(i => `${original[i] + 1}/${index[i] + 1}`).join(' '));
   }
   fs.writeFileSync(output, out.join('\n') + '\n');
   if (timing) {
