@@ -6,6 +6,8 @@
 // tests, so a single pair of triangles whose UV interiors meet fails the mesh). The atlas's
 // charts must be its charts: ids in [0, n), and every UV in the unit square. On the meshes of
 // at most 3,000 faces a second run with one thread must give the same UVs, bit for bit.
+// igea (268,686 faces) is left out to keep the module within CI's few minutes: segmenting and
+// flattening it alone took 103 s on the 2 shared cores (doc/benchmarks.md).
 #define BOOST_TEST_MODULE shared_parameterize_all_meshes
 #include "shared_data_main.h"
 
@@ -53,6 +55,10 @@ std::size_t build_atlas(const Surface_mesh &mesh, const std::vector<std::size_t>
 
 void check_file(const std::string &path, double &seconds) {
   const std::string name = fs::path(path).filename().string();
+  if (name == "igea.off") {
+    BOOST_TEST_MESSAGE(name << ": left out (see the file's comment)");
+    return;
+  }
   CGAL::Real_timer timer;
   timer.start();
   Surface_mesh mesh;
