@@ -16,7 +16,7 @@ ctest_args=${MSSEG_ASAN_CTEST_ARGS:--LE slow|shared-data}
 # clang and its libFuzzer/sanitizer runtimes, on top of what setup.sh installs.
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev
           libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev
-          libosmesa6-dev nlohmann-json3-dev libstb-dev clang libclang-rt-14-dev)
+          libosmesa6-dev nlohmann-json3-dev clang libclang-rt-14-dev)
 ./scripts/install_packages.sh "${packages[@]}"
 
 echo "== 1/2: test suite under ASan + UBSan (build-asan)"

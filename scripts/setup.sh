@@ -7,7 +7,7 @@ build_dir=${1:-build}
 
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev
           libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev libosmesa6-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest nlohmann-json3-dev libstb-dev)
+          pybind11-dev python3-dev python3-numpy python3-pytest nlohmann-json3-dev)
 ./scripts/install_packages.sh "${packages[@]}"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release

@@ -3,7 +3,8 @@
 // msseg::parameterize_charts and its steps (cut_charts_to_disks, pack_charts) and
 // msseg::compute_atlas_metrics, on shapes whose atlas is known exactly: a cube's faces are
 // squares, a prism's side unrolls isometrically once cut along one edge path, and a spiral
-// ramp of three turns flattens onto itself.
+// ramp of three turns flattens onto itself; a chart packed into another's notch beats any box
+// packing.
 #define BOOST_TEST_MODULE parameterize_charts
 #include <boost/test/unit_test.hpp>
 
@@ -16,6 +17,8 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -175,6 +178,25 @@ template <class Mesh> void check_cube() {
   for (const auto &[e, on] : atlas.seam_store)
     seams += on ? 1 : 0;
   BOOST_TEST(seams == 12u * 4u);
+  // The gutter: each chart is an axis-aligned square (its own minimum-area rectangle), and any
+  // two lie at least 2 texels apart along u or along v.
+  std::map<std::size_t, std::array<double, 4>> box; // chart -> u_min, v_min, u_max, v_max
+  for (const auto &[h, p] : atlas.uv_store)
+    if (!is_border(h, mesh)) {
+      auto it = box.emplace(atlas.chart_store[face(h, mesh)],
+                            std::array<double, 4>{{p.x(), p.y(), p.x(), p.y()}})
+                    .first;
+      it->second = {{std::min(it->second[0], p.x()), std::min(it->second[1], p.y()),
+                     std::max(it->second[2], p.x()), std::max(it->second[3], p.y())}};
+    }
+  BOOST_TEST(box.size() == 6u);
+  double closest = HUGE_VAL;
+  for (const auto &[a, p] : box)
+    for (const auto &[b, q] : box)
+      if (a < b)
+        closest = std::min(closest, std::max(std::max(q[0] - p[2], p[0] - q[2]),
+                                             std::max(q[1] - p[3], p[1] - q[3])));
+  BOOST_TEST(closest * 1024 >= 2 - 1e-9);
 }
 
 } // namespace
@@ -288,4 +310,46 @@ BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_chart_with_flipped_triangles) 
   const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, atlas.chart, atlas.uv);
   BOOST_TEST(metrics.flipped_triangles == 0u);
   BOOST_TEST(metrics.overlapping_triangle_pairs == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(pack_charts_puts_a_chart_in_the_notch_of_another) {
+  // Chart 0, a 3 x 3 square of unit cells without the middle column's top two cells (area 7);
+  // chart 1, a square of side 1/2 elsewhere. Their UVs are their plane coordinates. Packed as
+  // boxes, the 3 x 3 box and the 1/2 box cannot share a square of side below 3.5, so no box
+  // packing exceeds 7.25 / 3.5^2 = 0.592; by outlines the small square goes into the notch, and
+  // both fit a square of side 3 (less the gutter's texels: 7.25 / 9 (1020 / 1024)^2 = 0.80).
+  Soup soup;
+  std::map<std::array<double, 3>, std::size_t> index; // the cells share their corners
+  auto point = [&](double x, double y, double z) {
+    const auto it = index.emplace(std::array<double, 3>{{x, y, z}}, soup.points.size());
+    if (it.second)
+      soup.points.emplace_back(x, y, z);
+    return it.first->second;
+  };
+  auto cell = [&](double x, double y, double side, int chart) {
+    const std::size_t a = point(x, y, chart), b = point(x + side, y, chart),
+                      c = point(x + side, y + side, chart), d = point(x, y + side, chart);
+    soup.triangles.push_back({a, b, c});
+    soup.triangles.push_back({a, c, d});
+    soup.true_face.insert(soup.true_face.end(), 2, chart);
+  };
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      if (x != 1 || y == 0)
+        cell(x, y, 1, 0);
+  cell(10, 0, 0.5, 1);
+  Atlas<Surface_mesh> atlas;
+  const Surface_mesh mesh = mesh_with_charts(soup, atlas);
+  for (auto f : faces(mesh))
+    for (auto h : halfedges_around_face(halfedge(f, mesh), mesh))
+      atlas.uv_store[h] = Point_2(mesh.point(target(h, mesh)).x(), mesh.point(target(h, mesh)).y());
+  BOOST_TEST(num_vertices(mesh) == 16u + 4u);
+  const double efficiency = msseg::pack_charts(mesh, atlas.chart, atlas.uv);
+  BOOST_TEST(efficiency > 7.25 / (3.5 * 3.5));
+  BOOST_TEST(efficiency <= 7.25 / 9 * (1020.0 / 1024) * (1020.0 / 1024));
+  const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, atlas.chart, atlas.uv);
+  BOOST_TEST(metrics.overlapping_triangle_pairs == 0u);
+  BOOST_TEST(metrics.flipped_triangles == 0u);
+  BOOST_TEST(metrics.l2_stretch == 1.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(metrics.packing_efficiency == efficiency, boost::test_tools::tolerance(1e-9));
 }

@@ -18,11 +18,13 @@ namespace msseg {
 
 /// packs flattened charts into the unit square, the last step of `parameterize_charts()`, and
 /// returns the packing efficiency: the charts' UV area over the square's. Each chart is scaled
-/// to its surface area (one texel density for all), turned so that its minimum-area enclosing
-/// rectangle is axis-aligned with its long side along u, and the rectangles, grown by the
-/// gutter, are packed by `stb_rect_pack` (skyline, bottom-left) at the largest density that
-/// fits. Every chart ends at least `atlas_gutter` texels away from the others and from the
-/// square's sides.
+/// to its surface area (one texel density for all) and turned so that its minimum-area
+/// enclosing rectangle is axis-aligned with its long side along u. At a texel density, each
+/// chart is rasterized (the texels its triangles cover, grown by the gutter), and the charts,
+/// largest first, go to the lowest free place, then the leftmost, over four quarter turns, so
+/// that a chart may settle into another's hollows; the density is the largest at which all
+/// fit (binary search). Every chart ends at least `atlas_gutter` texels away from the others
+/// and from the square's sides.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph` (triangles only)
 /// \tparam FaceChartMap a model of `ReadablePropertyMap` from faces to an integer type

@@ -4,14 +4,16 @@
 // 1. each chart is scaled to its surface area, so that all charts share one texel density;
 // 2. it is turned so that the minimum-area rectangle around it (CGAL's `min_rectangle_2` on its
 //    convex hull) is axis-aligned, its long side along u;
-// 3. the rectangles, each grown by the gutter, are packed by stb_rect_pack into the atlas less
-//    one gutter, at the largest texel density (binary search) at which all of them fit.
+// 3. the charts, rasterized at a texel density, are packed by their outlines
+//    (`Outline_packer`, four quarter turns each), at the largest density (binary search) at
+//    which all of them fit.
 // Every chart then lies at least `gutter` texels from the others and from the atlas's sides.
 #ifndef MSSEG_INTERNAL_ATLAS_PACK_H
 #define MSSEG_INTERNAL_ATLAS_PACK_H
 
 #include <msseg/internal/atlas_charts.h>
-#include <msseg/internal/atlas_rect_pack.h>
+#include <msseg/internal/atlas_chart_raster.h>
+#include <msseg/internal/atlas_outline_packer.h>
 #include <msseg/internal/atlas_triangle_distortion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -91,44 +93,61 @@ Packing_result pack_atlas(const Mesh &m, const Atlas_charts &charts, std::vector
     width[c] = hi[0] - lo[0];
     height[c] = hi[1] - lo[1];
   }
-  // The largest density at which everything fits, to 1e-4.
-  const int bin = resolution - gutter;
-  double box_area = 0, longest = 0;
-  for (std::size_t c = 0; c < n; ++c) {
-    box_area += width[c] * height[c];
+  // The largest density at which everything fits, found as a packing efficiency to 0.005:
+  // none above the density that would fill the square, nor above one at which a chart's longer
+  // side leaves it.
+  const int room = resolution - 2 * gutter;
+  double longest = 0;
+  for (std::size_t c = 0; c < n; ++c)
     longest = std::max({longest, width[c], height[c]});
-  }
-  double high = box_area > 0 ? double(bin) / std::sqrt(box_area) : HUGE_VAL;
+  double full = surface_area > 0 ? double(room) / std::sqrt(surface_area) : HUGE_VAL;
   if (longest > 0)
-    high = std::min(high, double(bin - gutter) / longest);
-  if (!std::isfinite(high))
-    high = 1;
-  std::vector<int> w(n), h(n), x, y, best_x, best_y;
+    full = std::min(full, double(room) / longest);
+  if (!std::isfinite(full))
+    full = 1;
+  // The larger charts first.
+  std::vector<std::size_t> order(n);
+  for (std::size_t c = 0; c < n; ++c)
+    order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return width[a] * height[a] > width[b] * height[b];
+  });
+  Outline_packer packer(resolution, gutter);
+  std::vector<Chart_raster> rasters(n);
+  std::vector<Outline_packer::Placement> placed;
   auto fits = [&](double s) {
     for (std::size_t c = 0; c < n; ++c) {
-      w[c] = int(std::ceil(width[c] * s)) + gutter;
-      h[c] = int(std::ceil(height[c] * s)) + gutter;
-    }
-    return pack_rectangles(bin, w, h, x, y);
-  };
-  double low = 0;
-  if (fits(high)) {
-    low = high;
-    best_x = x;
-    best_y = y;
-  } else {
-    for (int iteration = 0; iteration < 60 && high - low > 1e-4 * high; ++iteration) {
-      const double mid = 0.5 * (low + high);
-      if (fits(mid)) {
-        low = mid;
-        best_x = x;
-        best_y = y;
-      } else {
-        high = mid;
+      Chart_raster &r = rasters[c];
+      r.clear(int(std::ceil(width[c] * s)), int(std::ceil(height[c] * s)));
+      for (std::size_t f : charts.faces[c]) {
+        const std::size_t h0 = m.face_halfedge[f];
+        std::array<Point2, 3> t;
+        int k = 0;
+        for (std::size_t h : {h0, m.next[h0], m.prev(h0)})
+          t[k++] = {{corner_uv[h][0] * s, corner_uv[h][1] * s}};
+        r.add_triangle(t);
       }
     }
+    return packer.pack(rasters, order, placed);
+  };
+  // The search runs on e, the share of the square the charts would fill (the density is
+  // full sqrt(e)): probes at 0.6, then 0.8 or 0.35 (and 0.15), then halving.
+  auto density = [&](double e) { return full * std::sqrt(e); };
+  double low = 0, high = 1;
+  for (double e : {0.6, 0.8, 0.35, 0.15})
+    if (e > low && e < high)
+      (fits(density(e)) ? low : high) = e;
+  while (high - low > 0.005) {
+    const double e = 0.5 * (low + high);
+    (fits(density(e)) ? low : high) = e;
   }
-  if (best_x.size() != n || !(low > 0))
+  if (high == 1 && fits(density(1)))
+    low = 1;
+  for (double e = high / 2; low == 0 && e > 1e-12; e /= 2) // many charts, each a few texels
+    if (fits(density(e)))
+      low = e;
+  low = density(low);
+  if (!(low > 0) || !fits(low))
     throw std::invalid_argument(std::to_string(n) + " charts do not fit an atlas of " +
                                 std::to_string(resolution) + " texels with a gutter of " +
                                 std::to_string(gutter) + "; raise the resolution");
@@ -137,9 +156,11 @@ Packing_result pack_atlas(const Mesh &m, const Atlas_charts &charts, std::vector
   for (std::size_t c = 0; c < n; ++c)
     for (std::size_t f : charts.faces[c]) {
       const std::size_t h0 = m.face_halfedge[f];
-      for (std::size_t k : {h0, m.next[h0], m.prev(h0)})
-        corner_uv[k] = {{(corner_uv[k][0] * low + best_x[c] + gutter) / resolution,
-                         (corner_uv[k][1] * low + best_y[c] + gutter) / resolution}};
+      for (std::size_t k : {h0, m.next[h0], m.prev(h0)}) {
+        const Point2 p = rasters[c].turn({{corner_uv[k][0] * low, corner_uv[k][1] * low}},
+                                         placed[c].quarter);
+        corner_uv[k] = {{(p[0] + placed[c].x) / resolution, (p[1] + placed[c].y) / resolution}};
+      }
     }
   result.efficiency = surface_area * low * low / (double(resolution) * resolution);
   return result;
