@@ -11,8 +11,8 @@
 #ifndef MSSEG_INTERNAL_ATLAS_PACK_H
 #define MSSEG_INTERNAL_ATLAS_PACK_H
 
-#include <msseg/internal/atlas_charts.h>
 #include <msseg/internal/atlas_chart_raster.h>
+#include <msseg/internal/atlas_charts.h>
 #include <msseg/internal/atlas_outline_packer.h>
 #include <msseg/internal/atlas_triangle_distortion.h>
 
@@ -157,8 +157,8 @@ Packing_result pack_atlas(const Mesh &m, const Atlas_charts &charts, std::vector
     for (std::size_t f : charts.faces[c]) {
       const std::size_t h0 = m.face_halfedge[f];
       for (std::size_t k : {h0, m.next[h0], m.prev(h0)}) {
-        const Point2 p = rasters[c].turn({{corner_uv[k][0] * low, corner_uv[k][1] * low}},
-                                         placed[c].quarter);
+        const Point2 p =
+            rasters[c].turn({{corner_uv[k][0] * low, corner_uv[k][1] * low}}, placed[c].quarter);
         corner_uv[k] = {{(p[0] + placed[c].x) / resolution, (p[1] + placed[c].y) / resolution}};
       }
     }
