@@ -5,6 +5,8 @@
 #include "bindings.h"
 #include "mesh_from_arrays.h"
 
+#include <pybind11/stl.h> // std::optional arguments
+
 #include <msseg/atlas_metrics.h>
 #include <msseg/internal/atlas_uv_vertices.h>
 #include <msseg/parameterize_charts.h>
