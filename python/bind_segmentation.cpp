@@ -5,17 +5,19 @@
 #include "bindings.h"
 #include "chart_cost_option.h"
 #include "mesh_from_arrays.h"
+#include "thread_limit.h"
 
 #include <msseg/segment_mesh.h>
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
 #include <pybind11/stl.h>
 
-#include <tbb/global_control.h>
-
+#include <charconv>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 
 namespace msseg_python {
@@ -29,12 +31,9 @@ using namespace pybind11::literals;
 constexpr long long max_threads = 4096;
 
 /// `threads` as the tool's --threads: 0 leaves TBB's default (all cores).
-std::unique_ptr<tbb::global_control> limit_threads(long long threads) {
+std::unique_ptr<Thread_limit> limit_threads(long long threads) {
   checked_integer(threads, 0, max_threads, "threads");
-  if (threads == 0)
-    return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                               std::size_t(threads));
+  return std::make_unique<Thread_limit>(std::size_t(threads));
 }
 
 /// The keyword arguments of stage 1, shared by the three functions.
@@ -46,9 +45,26 @@ struct Mean_shift_options {
   bool literal = false;
 };
 
+/// `x` as the shortest text that reads back as it (the library's message would print
+/// -1e-9 as -0.000000).
+std::string shortest_text(double x) {
+  char text[32];
+  const std::to_chars_result r = std::to_chars(text, text + sizeof text, x);
+  return std::string(text, r.ptr);
+}
+
+/// throws `std::invalid_argument` unless the bandwidth `h` given is positive and finite.
+void check_bandwidth(const std::optional<double> &h, const char *name) {
+  if (h && !(*h > 0 && std::isfinite(*h)))
+    throw std::invalid_argument(std::string(name) + " must be a positive finite number, got " +
+                                shortest_text(*h));
+}
+
 Mean_shift_options mean_shift_options(std::optional<double> hg, std::optional<double> hn,
                                       long long iterations, double tolerance, double merge,
                                       bool literal) {
+  check_bandwidth(hg, "geometric bandwidth h_g");
+  check_bandwidth(hn, "normal bandwidth h_n");
   Mean_shift_options o;
   o.geometric_bandwidth = hg;
   o.normal_bandwidth = hn;

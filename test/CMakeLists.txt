@@ -20,7 +20,7 @@ foreach(source ${MSSEG_TEST_SOURCES})
   endif()
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE MSSeg::msseg Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE MSSeg::msseg MSSeg::io Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     MSSEG_CGAL_DATA_DIR="${MSSEG_CGAL_DATA_DIR}"
     MSSEG_SHARED_DATA_DIR="${MSSEG_SHARED_DATA_DIR}")
@@ -36,3 +36,25 @@ foreach(source ${MSSEG_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES LABELS "tool")
   endif()
 endforeach()
+
+# The genericity test runs on OpenMesh's TriMesh_ArrayKernelT too where OpenMesh is found
+# (Debian: libopenmesh-dev, which scripts/setup.sh installs).
+if(TARGET test_genericity)
+  find_package(OpenMesh CONFIG QUIET) # its own config: CGAL's FindOpenMesh sets other names
+  if(TARGET OpenMeshCore)
+    target_link_libraries(test_genericity PRIVATE OpenMeshCore)
+    target_compile_definitions(test_genericity PRIVATE MSSEG_TEST_WITH_OPENMESH)
+    # OpenMesh's VectorT leaves its coordinates uninitialized by design, and GCC 12 warns
+    # about the copies of such defaults that its property arrays make (in OpenMesh's code).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(test_genericity PRIVATE -Wno-maybe-uninitialized)
+    endif()
+  else()
+    message(STATUS "OpenMesh not found: test_genericity leaves out TriMesh_ArrayKernelT")
+  endif()
+endif()
+
+# The segmentation headers never include include/msseg/io (a text check, nothing to compile).
+add_test(NAME segmentation_headers_exclude_io
+         COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/msseg
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_io_boundary.cmake)

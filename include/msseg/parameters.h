@@ -61,6 +61,10 @@ namespace parameters {
 // Each tag is documented in full (description, type, default) in the named-parameter blocks
 // of the functions that read it, which the comment on the tag names.
 
+/// \addtogroup PkgMSSegNamedParameters
+/// Each is also `NAME(value, np)`, which prepends it to the named parameters `np`.
+/// @{
+
 /// h_g, relative to the longest edge of the bounding box: `mean_shift_face_normals()`.
 MSSEG_ADD_NAMED_PARAMETER(geometric_bandwidth)
 /// h_n, on unit normals: `mean_shift_face_normals()`.
@@ -114,6 +118,8 @@ MSSEG_ADD_NAMED_PARAMETER(atlas_statistics)
 /// the dihedral angle, in degrees, above which an edge is a crease:
 /// `compute_atlas_metrics()`.
 MSSEG_ADD_NAMED_PARAMETER(crease_angle)
+
+/// @}
 
 #undef MSSEG_ADD_NAMED_PARAMETER
 

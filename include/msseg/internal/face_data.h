@@ -46,7 +46,7 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
 
   check_triangle_mesh(g);
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, g));
+                              CGAL::get_const_property_map(CGAL::vertex_point, g));
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   auto vim = CGAL::get_initialized_vertex_index_map(g, np);
 
@@ -81,13 +81,21 @@ Face_data collect_face_data(const FaceGraph &g, const NamedParameters &np) {
     for (int e = 0; e < 3; ++e)
       edge_sum += (p[e] - p[(e + 1) % 3]).norm();
     edge_count += 3;
-    const Vector3 cross = (p[1] - p[0]).cross(p[2] - p[0]);
+    // The edges scaled by a power of two to at most 1, exactly: squares of tiny edges would
+    // underflow (a mesh scaled by 1e-80 had 384 "degenerate" faces), and the normal, the area
+    // and the test below are the same, bit for bit, as unscaled wherever nothing underflows.
+    Vector3 u = p[1] - p[0], v = p[2] - p[0];
+    int exponent = 0;
+    std::frexp(std::max(u.cwiseAbs().maxCoeff(), v.cwiseAbs().maxCoeff()), &exponent);
+    u *= std::ldexp(1.0, -exponent);
+    v *= std::ldexp(1.0, -exponent);
+    const Vector3 cross = u.cross(v);
     const double twice_area = cross.norm();
     data.centroid[i] = (p[0] + p[1] + p[2]) / 3.0;
-    data.area[i] = 0.5 * twice_area;
+    data.area[i] = std::ldexp(0.5 * twice_area, 2 * exponent);
     // Relative test: a sliver whose cross product is lost in rounding has no usable normal.
-    const double scale = (p[1] - p[0]).squaredNorm() + (p[2] - p[0]).squaredNorm();
-    data.degenerate[i] = !(twice_area > 1e-14 * scale) || !std::isfinite(twice_area);
+    const double scale = u.squaredNorm() + v.squaredNorm();
+    data.degenerate[i] = !(twice_area > 1e-14 * scale) || !std::isfinite(data.area[i]);
     data.normal[i] = data.degenerate[i] ? Vector3::Zero() : Vector3(cross / twice_area);
   }
   if (std::find(data.degenerate.begin(), data.degenerate.end(), false) == data.degenerate.end())
@@ -122,7 +130,7 @@ template <class FaceGraph, class FaceNormalMap, class NamedParameters>
 std::vector<Vector3> face_normal_vectors(const FaceGraph &g, const FaceNormalMap &normals,
                                          const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
-  std::vector<Vector3> normal(num_faces(g));
+  std::vector<Vector3> normal(num_faces(g), Vector3::Zero());
   for (auto f : faces(g)) {
     const auto n = get(normals, f);
     normal[get(fim, f)] =

@@ -7,10 +7,10 @@
 // entries were read past the numbers of a line); this one refuses all of that with one-line
 // messages and reads the same numbers: coordinates with `std::from_chars`, correctly rounded
 // like the `strtod` behind `operator>>`, and indices as CGAL did, as doubles cast to size_t.
-#ifndef MSSEG_INTERNAL_PARSE_OFF_TEXT_H
-#define MSSEG_INTERNAL_PARSE_OFF_TEXT_H
+#ifndef MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H
+#define MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H
 
-#include <msseg/internal/text_cursor.h>
+#include <msseg/io/internal/text_cursor.h>
 
 #include <algorithm>
 #include <array>
@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-namespace msseg {
+namespace msseg::io {
 namespace internal {
 
 /// reads the header keyword at `in` (after comments), refusing homogeneous, n-dimensional
@@ -60,16 +60,16 @@ inline std::string read_OFF_keyword(Text_cursor &in, std::size_t &keyword_begin)
 inline std::array<std::size_t, 2> read_OFF_counts(Text_cursor &in) {
   std::size_t counts[3] = {0, 0, 0};
   for (std::size_t &count : counts)
-    if (!parse_count(in.next_word(), count) || count > 2147483647u)
+    if (!parse_count(in.next_word(), count))
       fail_file(
           "OFF",
           "the header needs three counts (vertices, faces, edges) as non-negative integers, " +
               in.where());
   const std::size_t nv = counts[0], nf = counts[1];
-  // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 2 ("0\n"). This bounds
-  // what CGAL allocates from the header (it resizes to these counts before reading).
+  // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 2 ("0\n"): this bounds
+  // what is reserved from the header. The first two tests keep the sum from overflowing.
   const std::size_t remaining = in.text.size() - in.pos;
-  if (6 * nv + 2 * nf > remaining + 1)
+  if (nv > remaining || nf > remaining || 6 * nv + 2 * nf > remaining + 1)
     fail_file("OFF", "the header announces " + std::to_string(nv) + " vertices and " +
                          std::to_string(nf) + " faces, more than the remaining " +
                          std::to_string(remaining) + " bytes can hold (truncated file?)");
@@ -185,7 +185,7 @@ inline void read_OFF_face_lines(Text_cursor &in, std::size_t nf, std::size_t nv,
 /// (`COFF`, `NOFF`, `STOFF`, ...) are ignored; binary, homogeneous and n-dimensional OFF are
 /// refused. Returns false where CGAL's `read_OFF()` failed on such text: a file without faces
 /// whose last vertex line ends without a line break (its stream hit the end in that line).
-/// \throws msseg::Input_error naming the problem and the line.
+/// \throws msseg::io::Input_error naming the problem and the line.
 template <class Point>
 bool parse_OFF_text(const std::string &text, std::vector<Point> &points,
                     std::vector<std::vector<std::size_t>> &polygons) {
@@ -201,6 +201,6 @@ bool parse_OFF_text(const std::string &text, std::vector<Point> &points,
 }
 
 } // namespace internal
-} // namespace msseg
+} // namespace msseg::io
 
-#endif // MSSEG_INTERNAL_PARSE_OFF_TEXT_H
+#endif // MSSEG_IO_INTERNAL_PARSE_OFF_TEXT_H
