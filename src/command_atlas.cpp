@@ -8,8 +8,10 @@
 #include "commands.h"
 #include "mesh_io.h"
 #include "mesh_writers.h"
+#include "output_files.h"
 #include "peak_memory.h"
 #include "render_png.h"
+#include "thread_limit.h"
 #include "tool_options.h"
 
 #include <msseg/atlas_metrics.h>
@@ -21,14 +23,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <tbb/global_control.h>
-
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
-#include <memory>
+#include <utility>
 
 namespace msseg_tool {
 namespace {
@@ -102,10 +101,22 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
   finish_growth_settings(o.growth, line.vm);
   check_run_settings(o.run);
   check_bandwidths(o.bandwidths);
-  for (const std::string *path : {&o.output.path, &o.run.stats_path, &o.png, &o.checker})
-    if (!path->empty())
-      check_output_path(o.input, *path);
+  for (const auto &[option, path] :
+       {std::pair{"--png", &o.png}, std::pair{"--checker", &o.checker}})
+    if (!path->empty() && extension_of(*path) != ".png")
+      throw Usage_error(std::string(option) + " must end in .png (it writes PNG only), not '" +
+                        *path + "'");
   return true;
+}
+
+/// adds the outputs of `o` to `outputs`, which refuses clashes before any work.
+void add_outputs(const Atlas_options &o, Output_files &outputs) {
+  outputs.add("-o", o.output.path);
+  for (const auto &[option, path] :
+       {std::pair{"--stats", &o.run.stats_path}, std::pair{"--png", &o.png},
+        std::pair{"--checker", &o.checker}})
+    if (!path->empty())
+      outputs.add(option, *path);
 }
 
 /// segments `loaded` into `chart`, as msseg segment does; returns the number of charts.
@@ -168,10 +179,10 @@ Corner_atlas corner_atlas(const Mesh &mesh,
   return a;
 }
 
-/// the UV layout: the charts' triangles in the unit square, coloured as msseg segment colours
-/// them, outlined.
-void write_layout_png(const Mesh &mesh, const std::vector<std::size_t> &chart, std::size_t count,
-                      const Corner_atlas &a, const std::string &path) {
+/// the PNG of the UV layout: the charts' triangles in the unit square, coloured as msseg
+/// segment colours them, outlined.
+std::string layout_png(const Mesh &mesh, const std::vector<std::size_t> &chart, std::size_t count,
+                       const Corner_atlas &a) {
   Mesh layout;
   for (const auto &uv : a.texture.uv)
     layout.add_vertex(Point(uv[0], uv[1], 0));
@@ -195,11 +206,11 @@ void write_layout_png(const Mesh &mesh, const std::vector<std::size_t> &chart, s
   options.width = options.height = 1024;
   options.views = parse_views("front");
   options.supersampling = 2;
-  write_png(render_mesh(layout, colors, groups, options), path);
+  return png_bytes(render_mesh(layout, colors, groups, options));
 }
 
-/// the mesh rendered with a checkerboard of 32 x 32 squares through its UVs.
-void write_checker_png(const Mesh &mesh, const Corner_atlas &a, const std::string &path) {
+/// the PNG of the mesh rendered with a checkerboard of 32 x 32 squares through its UVs.
+std::string checker_png(const Mesh &mesh, const Corner_atlas &a) {
   Rgb_image checker;
   checker.width = checker.height = 512;
   checker.rgb.resize(std::size_t(3) * 512 * 512);
@@ -211,7 +222,7 @@ void write_checker_png(const Mesh &mesh, const Corner_atlas &a, const std::strin
                                     dark ? (unsigned char)110 : (unsigned char)200};
       std::copy_n(rgb, 3, &checker.rgb[3 * (std::size_t(y) * 512 + x)]);
     }
-  write_png(render_textured_mesh(mesh, a.corner_uv, checker, Render_options()), path);
+  return png_bytes(render_textured_mesh(mesh, a.corner_uv, checker, Render_options()));
 }
 
 nlohmann::ordered_json
@@ -280,11 +291,10 @@ int atlas(const Arguments &args) {
   Atlas_options o;
   if (!parse_atlas_options(args, o))
     return exit_ok;
+  Output_files outputs({o.input});
+  add_outputs(o, outputs);
   const bool quiet = o.output.quiet;
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.run.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  o.run.threads);
+  const Thread_limit limit(o.run.threads);
   CGAL::Real_timer total, io;
   total.start();
   io.start();
@@ -325,24 +335,23 @@ int atlas(const Arguments &args) {
   const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, chart_map, uv);
   const Corner_atlas corners = corner_atlas(mesh, uv);
 
+  // Every output is written to its temporary file first; none replaces a file before all are.
   io.reset();
   Face_attributes attributes;
   attributes.texture = &corners.texture;
-  write_mesh(o.output.path, mesh, o.output.ascii, attributes);
+  outputs.write(o.output.path, mesh_bytes(".obj", mesh, o.output.ascii, attributes));
   if (!o.png.empty())
-    write_layout_png(mesh, chart, atlas_stats.charts, corners, o.png);
+    outputs.write(o.png, layout_png(mesh, chart, atlas_stats.charts, corners));
   if (!o.checker.empty())
-    write_checker_png(mesh, corners, o.checker);
+    outputs.write(o.checker, checker_png(mesh, corners));
   const double write_seconds = io.time();
-  if (!o.run.stats_path.empty()) {
-    std::ofstream js(o.run.stats_path);
-    js << statistics_json(o, loaded, segments, seg_stats, atlas_stats, metrics, read_seconds,
-                          write_seconds, total.time())
-              .dump(2)
-       << "\n";
-    if (!js)
-      throw std::runtime_error("writing '" + o.run.stats_path + "' failed");
-  }
+  if (!o.run.stats_path.empty())
+    outputs.write(o.run.stats_path,
+                  statistics_json(o, loaded, segments, seg_stats, atlas_stats, metrics,
+                                  read_seconds, write_seconds, total.time())
+                          .dump(2) +
+                      "\n");
+  outputs.commit();
   if (!quiet)
     std::cout << "msseg atlas: " << num_faces(mesh) << " faces, " << segments
               << " segmentation charts, " << atlas_stats.charts << " atlas charts; L2 stretch "

@@ -192,6 +192,41 @@ BOOST_AUTO_TEST_CASE(outputs_that_are_one_file_are_refused_before_any_work) {
   BOOST_TEST(Sandbox::read(box.path("grid.off")).rfind("OFF", 0) == 0);
 }
 
+BOOST_AUTO_TEST_CASE(atlas_outputs_that_are_one_file_are_refused_before_any_work) {
+  Sandbox box;
+  const std::string in = quote(box.path("grid.off"));
+  const std::string x = box.out("x.obj");
+  std::ofstream(x) << "previous";
+  std::ofstream(box.out("p.png")) << "previous";
+  const std::vector<std::pair<std::string, std::string>> clashes = {
+      {"-o " + quote(x) + " --stats " + quote(x), "--stats '" + x + "' and -o"},
+      {"-o " + quote(x) + " --stats " + quote((box.scratch / "." / "x.obj").string()),
+       "are the same file"},
+      {"-o " + quote(x) + " --png " + quote(box.out("p.png")) + " --checker " +
+           quote(box.out("p.png")),
+       "are the same file"},
+      {"-o " + quote(x) + " --checker " + quote(box.out("p.png")) + " --stats " +
+           quote(box.out("p.png")),
+       "are the same file"},
+      {"-o " + quote(box.out("input.obj")), "is the input file"},
+  };
+  fs::create_symlink(box.path("grid.off"), box.out("input.obj"));
+  for (const auto &[options, needle] : clashes) {
+    const auto before = box.outputs();
+    // Without --quiet: a refusal after any work would print "msseg: reading" first.
+    const Run run = box.run("atlas", in + " " + options);
+    expect_refusal(run, "atlas", needle, options);
+    BOOST_TEST((box.outputs() == before), options << ": an output was written");
+  }
+  // --png and --checker write PNG only, under any name
+  expect_refusal(box.run("atlas", in + " -o " + quote(x) + " --png " + quote(x)), "atlas",
+                 "--png must end in .png", "atlas --png x.obj");
+  expect_refusal(box.run("atlas", in + " -o " + quote(x) + " --checker " + quote(x)), "atlas",
+                 "--checker must end in .png", "atlas --checker x.obj");
+  BOOST_TEST(Sandbox::read(x) == "previous");
+  BOOST_TEST(Sandbox::read(box.path("grid.off")).rfind("OFF", 0) == 0);
+}
+
 BOOST_AUTO_TEST_CASE(render_writes_png_only) {
   Sandbox box;
   const Run run =
@@ -277,7 +312,7 @@ BOOST_AUTO_TEST_CASE(every_subcommand_writes_atomically) {
   const std::string grid = quote(box.path("grid.off"));
   const std::string seg = quote(box.path("grid.seg"));
   const std::vector<std::string> paths =
-      previous_outputs(box, {"s.off", "e.json", "c.json", "r.png"});
+      previous_outputs(box, {"s.off", "e.json", "c.json", "r.png", "a.obj"});
   fs::create_directories(box.scratch / "labels");
   previous_outputs(box, {"labels/ours.seg"});
   const std::vector<std::pair<std::string, std::string>> runs = {
@@ -286,6 +321,7 @@ BOOST_AUTO_TEST_CASE(every_subcommand_writes_atomically) {
       {"compare", grid + " --methods ours --charts 2 --reference " + seg + " --save-labels " +
                       quote(box.out("labels")) + " --json " + quote(paths[2])},
       {"render", grid + " " + seg + " -o " + quote(paths[3])},
+      {"atlas", grid + " -o " + quote(paths[4]) + " --charts 2 --quiet"},
   };
   for (const auto &[subcommand, arguments] : runs) {
     const auto before = box.outputs();
