@@ -4,6 +4,7 @@
 // of its --stats for any per-corner UVs (xatlas's, for the benchmark).
 #include "bindings.h"
 #include "mesh_from_arrays.h"
+#include "thread_limit.h"
 
 #include <pybind11/stl.h> // std::optional arguments
 
@@ -12,12 +13,9 @@
 #include <msseg/parameterize_charts.h>
 #include <msseg/segment_mesh.h>
 
-#include <tbb/global_control.h>
-
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <optional>
 
 namespace msseg_python {
@@ -67,10 +65,7 @@ py::object atlas(const py::object &V, const py::object &F, long long charts, boo
   std::size_t segments = 0;
   {
     py::gil_scoped_release release;
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    std::size_t(threads));
+    const Thread_limit limit{std::size_t(threads)};
     loaded = mesh_from_soup(std::move(soup));
     chart.assign(num_faces(loaded.mesh), 0);
     auto chart_map =

@@ -312,6 +312,28 @@ BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_chart_with_flipped_triangles) 
   BOOST_TEST(metrics.overlapping_triangle_pairs == 0u);
 }
 
+BOOST_AUTO_TEST_CASE(parameterize_charts_is_the_same_under_each_concurrency_tag) {
+  // The jumpy square of the test above takes several rounds of flattening and splitting, the
+  // step that runs in parallel: Sequential_tag must give the default tag's atlas bit for bit
+  // (without TBB the default is sequential too, and this holds trivially).
+  Soup soup = shapes::plane(10);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jump(-0.2, 0.2);
+  for (Point &p : soup.points)
+    p = Point(p.x(), p.y(), jump(rng));
+  Atlas<Surface_mesh> parallel, sequential;
+  const Surface_mesh mesh = mesh_with_charts(soup, parallel);
+  mesh_with_charts(soup, sequential);
+  msseg::Atlas_statistics stats;
+  const std::size_t n =
+      msseg::parameterize_charts(mesh, parallel.chart, parallel.uv, mp::atlas_statistics(&stats));
+  BOOST_TEST_REQUIRE(stats.parameterizations > stats.input_charts); // more than one round
+  BOOST_TEST(
+      msseg::parameterize_charts<CGAL::Sequential_tag>(mesh, sequential.chart, sequential.uv) == n);
+  BOOST_TEST((sequential.chart_store == parallel.chart_store));
+  BOOST_TEST((sequential.uv_store == parallel.uv_store));
+}
+
 BOOST_AUTO_TEST_CASE(pack_charts_puts_a_chart_in_the_notch_of_another) {
   // Chart 0, a 3 x 3 square of unit cells without the middle column's top two cells (area 7);
   // chart 1, a square of side 1/2 elsewhere. Their UVs are their plane coordinates. Packed as

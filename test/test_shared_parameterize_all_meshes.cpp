@@ -5,7 +5,8 @@
 // and no overlapping chart (compute_atlas_metrics decides overlaps with exact orientation
 // tests, so a single pair of triangles whose UV interiors meet fails the mesh). The atlas's
 // charts must be its charts: ids in [0, n), and every UV in the unit square. On the meshes of
-// at most 3,000 faces a second run with one thread must give the same UVs, bit for bit.
+// at most 3,000 faces a second run under CGAL::Sequential_tag must give the same UVs, bit for
+// bit.
 // igea (268,686 faces) is left out to keep the module within CI's few minutes: segmenting and
 // flattening it alone took 103 s on the 2 shared cores (doc/benchmarks.md).
 #define BOOST_TEST_MODULE shared_parameterize_all_meshes
@@ -14,13 +15,11 @@
 #include "shapes.h"
 
 #include <msseg/atlas_metrics.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 #include <msseg/parameterize_charts.h>
-#include <msseg/read_triangle_mesh_with_repair.h>
 #include <msseg/segment_mesh.h>
 
 #include <CGAL/Real_timer.h>
-
-#include <tbb/global_control.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -46,11 +45,12 @@ std::vector<std::string> files_in(const std::string &folder, bool off_only) {
 
 using Uv_map = Surface_mesh::Property_map<Surface_mesh::Halfedge_index, Kernel::Point_2>;
 
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
 std::size_t build_atlas(const Surface_mesh &mesh, const std::vector<std::size_t> &segments,
                         std::vector<std::size_t> &chart, Uv_map uv) {
   chart = segments;
   auto map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh));
-  return msseg::parameterize_charts(mesh, map, uv);
+  return msseg::parameterize_charts<ConcurrencyTag>(mesh, map, uv);
 }
 
 void check_file(const std::string &path, double &seconds) {
@@ -62,7 +62,7 @@ void check_file(const std::string &path, double &seconds) {
   CGAL::Real_timer timer;
   timer.start();
   Surface_mesh mesh;
-  BOOST_REQUIRE_NO_THROW(msseg::read_triangle_mesh_with_repair(path, mesh));
+  BOOST_REQUIRE_NO_THROW(msseg::io::read_triangle_mesh_with_repair(path, mesh));
   std::vector<std::size_t> segments(num_faces(mesh));
   msseg::segment_mesh(
       mesh, 20, boost::make_iterator_property_map(segments.begin(), get(CGAL::face_index, mesh)));
@@ -84,17 +84,16 @@ void check_file(const std::string &path, double &seconds) {
   BOOST_TEST(metrics.overlapping_charts == 0u, name);
   BOOST_TEST(metrics.charts == n, name);
   if (num_faces(mesh) <= 3000) {
-    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     Uv_map again =
         mesh.add_property_map<Surface_mesh::Halfedge_index, Kernel::Point_2>("h:again").first;
     std::vector<std::size_t> chart_again;
-    build_atlas(mesh, segments, chart_again, again);
-    BOOST_TEST((chart_again == chart), name << ": one thread gives other charts");
+    build_atlas<CGAL::Sequential_tag>(mesh, segments, chart_again, again);
+    BOOST_TEST((chart_again == chart), name << ": Sequential_tag gives other charts");
     bool same = true;
     for (auto h : halfedges(mesh))
       if (!is_border(h, mesh))
         same = same && again[h] == uv[h];
-    BOOST_TEST(same, name << ": one thread gives other UVs");
+    BOOST_TEST(same, name << ": Sequential_tag gives other UVs");
   }
   seconds += timer.time();
   BOOST_TEST_MESSAGE(name << ": " << num_faces(mesh) << " faces, " << n << " charts, L2 "

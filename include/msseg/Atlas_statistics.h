@@ -6,6 +6,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegAtlas
 /// What `parameterize_charts()` did, filled through the named parameter
 /// `msseg::parameters::atlas_statistics(&s)`.
 struct Atlas_statistics {
@@ -27,10 +28,12 @@ struct Atlas_statistics {
   std::size_t unresolved_charts = 0;   ///< single triangles still failing a check (degenerate)
   double maximum_stretch = 0;          ///< the bound used
   // Step 4, packing.
-  std::size_t charts = 0;        ///< charts in the atlas
-  double texels_per_unit = 0;    ///< texels per model unit of length
-  double packing_efficiency = 0; ///< chart area over the atlas's area
-  double cut_seconds = 0, parameterization_seconds = 0, packing_seconds = 0;
+  std::size_t charts = 0;              ///< charts in the atlas
+  double texels_per_unit = 0;          ///< texels per model unit of length
+  double packing_efficiency = 0;       ///< chart area over the atlas's area
+  double cut_seconds = 0;              ///< the time of step 1, in seconds
+  double parameterization_seconds = 0; ///< steps 2 and 3, the splits' cuts included
+  double packing_seconds = 0;          ///< step 4
 };
 
 } // namespace msseg

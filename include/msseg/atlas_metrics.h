@@ -19,9 +19,10 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegAtlas
 /// The quality of a texture atlas, as `compute_atlas_metrics()` measures it.
 struct Atlas_metrics {
-  std::size_t faces = 0;
+  std::size_t faces = 0;  ///< faces measured
   std::size_t charts = 0; ///< distinct chart ids
   /// Sander et al.'s L2 stretch, sqrt(sum_T A_T (Gamma_T^2 + gamma_T^2) / 2 / sum_T A_T) over
   /// the triangles T of positive area A_T, the UVs scaled so that their total area is the
@@ -42,12 +43,16 @@ struct Atlas_metrics {
   std::size_t overlapping_charts = 0;         ///< charts with a triangle in such a pair
 };
 
+/// \ingroup PkgMSSegAtlas
 /// measures the atlas given by `uv_map` (per corner) and `chart_map` on `g`.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph` (triangles only)
 /// \tparam FaceChartMap a model of `ReadablePropertyMap` from faces to an integer type
 /// \tparam HalfedgeUVMap a model of `ReadablePropertyMap` from halfedges to `Point_2`: the
 ///         halfedge `h` with a face holds the UV of `target(h)` in `face(h)`, in the unit square
+/// \param g the mesh
+/// \param chart_map the chart of each face, as `parameterize_charts()` leaves it
+/// \param uv_map the UV of each corner, as `parameterize_charts()` leaves it
 /// \param np named parameters among those below
 ///
 /// \cgalNamedParamsBegin

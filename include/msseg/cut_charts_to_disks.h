@@ -43,6 +43,7 @@ Atlas_charts disk_charts(const Mesh &m, FaceChartMap chart_map, Atlas_seams &sea
 
 } // namespace internal
 
+/// \ingroup PkgMSSegAtlas
 /// cuts or splits the charts of `chart_map` until each is a topological disk, and returns the
 /// number of charts. This is the first step of `parameterize_charts()`:
 /// - a chart whose faces are not edge-connected becomes one chart per part;

@@ -16,6 +16,7 @@
 
 namespace msseg {
 
+/// \ingroup PkgMSSegAtlas
 /// packs flattened charts into the unit square, the last step of `parameterize_charts()`, and
 /// returns the packing efficiency: the charts' UV area over the square's. Each chart is scaled
 /// to its surface area (one texel density for all) and turned so that its minimum-area

@@ -3,22 +3,25 @@
 #define MSSEG_PARAMETERIZE_CHARTS_H
 
 #include <msseg/Atlas_statistics.h>
+#include <msseg/Parameterization.h>
 #include <msseg/cut_charts_to_disks.h>
 #include <msseg/internal/atlas_flatten_chart.h>
 #include <msseg/internal/atlas_pack.h>
+#include <msseg/internal/concurrency.h>
 #include <msseg/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
 
-#include <tbb/parallel_for.h>
-
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 namespace msseg {
 
+/// \ingroup PkgMSSegAtlas
 /// The defaults of `parameterize_charts()`.
 struct Atlas_defaults {
   /// the L-infinity stretch (Sander et al. 2001, each chart scaled to its surface area) above
@@ -28,6 +31,7 @@ struct Atlas_defaults {
   static constexpr int gutter = 2;        ///< texels between charts and along the sides
 };
 
+/// \ingroup PkgMSSegAtlas
 /// builds a texture atlas from the charts of `chart_map`: UVs per face corner in the unit
 /// square, and returns the number of charts of the atlas. Four steps:
 /// 1. *Disks*: `cut_charts_to_disks()` cuts or splits each chart until it is a topological disk.
@@ -39,9 +43,12 @@ struct Atlas_defaults {
 ///    grow the halves) and each half goes back to step 1.
 /// 4. *Packing*: `pack_charts()` at `atlas_resolution` texels with `atlas_gutter` texels
 ///    between charts.
-/// The charts are flattened in parallel (TBB) in rounds, and split between rounds in a fixed
-/// order, so the result does not depend on the thread count.
+/// The charts are flattened in rounds, in parallel under `CGAL::Parallel_tag`, and split
+/// between rounds in a fixed order, so the result does not depend on the tag or the thread
+/// count.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`, the default; the atlas is the same with each
 /// \tparam FaceGraph a model of `FaceListGraph` (triangles only); its internal vertex points
 ///         are read, as CGAL's parameterizers read them
 /// \tparam FaceChartMap a model of `ReadWritePropertyMap` from faces to an integer type
@@ -92,7 +99,8 @@ struct Atlas_defaults {
 ///
 /// \throws std::invalid_argument for an empty mesh, a face that is not a triangle, a bad
 ///         resolution, gutter or stretch bound, or charts that do not fit the atlas
-template <class FaceGraph, class FaceChartMap, class HalfedgeUVMap,
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,
+          class FaceChartMap, class HalfedgeUVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t parameterize_charts(const FaceGraph &g, FaceChartMap chart_map, HalfedgeUVMap uv_map,
                                 const NamedParameters &np = CGAL::parameters::default_values()) {
@@ -127,8 +135,8 @@ std::size_t parameterize_charts(const FaceGraph &g, FaceChartMap chart_map, Half
   internal::Atlas_charts charts = internal::disk_charts(m, chart_map, seams, s, pending);
   s.cut_seconds = timer.time();
 
-  // Steps 2 and 3 in rounds: flatten every pending chart (in parallel), then split the charts
-  // that fail, in chart order, and make the halves disks for the next round.
+  // Steps 2 and 3 in rounds: flatten every pending chart (in parallel under Parallel_tag), then
+  // split the charts that fail, in chart order, and make the halves disks for the next round.
   timer.reset();
   internal::Chart_flattener<Mesh> flattener(m, seams);
   std::vector<internal::Point2> corner_uv(m.number_of_halfedges());
@@ -138,7 +146,7 @@ std::size_t parameterize_charts(const FaceGraph &g, FaceChartMap chart_map, Half
   internal::Disk_cut_counts counts;
   while (!pending.empty()) {
     std::vector<internal::Chart_check> checks(pending.size());
-    tbb::parallel_for(std::size_t(0), pending.size(), [&](std::size_t i) {
+    internal::for_each_index<ConcurrencyTag>(pending.size(), [&](std::size_t i) {
       checks[i] = flattener.flatten(charts, pending[i], method, corner_uv);
     });
     s.parameterizations += pending.size();

@@ -9,6 +9,7 @@
 #ifndef MSSEG_INTERNAL_ATLAS_FLATTEN_CHART_H
 #define MSSEG_INTERNAL_ATLAS_FLATTEN_CHART_H
 
+#include <msseg/Parameterization.h>
 #include <msseg/internal/atlas_charts.h>
 #include <msseg/internal/atlas_triangle_distortion.h>
 #include <msseg/internal/atlas_uv_overlaps.h>
@@ -26,12 +27,6 @@
 #include <vector>
 
 namespace msseg {
-
-/// How each chart is flattened.
-enum class Parameterization {
-  lscm, ///< least squares conformal maps, free boundary (Levy et al. 2002)
-  arap  ///< as-rigid-as-possible (Liu et al. 2008), started from LSCM
-};
 
 namespace internal {
 
