@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 namespace msseg_tool {
 
@@ -53,6 +54,8 @@ struct Output_files::Identity {
 };
 
 struct Output_files::Output {
+  Output(std::string option_name, Identity id)
+      : option(std::move(option_name)), identity(std::move(id)) {}
   std::string option;
   Identity identity;
   bool standard_output = false;
@@ -121,7 +124,7 @@ void Output_files::add(const std::string &option, const std::string &path, bool 
       if (o.standard_output)
         throw Usage_error(option + " and " + o.option +
                           " both write to standard output ('-'); give one of them a file");
-    Output o{option, Identity(path)};
+    Output o(option, Identity(path));
     o.standard_output = true;
     outputs_.push_back(std::move(o));
     return;
@@ -153,7 +156,7 @@ void Output_files::add(const std::string &option, const std::string &path, bool 
     refuse(path, reason(errno));
   ::close(fd);
   ::unlink(probe.c_str());
-  Output o{option, std::move(id)};
+  Output o(option, std::move(id));
   o.create_folder = create_folder && !folder_exists;
   outputs_.push_back(std::move(o));
 }
