@@ -164,7 +164,7 @@ std::string off_text(const Mesh &mesh, const Face_attributes &attributes) {
   return out;
 }
 
-std::string obj_text(const Mesh &mesh) {
+std::string obj_text(const Mesh &mesh, const Face_attributes &attributes) {
   std::string out;
   for (auto v : vertices(mesh)) {
     const Point &p = mesh.point(v);
@@ -175,12 +175,28 @@ std::string obj_text(const Mesh &mesh) {
     }
     out += '\n';
   }
+  const Texture_coordinates *texture = attributes.texture;
+  if (texture)
+    for (const std::array<double, 2> &uv : texture->uv) {
+      out += "vt ";
+      append_text(out, uv[0]);
+      out += ' ';
+      append_text(out, uv[1]);
+      out += '\n';
+    }
   const std::vector<int> number = vertex_numbers(mesh);
   for (auto f : faces(mesh)) {
     out += 'f';
-    for (int i : corners(mesh, f, number)) {
+    const std::vector<int> c = corners(mesh, f, number);
+    if (texture && c.size() != 3)
+      throw std::runtime_error("texture coordinates are written for triangles only");
+    for (std::size_t k = 0; k < c.size(); ++k) {
       out += ' ';
-      append_text(out, i + 1); // OBJ counts from 1
+      append_text(out, c[k] + 1); // OBJ counts from 1
+      if (texture) {
+        out += '/';
+        append_text(out, texture->corner[std::size_t(f)][k] + 1);
+      }
     }
     out += '\n';
   }
@@ -200,7 +216,7 @@ std::string mesh_bytes(const std::string &extension, const Mesh &mesh, bool asci
   if (extension == ".off")
     return off_text(mesh, attributes);
   if (extension == ".obj")
-    return obj_text(mesh);
+    return obj_text(mesh, attributes);
   if (extension == ".stl") {
     std::ostringstream out(std::ios::out | std::ios::binary);
     if (!CGAL::IO::write_STL(out, mesh,

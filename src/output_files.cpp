@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 namespace msseg_tool {
 
@@ -53,8 +54,8 @@ struct Output_files::Identity {
 };
 
 struct Output_files::Output {
-  Output(std::string option_given, Identity identity_given)
-      : option(std::move(option_given)), identity(std::move(identity_given)) {}
+  Output(std::string option_name, Identity id)
+      : option(std::move(option_name)), identity(std::move(id)) {}
   std::string option;
   Identity identity;
   bool standard_output = false;
