@@ -39,20 +39,26 @@ struct Cube_with_normals {
 
 BOOST_AUTO_TEST_CASE(exact_side_normals_give_the_six_sides) {
   // Crossing a cube edge costs sqrt 2 while a side costs epsilon per step, so each of the six
-  // charts is one side.
-  Cube_with_normals cube;
-  std::vector<std::size_t> chart(num_faces(cube.mesh));
-  msseg::Segmentation_statistics stats;
-  const std::size_t count = msseg::grow_charts(
-      cube.mesh, cube.normals, 6,
-      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, cube.mesh)),
-      mp::statistics(&stats));
-  BOOST_TEST(count == 6u);
-  BOOST_TEST(checks::matched_area(cube.mesh, chart, cube.soup.true_face) > 1. - 1e-12);
-  BOOST_TEST(stats.charts == 6u);
-  BOOST_TEST((stats.stop_reason == msseg::Stop_reason::converged));
-  BOOST_TEST(stats.iterations >= 6u); // five seeding iterations, then one that settles
-  BOOST_TEST(chart[0] == 0u);         // ids are numbered by lowest face index
+  // charts is one side. Feature seeding places the six seeds at the sides' deepest faces at
+  // once, and the first iteration settles; the paper's seeding adds one seed per iteration.
+  for (bool feature_seeding : {true, false}) {
+    Cube_with_normals cube;
+    std::vector<std::size_t> chart(num_faces(cube.mesh));
+    msseg::Segmentation_statistics stats;
+    const std::size_t count = msseg::grow_charts(
+        cube.mesh, cube.normals, 6,
+        boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, cube.mesh)),
+        mp::statistics(&stats, mp::feature_seeding(feature_seeding)));
+    BOOST_TEST(count == 6u);
+    BOOST_TEST(checks::matched_area(cube.mesh, chart, cube.soup.true_face) > 1. - 1e-12);
+    BOOST_TEST(stats.charts == 6u);
+    BOOST_TEST((stats.stop_reason == msseg::Stop_reason::converged));
+    if (feature_seeding)
+      BOOST_TEST(stats.iterations == 1u);
+    else
+      BOOST_TEST(stats.iterations >= 6u); // five seeding iterations, then one that settles
+    BOOST_TEST(chart[0] == 0u);           // ids are numbered by lowest face index
+  }
 }
 
 BOOST_AUTO_TEST_CASE(the_callback_sees_progress_and_can_stop) {
@@ -64,7 +70,10 @@ BOOST_AUTO_TEST_CASE(the_callback_sees_progress_and_can_stop) {
     seen.push_back(p);
     return true;
   };
-  msseg::grow_charts(cube.mesh, cube.normals, 6, map, CGAL::parameters::callback(record));
+  // The paper's seeding, so that there are several iterations to report (feature seeding
+  // settles the cube in one).
+  const auto papers_seeding = mp::feature_seeding(false);
+  msseg::grow_charts(cube.mesh, cube.normals, 6, map, papers_seeding.callback(record));
   BOOST_TEST(seen.size() >= 2u);
   for (std::size_t k = 1; k < seen.size(); ++k)
     BOOST_TEST(seen[k] >= seen[k - 1]);
@@ -74,7 +83,7 @@ BOOST_AUTO_TEST_CASE(the_callback_sees_progress_and_can_stop) {
   msseg::Segmentation_statistics stats;
   std::function<bool(double)> stop = [](double) { return false; };
   const std::size_t count = msseg::grow_charts(
-      cube.mesh, cube.normals, 6, map, mp::statistics(&stats, CGAL::parameters::callback(stop)));
+      cube.mesh, cube.normals, 6, map, mp::statistics(&stats, papers_seeding.callback(stop)));
   BOOST_TEST((stats.stop_reason == msseg::Stop_reason::iteration_limit));
   BOOST_TEST(stats.iterations == 1u);
   BOOST_TEST(count == 6u);
