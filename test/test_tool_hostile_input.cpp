@@ -467,9 +467,10 @@ BOOST_AUTO_TEST_CASE(chart_counts_at_the_extremes) {
   }
   expect_success(box, octa, "--threads 1 --charts 3", 8, "one thread");
   expect_success(box, octa, "--threads 64 --charts 3", 8, "64 threads");
-  // no Lloyd iteration allowed after seeding: stops at the limit, still with every chart
+  // no Lloyd iteration allowed after the paper's seeding iterations: stops at the limit, still
+  // with every chart (feature seeding places every seed at once, and this octahedron settles)
   nlohmann::json limit_json =
-      expect_success(box, octa, "--max-iterations 0 --charts 4", 8, "limit 0");
+      expect_success(box, octa, "--max-iterations 0 --charts 4 --seeding paper", 8, "limit 0");
   BOOST_TEST(limit_json["charts"].get<double>() == 4);
   BOOST_TEST(limit_json["stop_reason"].get<std::string>() == "limit");
   limit_json = expect_success(box, octa, "--max-iterations 1 --charts 4 --literal", 8, "limit 1");
