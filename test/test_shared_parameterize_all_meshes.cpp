@@ -7,8 +7,8 @@
 // charts must be its charts: ids in [0, n), and every UV in the unit square. On the meshes of
 // at most 3,000 faces a second run under CGAL::Sequential_tag must give the same UVs, bit for
 // bit.
-// igea (268,686 faces) is left out to keep the module within CI's few minutes: segmenting and
-// flattening it alone took 103 s on the 2 shared cores (doc/benchmarks.md).
+// igea (268,686 faces) is in since the atlas got faster: about 11 s of CPU on its own
+// (doc/benchmarks.md); it was left out at 103 s.
 #define BOOST_TEST_MODULE shared_parameterize_all_meshes
 #include "shared_data_main.h"
 
@@ -55,10 +55,6 @@ std::size_t build_atlas(const Surface_mesh &mesh, const std::vector<std::size_t>
 
 void check_file(const std::string &path, double &seconds) {
   const std::string name = fs::path(path).filename().string();
-  if (name == "igea.off") {
-    BOOST_TEST_MESSAGE(name << ": left out (see the file's comment)");
-    return;
-  }
   CGAL::Real_timer timer;
   timer.start();
   Surface_mesh mesh;
