@@ -28,6 +28,7 @@
 
 #include <boost/property_map/vector_property_map.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -183,7 +184,8 @@ BOOST_AUTO_TEST_CASE(segment_mesh_gives_the_same_charts_on_every_face_graph_mode
   BOOST_TEST((filtered_normals_of(open_mesh) == normals));
   const std::vector<double> on_open_mesh = metrics_of(open_mesh, reference[0], reference[1]);
   for (std::size_t i = 0; i < metrics.size(); ++i)
-    BOOST_TEST(on_open_mesh[i] == metrics[i], boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(std::abs(on_open_mesh[i] - metrics[i]) <= 1e-12, // metrics in [0, 1]; some 0
+               "metric " << i << ": " << on_open_mesh[i] << " against " << metrics[i]);
 #endif
 }
 
