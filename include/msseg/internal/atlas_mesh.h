@@ -27,6 +27,36 @@ namespace internal {
 
 /// The mesh by indices. A corner is a halfedge `h` with a face: the corner of `target(h)` in
 /// `face(h)`. UVs are stored per halfedge index.
+// The graph functions, unqualified so that argument-dependent lookup finds them for every
+// FaceGraph model at instantiation (CGAL's, OpenMesh's), outside `Atlas_mesh`, whose members
+// `next`, `target`, `edge` and `face` would hide them.
+namespace atlas_graph {
+template <class G> auto faces_of(const G &g) {
+  return faces(g);
+}
+template <class G> auto vertices_of(const G &g) {
+  return vertices(g);
+}
+template <class G> auto halfedges_of(const G &g) {
+  return halfedges(g);
+}
+template <class H, class G> auto next_of(H h, const G &g) {
+  return next(h, g);
+}
+template <class H, class G> auto target_of(H h, const G &g) {
+  return target(h, g);
+}
+template <class H, class G> auto face_of(H h, const G &g) {
+  return face(h, g);
+}
+template <class H, class G> auto edge_of(H h, const G &g) {
+  return edge(h, g);
+}
+template <class F, class G> auto halfedge_of(F f, const G &g) {
+  return halfedge(f, g);
+}
+} // namespace atlas_graph
+
 template <class FaceGraph, class VertexPointMap> struct Atlas_mesh {
   using Graph_traits = boost::graph_traits<FaceGraph>;
   using face_descriptor = typename Graph_traits::face_descriptor;
@@ -56,9 +86,9 @@ template <class FaceGraph, class VertexPointMap> struct Atlas_mesh {
     face_handles.resize(num_faces(g));
     halfedge_handles.resize(num_halfedges(g));
     vertex_handles.resize(num_vertices(g));
-    for (face_descriptor f : CGAL::faces(g))
+    for (face_descriptor f : atlas_graph::faces_of(g))
       face_handles[get(fim, f)] = f;
-    for (vertex_descriptor v : CGAL::vertices(g))
+    for (vertex_descriptor v : atlas_graph::vertices_of(g))
       vertex_handles[get(vim, v)] = v;
     point.resize(vertex_handles.size());
     for (std::size_t v = 0; v < vertex_handles.size(); ++v) {
@@ -71,24 +101,24 @@ template <class FaceGraph, class VertexPointMap> struct Atlas_mesh {
     target.resize(nh);
     edge.resize(nh);
     face.resize(nh);
-    for (halfedge_descriptor h : CGAL::halfedges(g))
+    for (halfedge_descriptor h : atlas_graph::halfedges_of(g))
       halfedge_handles[get(him, h)] = h;
     for (std::size_t i = 0; i < nh; ++i) {
       const halfedge_descriptor h = halfedge_handles[i];
-      next[i] = get(him, CGAL::next(h, g));
+      next[i] = get(him, atlas_graph::next_of(h, g));
       opposite[i] = get(him, CGAL::opposite(h, g));
-      target[i] = get(vim, CGAL::target(h, g));
-      face[i] = CGAL::is_border(h, g) ? none : std::size_t(get(fim, CGAL::face(h, g)));
+      target[i] = get(vim, atlas_graph::target_of(h, g));
+      face[i] = CGAL::is_border(h, g) ? none : std::size_t(get(fim, atlas_graph::face_of(h, g)));
     }
     // Edges numbered by their lower halfedge (Polyhedron_3 without ids has no edge index).
     for (std::size_t i = 0; i < nh; ++i)
       if (i < opposite[i]) {
         edge[i] = edge[opposite[i]] = edge_handles.size();
-        edge_handles.push_back(CGAL::edge(halfedge_handles[i], g));
+        edge_handles.push_back(atlas_graph::edge_of(halfedge_handles[i], g));
       }
     face_halfedge.resize(face_handles.size());
     for (std::size_t f = 0; f < face_handles.size(); ++f) {
-      const std::size_t h = get(him, CGAL::halfedge(face_handles[f], g));
+      const std::size_t h = get(him, atlas_graph::halfedge_of(face_handles[f], g));
       if (next[next[next[h]]] != h)
         throw std::invalid_argument("the atlas needs a triangle mesh; face " + std::to_string(f) +
                                     " is not a triangle");
