@@ -2,6 +2,7 @@
 #ifndef MSSEG_INTERNAL_MERGE_WEAKEST_BOUNDARIES_H
 #define MSSEG_INTERNAL_MERGE_WEAKEST_BOUNDARIES_H
 
+#include <msseg/internal/Index_sets.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/feature_patches.h>
@@ -10,7 +11,6 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <numeric>
 #include <queue>
 #include <tuple>
 #include <vector>
@@ -100,19 +100,21 @@ inline std::size_t merge_weakest_boundaries(const Face_graph &graph, const Face_
     for (const auto &[b, between] : beside[a])
       if (a < b)
         offer(a, b, between);
-  std::vector<std::uint32_t> into(count);
-  std::iota(into.begin(), into.end(), 0u);
+  // A merged patch keeps the id of the one that absorbed it; `merged` tells the absorbed ones.
+  Index_sets index_sets(count);
+  auto sets = index_sets.sets();
+  std::vector<bool> merged(count, false);
   std::size_t left = count;
   while (left > wanted && !queue.empty()) {
     const Candidate c = queue.top();
     queue.pop();
-    if (c.version_a != version[c.a] || c.version_b != version[c.b] || into[c.a] != c.a ||
-        into[c.b] != c.b)
+    if (c.version_a != version[c.a] || c.version_b != version[c.b] || merged[c.a] || merged[c.b])
       continue;
     // The patch with more neighbours absorbs the other: fewer boundaries move.
     const std::uint32_t keep = beside[c.a].size() >= beside[c.b].size() ? c.a : c.b;
     const std::uint32_t gone = keep == c.a ? c.b : c.a;
-    into[gone] = keep;
+    merged[gone] = true;
+    sets.union_set(keep, gone);
     area[keep] += area[gone];
     faces[keep] += faces[gone];
     --left;
@@ -133,12 +135,7 @@ inline std::size_t merge_weakest_boundaries(const Face_graph &graph, const Face_
     for (const auto &[n, between] : beside[keep])
       offer(keep, n, between);
   }
-  const auto root = [&](std::uint32_t x) {
-    while (into[x] != x)
-      x = into[x];
-    return x;
-  };
-  return renumber_by_lowest_face(patch, count, root);
+  return renumber_by_lowest_face(patch, count, [&](std::uint32_t x) { return sets.find_set(x); });
 }
 
 } // namespace internal
