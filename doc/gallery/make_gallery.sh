@@ -124,6 +124,23 @@ say "automatic chart count: fandisk, mannequin"
 "$msseg" render "$head" "$work/auto-mannequin.seg" -o "$gallery/auto_count_mannequin.png" \
   --views 0.5,-1,0.3 --up 0,0,1 --size 400x300
 
+# 5. Feature seeding on a noisy turned part of bench/quality's test split (issue 27): the
+#    reference patches, the paper's seeding (--seeding paper), the default, at N = every patch.
+quality="$build/bench/quality/bench_quality"
+if [ -x "$quality" ]; then
+  say "noisy turned part: reference, --seeding paper, default"
+  "$quality" --families turned --split test --parts 2 --part-noise-seeds 1 --n-convention all \
+    --methods default --dump "$work/parts" -o "$work/parts.md" >/dev/null
+  part="$work/parts/turned/turned_01__noise_0_4__seed_1"
+  patches=$(sort -u "$part.seg" | wc -l)
+  segment turned-paper "$part.off" "$patches" --seeding paper
+  segment turned-default "$part.off" "$patches"
+  "$msseg" render "$part.off" "$part.seg" "$work/turned-paper.seg" "$work/turned-default.seg" \
+    -o "$gallery/feature_seeding_turned.png" --views 1,0.6,0.4 --size 900x300
+else
+  say "no $quality (configure with the bench on): the turned part's panel is left as it is"
+fi
+
 vsa_note="Right: VSA (CGAL's \`Variational_shape_approximation\`: L21 metric,
 hierarchical seeding, relaxation, region teleportation), the labels of
 \`msseg compare --methods vsa --save-labels DIR\`."
@@ -153,7 +170,7 @@ face normals (\`--distance mcgim --no-mean-shift\`). $vsa_note
 ![](default_noisy_fandisk.png)
 
 fandisk.off with every vertex moved uniformly in a ball of 0.3 mean edges, N_c = 12 (its crease
-patches, as in `test_segment_fandisk`), seen from below the fan. Left: the
+patches, as in \`test_segment_fandisk\`), seen from below the fan. Left: the
 paper's eq. 3 (\`--distance feature\`, the previous default): it adds up the turning of the
 curved faces and cuts them, leaving crease-bounded faces without a chart. Right: the default,
 \`crease-concavity\` (\`doc/manual.md\`, "The default chart cost"), whose charts follow the
@@ -180,6 +197,29 @@ h_n = 0.2, 0.5, 1.0.
 | fandisk.off: 15 charts, its patches between 20-degree creases (narrow bands between creases included) | mannequin-devil.off: 11 charts, the creased small parts (third eye, lid, tongue, teeth); head, neck and ears meet at no feature and stay one |
 
 See \`doc/manual.md\`, "The number of charts, found automatically".
+
+## A texture atlas from the charts (\`msseg atlas\`)
+
+| ![](atlas_fandisk_layout.png) | ![](atlas_fandisk_checker.png) |
+|---|---|
+| fandisk.obj (../shared/data): the UV layout of its 20 charts, coloured as \`msseg segment\` colours them, packed by their outlines (0.68 of the square covered; a small chart can sit in a larger one's hollow) | the same atlas rendered with a checkerboard through the UVs: squares keep their size and shape across the mesh (L2 stretch 1.000), and 80 % of the seam length lies on creases sharper than 30 degrees |
+
+Made by \`build/msseg atlas ../shared/data/meshes/fandisk.obj -o fandisk_atlas.obj --png atlas_fandisk_layout.png --checker atlas_fandisk_checker.png\`
+(../shared/data is not CGAL's data, so this script leaves these two pictures as they are).
+See \`doc/manual.md\`, "Atlas".
+
+## Feature seeding on a noisy turned part (issue 27)
+
+![](feature_seeding_turned.png)
+
+Part 01 of \`bench/quality\`'s turned family (test split, noise 0.4 of the mean edge, noise seed 1;
+13,320 faces, 17 crease patches), at N_c = 17. Left: the reference patches. Middle: the paper's
+seeding (\`--seeding paper\`, the default before issue 27): the largest shaft section shares a
+chart with a step, along a ragged boundary, while the end rings get several. Right: the
+default, feature seeding (\`doc/manual.md\`, stage 2, step 1): one chart per section and step.
+Matched area 0.811 and 0.876, crossed creases 0.208 and 0.113
+(\`bench_quality --families turned --split test --parts 2 --part-noise-seeds 1 --methods
+default,paper-seeding --per-case\`).
 EOF
 
 ls -l "$gallery"/*.png >&2
