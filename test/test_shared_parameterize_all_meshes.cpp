@@ -99,15 +99,23 @@ void check_file(const std::string &path, double &seconds) {
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(parameterize_charts_no_flips_no_overlaps_on_every_shared_mesh) {
+// One case per folder, so that CTest runs them side by side (test/CMakeLists.txt): this is the
+// suite's longest test.
+void check_folder(const std::string &folder, bool off_only, std::size_t expected) {
   double seconds = 0;
   std::size_t meshes = 0;
-  for (const std::string &folder :
-       {msseg_test::shared_data_dir() + "meshes", msseg_test::shared_data_dir() + "psb/off"})
-    for (const std::string &path : files_in(folder, folder.find("psb") != std::string::npos)) {
-      check_file(path, seconds);
-      ++meshes;
-    }
-  BOOST_TEST(meshes == 15u + 76u);
+  for (const std::string &path : files_in(folder, off_only)) {
+    check_file(path, seconds);
+    ++meshes;
+  }
+  BOOST_TEST(meshes == expected);
   BOOST_TEST_MESSAGE(meshes << " meshes in " << seconds << " s");
+}
+
+BOOST_AUTO_TEST_CASE(every_shared_mesh) {
+  check_folder(msseg_test::shared_data_dir() + "meshes", false, 15u);
+}
+
+BOOST_AUTO_TEST_CASE(every_psb_mesh) {
+  check_folder(msseg_test::shared_data_dir() + "psb/off", true, 76u);
 }
