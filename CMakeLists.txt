@@ -113,8 +113,8 @@ set(MSSEG_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the extra meshes and the PSB subset (optional)")
 
 # The tool's loading, its runners for CGAL's segmenters and its metric report, compiled once
-# for the tool, the benchmarks and the Python module (position-independent for the module).
-if(MSSEG_BUILD_TOOL OR MSSEG_BUILD_BENCH OR MSSEG_BUILD_PYTHON)
+# for the tool and the benchmarks (the Python module binds the library alone).
+if(MSSEG_BUILD_TOOL OR MSSEG_BUILD_BENCH)
   find_package(nlohmann_json 3 REQUIRED) # JSON of --stats and --json (Debian: nlohmann-json3-dev)
   add_library(msseg_tool_common STATIC src/mesh_io.cpp src/segmentation_methods.cpp
               src/evaluation_report.cpp src/allocator_setup.cpp)

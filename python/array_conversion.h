@@ -6,20 +6,23 @@
 #ifndef MSSEG_PYTHON_ARRAY_CONVERSION_H
 #define MSSEG_PYTHON_ARRAY_CONVERSION_H
 
-#include "mesh_io.h"
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace msseg_python {
 
 namespace py = pybind11;
-using msseg_tool::Mesh;
-using msseg_tool::Point;
+using Kernel = CGAL::Simple_cartesian<double>; // the tool's kernel, so that results are its own
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
 
 /// the polygon soup of the arrays `V` (n x 3, any real or integer dtype, any strides) and
 /// `F` (m x 3, any integer dtype), as the file readers hand it to the repair.
@@ -38,6 +41,15 @@ std::vector<std::size_t> labels_from_array(const py::handle &labels, std::size_t
 
 /// an `int` keyword argument that must lie in [low, high]: the tool's bounds and messages.
 long long checked_integer(long long value, long long low, long long high, const std::string &name);
+
+/// the dict `statistics`, if given, emptied and filled with the items of `d`: the keyword
+/// `statistics` of the functions, as the named parameter `statistics(&s)` in C++.
+inline void fill_statistics(const std::optional<py::dict> &statistics, const py::dict &d) {
+  if (!statistics)
+    return;
+  statistics->attr("clear")(); // py::dict::clear() is not const; the dict is the caller's
+  statistics->attr("update")(d);
+}
 
 /// `rows` x 3 float64, row i filled by `row(i, out)` with `out` pointing at its 3 values.
 template <class RowWriter> py::array_t<double> rows_of_three(std::size_t rows, RowWriter row) {

@@ -31,7 +31,7 @@ using Corner_uv = std::array<std::array<double, 2>, 3>;
 std::array<Mesh::Halfedge_index, 3> row_corners(const Loaded_mesh &loaded, const Soup &soup,
                                                 std::size_t k) {
   const Mesh &mesh = loaded.mesh;
-  const Mesh::Face_index f(std::uint32_t(loaded.input_face_to_face[k]));
+  const Mesh::Face_index f(std::uint32_t(loaded.report.input_face_to_face[k]));
   std::array<Mesh::Halfedge_index, 3> face_corners;
   int i = 0;
   for (auto h : halfedges_around_face(halfedge(f, mesh), mesh))
@@ -44,10 +44,10 @@ std::array<Mesh::Halfedge_index, 3> row_corners(const Loaded_mesh &loaded, const
   return result;
 }
 
-py::object atlas(const py::object &V, const py::object &F, long long charts, bool automatic,
-                 const std::string &method, std::optional<double> maximum_stretch,
-                 long long resolution, long long gutter, long long random_seed, long long threads,
-                 bool return_stats) {
+py::tuple atlas(const py::object &V, const py::object &F, long long charts, bool automatic,
+                const std::string &method, std::optional<double> maximum_stretch,
+                long long resolution, long long gutter, long long random_seed, long long threads,
+                const std::optional<py::dict> &statistics) {
   checked_integer(charts, 1, 1LL << 40, "charts");
   checked_integer(resolution, 1, 65536, "resolution");
   checked_integer(gutter, 0, 32768, "gutter");
@@ -65,7 +65,8 @@ py::object atlas(const py::object &V, const py::object &F, long long charts, boo
   std::size_t segments = 0;
   {
     py::gil_scoped_release release;
-    const Thread_limit limit{std::size_t(threads)};
+    Thread_limit limit;
+    limit_threads(limit, std::size_t(threads));
     loaded = mesh_from_soup(std::move(soup));
     chart.assign(num_faces(loaded.mesh), 0);
     auto chart_map =
@@ -74,9 +75,7 @@ py::object atlas(const py::object &V, const py::object &F, long long charts, boo
         msseg::segment_mesh(loaded.mesh, std::size_t(charts), chart_map,
                             mp::automatic_number_of_charts(
                                 automatic, CGAL::parameters::random_seed(unsigned(random_seed))));
-    auto uv =
-        loaded.mesh.add_property_map<Mesh::Halfedge_index, msseg_tool::Kernel::Point_2>("h:uv")
-            .first;
+    auto uv = loaded.mesh.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
     msseg::parameterize_charts(
         loaded.mesh, chart_map, uv,
         mp::parameterization(
@@ -88,8 +87,7 @@ py::object atlas(const py::object &V, const py::object &F, long long charts, boo
     metrics = msseg::compute_atlas_metrics(loaded.mesh, chart_map, uv);
   }
   const Mesh &mesh = loaded.mesh;
-  const auto uv =
-      mesh.property_map<Mesh::Halfedge_index, msseg_tool::Kernel::Point_2>("h:uv").first;
+  const auto uv = mesh.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
   const std::size_t m = rows.polygons.size();
   std::vector<std::array<std::size_t, 3>> face_vertices(m);
   std::vector<Corner_uv> corner_uv(m);
@@ -113,22 +111,24 @@ py::object atlas(const py::object &V, const py::object &F, long long charts, boo
       idx[3 * k + j] = (long long)numbered.corner[k][j];
     }
   py::array_t<std::int32_t> chart_array =
-      vector_to_array<std::int32_t>(msseg_tool::labels_of_input_faces(loaded, chart));
-  if (!return_stats)
-    return py::make_tuple(uv_array, index_array, chart_array);
-  py::dict d("faces"_a = num_faces(mesh), "segmentation_charts"_a = segments,
-             "charts"_a = stats.charts, "l2_stretch"_a = metrics.l2_stretch,
-             "linf_stretch"_a = metrics.linf_stretch,
-             "angle_distortion_degrees"_a = metrics.angle_distortion,
-             "packing_efficiency"_a = metrics.packing_efficiency,
-             "seam_length_ratio"_a = metrics.seam_length_ratio,
-             "seam_share_on_creases"_a = metrics.seam_share_on_creases,
-             "flipped_triangles"_a = metrics.flipped_triangles,
-             "overlapping_charts"_a = metrics.overlapping_charts, "charts_cut"_a = stats.charts_cut,
-             "splits_for_flips"_a = stats.splits_for_flips,
-             "splits_for_stretch"_a = stats.splits_for_stretch,
-             "splits_for_overlaps"_a = stats.splits_for_overlaps, "repairs"_a = loaded.repairs);
-  return py::make_tuple(uv_array, index_array, chart_array, d);
+      vector_to_array<std::int32_t>(values_of_input_rows(loaded, chart));
+  if (statistics)
+    fill_statistics(statistics,
+                    py::dict("faces"_a = num_faces(mesh), "segmentation_charts"_a = segments,
+                             "charts"_a = stats.charts, "l2_stretch"_a = metrics.l2_stretch,
+                             "linf_stretch"_a = metrics.linf_stretch,
+                             "angle_distortion_degrees"_a = metrics.angle_distortion,
+                             "packing_efficiency"_a = metrics.packing_efficiency,
+                             "seam_length_ratio"_a = metrics.seam_length_ratio,
+                             "seam_share_on_creases"_a = metrics.seam_share_on_creases,
+                             "flipped_triangles"_a = metrics.flipped_triangles,
+                             "overlapping_charts"_a = metrics.overlapping_charts,
+                             "charts_cut"_a = stats.charts_cut,
+                             "splits_for_flips"_a = stats.splits_for_flips,
+                             "splits_for_stretch"_a = stats.splits_for_stretch,
+                             "splits_for_overlaps"_a = stats.splits_for_overlaps,
+                             "repairs"_a = loaded.report.actions));
+  return py::make_tuple(uv_array, index_array, chart_array);
 }
 
 py::dict metrics_dict(const msseg::Atlas_metrics &r) {
@@ -157,14 +157,13 @@ py::dict atlas_metrics(const py::object &V, const py::object &F, const py::objec
     py::gil_scoped_release release;
     Loaded_mesh loaded = mesh_from_soup(std::move(soup));
     Mesh &mesh = loaded.mesh;
-    auto uv_map =
-        mesh.add_property_map<Mesh::Halfedge_index, msseg_tool::Kernel::Point_2>("h:uv").first;
+    auto uv_map = mesh.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
     std::vector<std::size_t> chart(num_faces(mesh), 0);
     for (std::size_t k = 0; k < m; ++k) {
       const auto corners = row_corners(loaded, rows, k);
       for (int j = 0; j < 3; ++j)
         uv_map[corners[j]] = {u[2 * (3 * k + j)], u[2 * (3 * k + j) + 1]};
-      chart[loaded.input_face_to_face[k]] = labels[k];
+      chart[loaded.report.input_face_to_face[k]] = labels[k];
     }
     result = msseg::compute_atlas_metrics(
         mesh, boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh)), uv_map,
@@ -180,11 +179,12 @@ void bind_atlas(py::module_ &m) {
         "automatic_number_of_charts"_a = false, "method"_a = "lscm",
         "maximum_stretch"_a = py::none(), "resolution"_a = msseg::Atlas_defaults::resolution,
         "gutter"_a = msseg::Atlas_defaults::gutter, "random_seed"_a = 0, "threads"_a = 0,
-        "return_stats"_a = false,
+        "statistics"_a = py::none(),
         "segments the mesh (as segment_mesh) and builds a texture atlas from the charts (as "
         "msseg atlas): returns (uv, uv_index, charts): uv is (3 m) x 2, the UV of corner j of row "
         "k of F in row 3 k + j; uv_index is m x 3, the OBJ vt number of each corner; charts the "
-        "atlas chart of each row of F; with return_stats, a fourth item, the metrics dict");
+        "atlas chart of each row of F. A dict given as `statistics` is filled with the metrics "
+        "and the counts of each step");
   m.def("atlas_metrics", &atlas_metrics, "V"_a, "F"_a, "uv"_a, "charts"_a, py::kw_only(),
         "crease_angle"_a = 30.0,
         "the metrics of msseg atlas --stats for any atlas: uv as atlas() returns it, charts one "

@@ -1,18 +1,74 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// read_mesh and evaluate: the tool's loading and scoring (src/mesh_io.cpp,
-// src/evaluation_report.cpp), so that results and messages are the tool's.
+// read_mesh and evaluate: the loading and repair of `msseg::io` and the metrics of
+// `msseg/metrics`, scored as `msseg evaluate` scores them, so that results and messages are the
+// tool's (the tests compare them).
 #include "bindings.h"
-#include "evaluation_report.h"
 #include "mesh_from_arrays.h"
 
+#include <msseg/metrics/segmentation_metrics.h>
+
+#include <boost/property_map/property_map.hpp>
+
 #include <pybind11/stl.h>
+
+#include <optional>
+#include <unordered_set>
 
 namespace msseg_python {
 
 namespace {
 
 using namespace pybind11::literals;
+
+/// The faces the metrics count, so that every row of F is scored with its own label (issue
+/// 28, as `msseg evaluate`): the repaired mesh's faces, then an isolated triangle for each row
+/// that the repair removed: a copy of its twin for a duplicate face, a zero-area triangle at
+/// the face it maps to for a dropped degenerate one. `face_row[f]` is the row face f scores.
+struct Scoring_mesh {
+  Mesh mesh;
+  std::vector<std::size_t> face_row;
+};
+
+Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
+  const msseg::io::Mesh_repair_report &report = loaded.report;
+  Scoring_mesh s{loaded.mesh, report.face_to_input_face};
+  std::vector<bool> represented(report.input_face_to_face.size(), false), dropped = represented;
+  for (std::size_t row : s.face_row)
+    represented[row] = true;
+  for (std::size_t row : report.dropped_input_faces)
+    dropped[row] = true;
+  for (std::size_t row = 0; row < represented.size(); ++row) {
+    if (represented[row])
+      continue;
+    const Mesh::Face_index twin(Mesh::size_type(report.input_face_to_face[row]));
+    std::vector<Point> corner_points;
+    for (auto v : vertices_around_face(halfedge(twin, s.mesh), s.mesh))
+      corner_points.push_back(s.mesh.point(v));
+    if (dropped[row]) // a degenerate face has no area: three copies of one corner
+      corner_points.assign(3, corner_points.front());
+    std::vector<Mesh::Vertex_index> corners;
+    for (const Point &p : corner_points)
+      corners.push_back(s.mesh.add_vertex(p));
+    s.mesh.add_face(corners);
+    s.face_row.push_back(row);
+  }
+  return s;
+}
+
+/// the label of every face of `scoring`, from labels per row.
+std::vector<std::size_t> scoring_labels(const Scoring_mesh &scoring,
+                                        const std::vector<std::size_t> &row_labels) {
+  std::vector<std::size_t> labels;
+  labels.reserve(scoring.face_row.size());
+  for (std::size_t row : scoring.face_row)
+    labels.push_back(row_labels[row]);
+  return labels;
+}
+
+std::size_t count_segments(const std::vector<std::size_t> &labels) {
+  return std::unordered_set<std::size_t>(labels.begin(), labels.end()).size();
+}
 
 py::tuple read_mesh(const std::string &path) {
   // A C string would end at the NUL, and so would the message naming the file: show it as \0.
@@ -33,12 +89,12 @@ py::tuple read_mesh(const std::string &path) {
 
 /// the metrics under the keys of `msseg evaluate --json`; an undefined Cut Discrepancy is None.
 py::dict metrics_dict(const msseg::Segmentation_metrics &m) {
-  py::dict d;
-  const std::vector<std::optional<double>> values = msseg_tool::metric_values(m);
-  for (std::size_t i = 0; i < values.size(); ++i)
-    d[py::str(msseg_tool::metric_json_keys[i])] =
-        values[i] ? py::object(py::float_(*values[i])) : py::object(py::none());
-  return d;
+  const std::optional<double> &cd = m.cut_discrepancy;
+  return py::dict("cut_discrepancy"_a = cd ? py::object(py::float_(*cd)) : py::object(py::none()),
+                  "hamming_distance"_a = m.hamming.distance, "hamming_rm"_a = m.hamming.rm,
+                  "hamming_rf"_a = m.hamming.rf, "one_minus_rand_index"_a = 1 - m.rand_index,
+                  "global_consistency_error"_a = m.consistency.gce,
+                  "local_consistency_error"_a = m.consistency.lce);
 }
 
 /// a 1-D array is one reference; a 2-D array or a sequence holds one per row or item.
@@ -75,16 +131,18 @@ py::dict evaluate(const py::object &V, const py::object &F, const py::object &la
     py::gil_scoped_release release;
     const Loaded_mesh loaded = mesh_from_soup(std::move(soup));
     // Rows that the repair removed (duplicate, degenerate) are scored as faces of their own.
-    const msseg_tool::Scoring_mesh scoring = msseg_tool::scoring_mesh(loaded);
-    const std::vector<std::size_t> mesh_labels =
-        msseg_tool::scoring_labels_of_rows(scoring, file_labels);
-    std::vector<std::vector<std::size_t>> mesh_references;
+    const Scoring_mesh scoring = scoring_mesh(loaded);
+    const auto index = get(CGAL::face_index, scoring.mesh);
+    const std::vector<std::size_t> mesh_labels = scoring_labels(scoring, file_labels);
     for (const std::vector<std::size_t> &r : file_references) {
-      mesh_references.push_back(msseg_tool::scoring_labels_of_rows(scoring, r));
-      reference_segments.push_back(msseg_tool::count_segments(r));
+      const std::vector<std::size_t> mesh_reference = scoring_labels(scoring, r);
+      per_reference.push_back(msseg::segmentation_metrics(
+          scoring.mesh, boost::make_iterator_property_map(mesh_labels.begin(), index),
+          boost::make_iterator_property_map(mesh_reference.begin(), index)));
+      reference_segments.push_back(count_segments(r));
     }
-    mean = msseg_tool::mean_against(scoring.mesh, mesh_labels, mesh_references, &per_reference);
-    segments = msseg_tool::count_segments(file_labels);
+    mean = msseg::mean_over_references(per_reference);
+    segments = count_segments(file_labels);
   }
   py::list per;
   for (std::size_t r = 0; r < per_reference.size(); ++r)

@@ -1,12 +1,18 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // segment_mesh, mean_shift_face_normals and smooth_mesh over NumPy arrays. Each converts
-// its arguments with the GIL held, then runs the library with the GIL released.
+// its arguments with the GIL held, then runs the library with the GIL released. Each has one
+// return type; the keyword `statistics`, a dict, is filled with the run's statistics, as the
+// named parameter `statistics(&s)` fills `s` in C++.
 #include "bindings.h"
-#include "chart_cost_option.h"
 #include "mesh_from_arrays.h"
 #include "thread_limit.h"
 
+#include <msseg/Automatic_chart_cost.h>
+#include <msseg/Crease_and_concavity_chart_cost.h>
+#include <msseg/Crease_chart_cost.h>
+#include <msseg/Feature_sensitive_chart_cost.h>
+#include <msseg/Mcgim_chart_cost.h>
 #include <msseg/segment_mesh.h>
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
@@ -15,7 +21,6 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -29,12 +34,6 @@ using namespace pybind11::literals;
 
 /// more threads than this is a typing error (the tool's bound, see command_segment.cpp).
 constexpr long long max_threads = 4096;
-
-/// `threads` as the tool's --threads: 0 leaves TBB's default (all cores).
-std::unique_ptr<Thread_limit> limit_threads(long long threads) {
-  checked_integer(threads, 0, max_threads, "threads");
-  return std::make_unique<Thread_limit>(std::size_t(threads));
-}
 
 /// The keyword arguments of stage 1, shared by the three functions.
 struct Mean_shift_options {
@@ -96,18 +95,36 @@ void with_mean_shift_parameters(const Mean_shift_options &o, const NamedParamete
     run(all);
 }
 
-/// `chart_cost` by the names of the tool's --distance; none is the library's default
-/// (`feature`, the paper's eq. 3, under `literal`).
-msseg_tool::Chart_distance parse_chart_cost(const std::optional<std::string> &name, bool literal) {
-  using D = msseg_tool::Chart_distance;
+/// The models of `ChartCost` by the names of the tool's --distance, in the order the message
+/// lists them.
+constexpr const char *chart_cost_names[] = {"crease-concavity", "feature", "crease", "mcgim",
+                                            "auto"};
+
+/// `chart_cost` as its name; none is the library's default (`feature`, the paper's eq. 3,
+/// under `literal`).
+std::string parse_chart_cost(const std::optional<std::string> &name, bool literal) {
   if (!name)
-    return literal ? D::feature : D::crease_concavity;
-  for (D d : msseg_tool::all_chart_distances)
-    if (*name == msseg_tool::chart_distance_name(d))
-      return d;
+    return literal ? "feature" : "crease-concavity";
+  for (const char *known : chart_cost_names)
+    if (*name == known)
+      return *name;
   throw std::invalid_argument(
       "chart_cost must be 'crease-concavity', 'feature', 'crease', 'mcgim' or 'auto', not '" +
       *name + "'");
+}
+
+/// returns `run(np')`, with `np'` = `np` plus `chart_cost` set to the model named `name`.
+template <class NamedParameters, class Run>
+auto run_with_chart_cost(const std::string &name, const NamedParameters &np, Run run) {
+  if (name == "crease-concavity")
+    return run(mp::chart_cost(msseg::Crease_and_concavity_chart_cost(), np));
+  if (name == "crease")
+    return run(mp::chart_cost(msseg::Crease_chart_cost(), np));
+  if (name == "mcgim")
+    return run(mp::chart_cost(msseg::Mcgim_chart_cost(), np));
+  if (name == "auto")
+    return run(mp::chart_cost(msseg::Automatic_chart_cost(), np));
+  return run(mp::chart_cost(msseg::Feature_sensitive_chart_cost(), np));
 }
 
 /// the statistics of stage 1 under the keys of the tool's --stats JSON.
@@ -124,17 +141,17 @@ void add_mean_shift_statistics(py::dict &d, const msseg::Segmentation_statistics
 }
 
 py::dict run_statistics(const Loaded_mesh &loaded, const msseg::Segmentation_statistics &s) {
-  py::dict d("input_faces"_a = loaded.input_face_to_face.size(), "faces"_a = num_faces(loaded.mesh),
-             "repairs"_a = loaded.repairs);
+  py::dict d("input_faces"_a = loaded.report.input_face_to_face.size(),
+             "faces"_a = num_faces(loaded.mesh), "repairs"_a = loaded.report.actions);
   add_mean_shift_statistics(d, s);
   return d;
 }
 
 /// one row of 3 per input face, from the mesh face that carries it.
 py::array_t<double> normals_of_input_faces(const Loaded_mesh &loaded,
-                                           const std::vector<msseg_tool::Kernel::Vector_3> &n) {
-  return rows_of_three(loaded.input_face_to_face.size(), [&](std::size_t k, double *out) {
-    const auto &v = n[loaded.input_face_to_face[k]];
+                                           const std::vector<Kernel::Vector_3> &n) {
+  return rows_of_three(loaded.report.input_face_to_face.size(), [&](std::size_t k, double *out) {
+    const auto &v = n[loaded.report.input_face_to_face[k]];
     out[0] = v.x();
     out[1] = v.y();
     out[2] = v.z();
@@ -146,21 +163,23 @@ struct Segment_request {
   bool automatic = false;
   double patch_share = msseg::Chart_count_defaults::minimum_patch_share;
   Mean_shift_options mean_shift;
-  msseg_tool::Chart_distance distance = msseg_tool::Chart_distance::crease_concavity;
+  std::string chart_cost = "crease-concavity";
   unsigned int seed = 0;
   bool use_mean_shift = true, feature_seeding = true;
   std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
   long long threads = 0;
 };
 
-py::object segment(const Segment_request &request, Soup soup, bool return_stats) {
+py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
+                                  const std::optional<py::dict> &statistics) {
   Loaded_mesh loaded;
   std::vector<std::size_t> chart;
   std::size_t count = 0;
   msseg::Segmentation_statistics stats;
   {
     py::gil_scoped_release release;
-    const auto limit = limit_threads(request.threads);
+    Thread_limit limit;
+    limit_threads(limit, std::size_t(request.threads));
     loaded = mesh_from_soup(std::move(soup));
     chart.assign(num_faces(loaded.mesh), 0);
     auto chart_map =
@@ -177,15 +196,15 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
                         request.max_iterations,
                         mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
-      count = msseg_tool::run_with_chart_cost(request.distance, params, [&](const auto &all) {
+      count = run_with_chart_cost(request.chart_cost, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
       });
     });
   }
-  const std::vector<std::size_t> labels = msseg_tool::labels_of_input_faces(loaded, chart);
-  py::array_t<std::int32_t> result = vector_to_array<std::int32_t>(labels);
-  if (!return_stats)
-    return std::move(result);
+  py::array_t<std::int32_t> result =
+      vector_to_array<std::int32_t>(values_of_input_rows(loaded, chart));
+  if (!statistics)
+    return result;
   py::dict d = run_statistics(loaded, stats);
   d["charts"] = count;
   d["iterations"] = stats.iterations;
@@ -193,7 +212,7 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
   d["removed_seeds"] = stats.removed_seeds;
   d["growth_seconds"] = stats.growth_seconds;
   d["parameters"] = py::dict(
-      "charts"_a = request.charts, "distance"_a = msseg_tool::chart_distance_name(request.distance),
+      "charts"_a = request.charts, "distance"_a = request.chart_cost,
       "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
       "seeding"_a = request.feature_seeding ? "features" : "paper", "seed"_a = request.seed,
       "threads"_a = request.threads, "max_iterations"_a = request.max_iterations);
@@ -208,17 +227,20 @@ py::object segment(const Segment_request &request, Soup soup, bool return_stats)
                  "smallest_counted_share"_a = c.smallest_counted_share,
                  "largest_uncounted_share"_a = c.largest_uncounted_share);
   }
-  return py::make_tuple(result, d);
+  fill_statistics(statistics, d);
+  return result;
 }
 
-py::object segment_mesh(const py::object &V, const py::object &F, long long charts,
-                        std::optional<double> hg, std::optional<double> hn,
-                        const std::optional<std::string> &chart_cost, long long random_seed,
-                        bool literal, bool use_mean_shift, long long maximum_growth_iterations,
-                        long long number_of_iterations, double convergence_tolerance,
-                        double mode_merge_tolerance, bool automatic_number_of_charts,
-                        double minimum_patch_share, const std::optional<std::string> &seeding,
-                        long long threads, bool return_stats) {
+py::array_t<std::int32_t> segment_mesh(const py::object &V, const py::object &F, long long charts,
+                                       std::optional<double> hg, std::optional<double> hn,
+                                       const std::optional<std::string> &chart_cost,
+                                       long long random_seed, bool literal, bool use_mean_shift,
+                                       long long maximum_growth_iterations,
+                                       long long number_of_iterations, double convergence_tolerance,
+                                       double mode_merge_tolerance, bool automatic_number_of_charts,
+                                       double minimum_patch_share,
+                                       const std::optional<std::string> &seeding, long long threads,
+                                       const std::optional<py::dict> &statistics) {
   Segment_request request;
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
   request.automatic = automatic_number_of_charts;
@@ -228,7 +250,7 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
   request.patch_share = minimum_patch_share;
   request.mean_shift = mean_shift_options(hg, hn, number_of_iterations, convergence_tolerance,
                                           mode_merge_tolerance, literal);
-  request.distance = parse_chart_cost(chart_cost, literal);
+  request.chart_cost = parse_chart_cost(chart_cost, literal);
   // As the tool's --seeding: the paper's under literal unless given.
   const std::string seeding_name = seeding.value_or(literal ? "paper" : "features");
   if (seeding_name != "features" && seeding_name != "paper")
@@ -239,25 +261,26 @@ py::object segment_mesh(const py::object &V, const py::object &F, long long char
   request.max_iterations = std::size_t(
       checked_integer(maximum_growth_iterations, 0, 1LL << 40, "maximum_growth_iterations"));
   request.threads = checked_integer(threads, 0, max_threads, "threads");
-  return segment(request, soup_from_arrays(V, F), return_stats);
+  return segment(request, soup_from_arrays(V, F), statistics);
 }
 
-py::object mean_shift_face_normals(const py::object &V, const py::object &F,
-                                   std::optional<double> hg, std::optional<double> hn,
-                                   long long number_of_iterations, double convergence_tolerance,
-                                   double mode_merge_tolerance, bool literal, long long threads,
-                                   bool return_stats) {
+py::tuple mean_shift_face_normals(const py::object &V, const py::object &F,
+                                  std::optional<double> hg, std::optional<double> hn,
+                                  long long number_of_iterations, double convergence_tolerance,
+                                  double mode_merge_tolerance, bool literal, long long threads,
+                                  const std::optional<py::dict> &statistics) {
   const Mean_shift_options options = mean_shift_options(
       hg, hn, number_of_iterations, convergence_tolerance, mode_merge_tolerance, literal);
   checked_integer(threads, 0, max_threads, "threads");
   Soup soup = soup_from_arrays(V, F);
   Loaded_mesh loaded;
-  std::vector<msseg_tool::Kernel::Vector_3> normals;
+  std::vector<Kernel::Vector_3> normals;
   std::vector<std::int32_t> modes;
   msseg::Segmentation_statistics stats;
   {
     py::gil_scoped_release release;
-    const auto limit = limit_threads(threads);
+    Thread_limit limit;
+    limit_threads(limit, std::size_t(threads));
     loaded = mesh_from_soup(std::move(soup));
     normals.resize(num_faces(loaded.mesh));
     modes.assign(num_faces(loaded.mesh), -1); // -1: no mode (a component of degenerate faces)
@@ -271,10 +294,9 @@ py::object mean_shift_face_normals(const py::object &V, const py::object &F,
   }
   py::array_t<double> result = normals_of_input_faces(loaded, normals);
   py::array_t<std::int32_t> mode_ids =
-      vector_to_array<std::int32_t>(msseg_tool::labels_of_input_faces(loaded, modes));
-  if (!return_stats)
-    return py::make_tuple(result, mode_ids);
-  return py::make_tuple(result, mode_ids, run_statistics(loaded, stats));
+      vector_to_array<std::int32_t>(values_of_input_rows(loaded, modes));
+  fill_statistics(statistics, run_statistics(loaded, stats));
+  return py::make_tuple(result, mode_ids);
 }
 
 /// new positions of `input` rows: a vertex the repair merged moves with the mesh vertex at
@@ -296,11 +318,12 @@ py::array_t<double> positions_of_input_vertices(const std::vector<Point> &input,
   });
 }
 
-py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<double> hg,
-                       std::optional<double> hn, long long number_of_iterations,
-                       long long number_of_fitting_iterations, double convergence_tolerance,
-                       double mode_merge_tolerance, bool literal, long long threads,
-                       bool return_stats) {
+py::array_t<double> smooth_mesh(const py::object &V, const py::object &F, std::optional<double> hg,
+                                std::optional<double> hn, long long number_of_iterations,
+                                long long number_of_fitting_iterations,
+                                double convergence_tolerance, double mode_merge_tolerance,
+                                bool literal, long long threads,
+                                const std::optional<py::dict> &statistics) {
   const Mean_shift_options options = mean_shift_options(
       hg, hn, number_of_iterations, convergence_tolerance, mode_merge_tolerance, literal);
   const unsigned int fitting = unsigned(
@@ -313,7 +336,8 @@ py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<d
   msseg::Segmentation_statistics stats;
   {
     py::gil_scoped_release release;
-    const auto limit = limit_threads(threads);
+    Thread_limit limit;
+    limit_threads(limit, std::size_t(threads));
     loaded = mesh_from_soup(std::move(soup));
     before.assign(loaded.mesh.points().begin(), loaded.mesh.points().end());
     const auto np = mp::statistics(&stats, mp::number_of_fitting_iterations(fitting));
@@ -322,9 +346,8 @@ py::object smooth_mesh(const py::object &V, const py::object &F, std::optional<d
     });
   }
   py::array_t<double> result = positions_of_input_vertices(input, before, loaded.mesh);
-  if (!return_stats)
-    return std::move(result);
-  return py::make_tuple(result, run_statistics(loaded, stats));
+  fill_statistics(statistics, run_statistics(loaded, stats));
+  return result;
 }
 
 } // namespace
@@ -341,11 +364,10 @@ void bind_segmentation(py::module_ &m) {
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
         py::arg("automatic_number_of_charts") = false,
         py::arg("minimum_patch_share") = msseg::Chart_count_defaults::minimum_patch_share,
-        py::arg("seeding") = py::none(), py::arg("threads") = 0, py::arg("return_stats") = false,
-        "segment_mesh(V, F, charts=20, *, ...) -> labels, or (labels, stats) with "
-        "return_stats=True\n\n"
-        "Cuts the triangle mesh (V, F) into charts exactly as `msseg segment` does: labels is\n"
-        "one int32 chart id per row of F. The keywords are the C++ named parameters; see\n"
+        py::arg("seeding") = py::none(), py::arg("threads") = 0, py::arg("statistics") = py::none(),
+        "Cuts the triangle mesh (V, F) into charts exactly as `msseg segment` does: returns\n"
+        "one int32 chart id per row of F. The keywords are the C++ named parameters; a dict\n"
+        "given as `statistics` is filled with the keys of `msseg segment --stats`. See\n"
         "doc/manual.md, section Python.");
   m.def("mean_shift_face_normals", &mean_shift_face_normals, py::arg("V"), py::arg("F"),
         py::kw_only(), py::arg("geometric_bandwidth") = py::none(),
@@ -353,10 +375,10 @@ void bind_segmentation(py::module_ &m) {
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
         py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
-        py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
-        "mean_shift_face_normals(V, F, *, ...) -> (normals, modes), or (normals, modes, stats)\n\n"
-        "The unit filtered normal of every row of F (m x 3 float64) and its mode id (int32 in\n"
-        "[0, stats['modes'] - 1], -1 for a face without one).");
+        py::arg("literal") = false, py::arg("threads") = 0, py::arg("statistics") = py::none(),
+        "Returns (normals, modes): the unit filtered normal of every row of F (m x 3 float64)\n"
+        "and its mode id (int32 in [0, statistics['modes'] - 1], -1 for a face without one).\n"
+        "A dict given as `statistics` is filled with stage 1's statistics.");
   m.def("smooth_mesh", &smooth_mesh, py::arg("V"), py::arg("F"), py::kw_only(),
         py::arg("geometric_bandwidth") = py::none(), py::arg("normal_bandwidth") = py::none(),
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
@@ -364,10 +386,10 @@ void bind_segmentation(py::module_ &m) {
             msseg::Smoothing_defaults::number_of_fitting_iterations,
         py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,
-        py::arg("literal") = false, py::arg("threads") = 0, py::arg("return_stats") = false,
-        "smooth_mesh(V, F, *, ...) -> new V, or (new V, stats)\n\n"
-        "Feature-sensitive smoothing as `msseg smooth` (normal_bandwidth as its --hn):\n"
-        "the new position of every row of V (n x 3 float64).");
+        py::arg("literal") = false, py::arg("threads") = 0, py::arg("statistics") = py::none(),
+        "Feature-sensitive smoothing as `msseg smooth` (normal_bandwidth as its --hn): returns\n"
+        "the new position of every row of V (n x 3 float64). A dict given as `statistics` is\n"
+        "filled with stage 1's statistics.");
 }
 
 } // namespace msseg_python

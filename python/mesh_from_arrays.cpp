@@ -2,6 +2,7 @@
 #include "mesh_from_arrays.h"
 
 #include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
+#include <msseg/io/read_triangle_mesh_with_repair.h>
 
 #include <pybind11/stl.h>
 
@@ -11,13 +12,13 @@ Loaded_mesh mesh_from_soup(Soup soup) {
   Loaded_mesh loaded;
   loaded.report = msseg::io::polygon_soup_to_triangle_mesh_with_repair(
       std::move(soup.points), std::move(soup.polygons), loaded.mesh);
-  loaded.input_face_to_face = loaded.report.input_face_to_face;
-  loaded.repairs = loaded.report.actions;
   return loaded;
 }
 
 Loaded_mesh mesh_from_file(const std::string &path) {
-  return msseg_tool::load_mesh(path);
+  Loaded_mesh loaded;
+  loaded.report = msseg::io::read_triangle_mesh_with_repair(path, loaded.mesh);
+  return loaded;
 }
 
 py::array_t<double> vertex_array(const Mesh &mesh) {
@@ -57,7 +58,7 @@ py::dict report_dict(const Loaded_mesh &loaded) {
   d["added_vertex_copies"] = r.added_vertex_copies;
   d["zero_area_faces"] = r.zero_area_faces;
   d["actions"] = r.actions;
-  d["input_face_to_face"] = vector_to_array<long long>(loaded.input_face_to_face);
+  d["input_face_to_face"] = vector_to_array<long long>(r.input_face_to_face);
   return d;
 }
 

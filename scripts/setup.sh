@@ -8,7 +8,8 @@ shift || true
 
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev
           libboost-graph-dev libboost-test-dev libboost-program-options-dev libpng-dev libosmesa6-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest nlohmann-json3-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-pip python3-setuptools
+          python3-venv python3-wheel nlohmann-json3-dev
           libopenmesh-dev doxygen)
 ./scripts/install_packages.sh "${packages[@]}"
 

@@ -57,7 +57,8 @@ def test_atlas_gives_the_tools_atlas(tool, fandisk, fandisk_path, tmp_path):
     tool("atlas", fandisk_path, "-o", tmp_path / "out.obj", "--charts", 12, "--stats",
          stats_path, "--quiet")
     expected = json.loads(stats_path.read_text())
-    uv, uv_index, charts, stats = msseg.atlas(V, F, 12, return_stats=True)
+    stats = {}
+    uv, uv_index, charts = msseg.atlas(V, F, 12, statistics=stats)
     assert uv.shape == (3 * len(F), 2) and uv_index.shape == F.shape
     assert charts.shape == (len(F),)
     assert stats["charts"] == expected["charts"] == len(np.unique(charts))

@@ -16,7 +16,8 @@ def test_cube_normals_stay_exact():
     # Within h_n = 0.3 of an axis there are only the samples of the same side, which share
     # that normal exactly; the literal mean keeps it, and without pruning each side is a mode.
     V, F = cube()
-    normals, modes, stats = msseg.mean_shift_face_normals(V, F, literal=True, return_stats=True)
+    stats = {}
+    normals, modes = msseg.mean_shift_face_normals(V, F, literal=True, statistics=stats)
     assert normals.shape == (12, 3) and normals.dtype == np.float64
     np.testing.assert_allclose(normals, raw_normals(V, F), atol=1e-12)
     assert stats["modes"] == 6

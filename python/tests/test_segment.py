@@ -25,9 +25,11 @@ def file_order(labels, report):
 def test_default_parameters_give_the_tools_labels(tool, fandisk, fandisk_path, tmp_path):
     V, F, report = fandisk
     expected, stats = tool_labels(tool, fandisk_path, tmp_path, "--charts", 20)
-    labels, py_stats = msseg.segment_mesh(V, F, 20, return_stats=True)
+    py_stats = {"left over": 1}  # emptied, then filled
+    labels = msseg.segment_mesh(V, F, 20, statistics=py_stats)
     assert labels.dtype == np.int32 and labels.shape == (len(F),)
     np.testing.assert_array_equal(file_order(labels, report), expected)
+    assert "left over" not in py_stats
     for key in ("charts", "modes", "iterations", "stop_reason", "removed_seeds", "pruned_faces",
                 "faces", "input_faces"):
         assert py_stats[key] == stats[key], key
@@ -134,8 +136,8 @@ def test_automatic_chart_count_gives_the_tools_labels(tool, fandisk, fandisk_pat
     V, F, report = fandisk
     expected, stats = tool_labels(tool, fandisk_path, tmp_path, "--charts", "auto",
                                   "--max-charts", 30)
-    labels, py_stats = msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True,
-                                          return_stats=True)
+    py_stats = {}
+    labels = msseg.segment_mesh(V, F, 30, automatic_number_of_charts=True, statistics=py_stats)
     np.testing.assert_array_equal(file_order(labels, report), expected)
     assert py_stats["charts"] == stats["charts"] == stats["chart_count"]["chosen"]
     for key in ("maximum", "jumps", "patches", "counted_patches", "narrow_crease_patches"):
@@ -149,12 +151,13 @@ def test_tiny_coordinates_give_the_labels_of_the_unscaled_mesh(fandisk):
     # mesh's size, so 2^-266 (about 1e-80) must give the same labels, bit for bit. The
     # degeneracy test squared the cross product of two edges, which underflowed there.
     V, F, _ = fandisk
-    labels, stats = msseg.segment_mesh(V, F, 20, return_stats=True)
-    tiny, tiny_stats = msseg.segment_mesh(V * 2.0**-266, F, 20, return_stats=True)
+    stats, tiny_stats, decimal_stats = {}, {}, {}
+    labels = msseg.segment_mesh(V, F, 20, statistics=stats)
+    tiny = msseg.segment_mesh(V * 2.0**-266, F, 20, statistics=tiny_stats)
     np.testing.assert_array_equal(tiny, labels)
     assert tiny_stats["degenerate_faces"] == stats["degenerate_faces"] == 0
     # 1e-80 is no power of two: the coordinates round, but no face may turn degenerate
-    _, decimal_stats = msseg.segment_mesh(V * 1e-80, F, 20, return_stats=True)
+    msseg.segment_mesh(V * 1e-80, F, 20, statistics=decimal_stats)
     assert decimal_stats["degenerate_faces"] == 0
     # below what doubles can square: refused, saying so
     with pytest.raises(ValueError) as error:
