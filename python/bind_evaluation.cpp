@@ -6,6 +6,7 @@
 #include "bindings.h"
 #include "mesh_from_arrays.h"
 
+#include <msseg/io/add_removed_input_faces.h>
 #include <msseg/metrics/segmentation_metrics.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -21,38 +22,17 @@ namespace {
 
 using namespace pybind11::literals;
 
-/// The faces the metrics count, so that every row of F is scored with its own label (issue
-/// 28, as `msseg evaluate`): the repaired mesh's faces, then an isolated triangle for each row
-/// that the repair removed: a copy of its twin for a duplicate face, a zero-area triangle at
-/// the face it maps to for a dropped degenerate one. `face_row[f]` is the row face f scores.
+/// The faces the metrics count, so that every row of F is scored with its own label, as
+/// `msseg evaluate` scores a file's faces: the repaired mesh's faces, then one for each row
+/// the repair removed; `face_row[f]` is the row face f scores.
 struct Scoring_mesh {
   Mesh mesh;
   std::vector<std::size_t> face_row;
 };
 
 Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
-  const msseg::io::Mesh_repair_report &report = loaded.report;
-  Scoring_mesh s{loaded.mesh, report.face_to_input_face};
-  std::vector<bool> represented(report.input_face_to_face.size(), false), dropped = represented;
-  for (std::size_t row : s.face_row)
-    represented[row] = true;
-  for (std::size_t row : report.dropped_input_faces)
-    dropped[row] = true;
-  for (std::size_t row = 0; row < represented.size(); ++row) {
-    if (represented[row])
-      continue;
-    const Mesh::Face_index twin(Mesh::size_type(report.input_face_to_face[row]));
-    std::vector<Point> corner_points;
-    for (auto v : vertices_around_face(halfedge(twin, s.mesh), s.mesh))
-      corner_points.push_back(s.mesh.point(v));
-    if (dropped[row]) // a degenerate face has no area: three copies of one corner
-      corner_points.assign(3, corner_points.front());
-    std::vector<Mesh::Vertex_index> corners;
-    for (const Point &p : corner_points)
-      corners.push_back(s.mesh.add_vertex(p));
-    s.mesh.add_face(corners);
-    s.face_row.push_back(row);
-  }
+  Scoring_mesh s{loaded.mesh, {}};
+  s.face_row = msseg::io::add_removed_input_faces(s.mesh, loaded.report);
   return s;
 }
 

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "evaluation_report.h"
 
+#include <msseg/io/add_removed_input_faces.h>
 #include <msseg/io/read_face_labels.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -29,36 +30,14 @@ std::vector<std::size_t> read_mesh_face_labels(const Loaded_mesh &loaded, const 
 }
 
 Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
-  const msseg::io::Mesh_repair_report &report = loaded.report;
   Scoring_mesh s;
   s.mesh = loaded.mesh;
-  s.face_row = report.face_to_input_face;
+  s.face_row = msseg::io::add_removed_input_faces(s.mesh, loaded.report);
   s.loaded_face.resize(s.face_row.size());
-  for (std::size_t f = 0; f < s.loaded_face.size(); ++f)
-    s.loaded_face[f] = f;
-  std::vector<bool> represented(loaded.input_face_to_face.size(), false), dropped = represented;
-  for (std::size_t row : s.face_row)
-    represented[row] = true;
-  for (std::size_t row : report.dropped_input_faces)
-    dropped[row] = true;
-  for (std::size_t row = 0; row < represented.size(); ++row) {
-    if (represented[row])
-      continue;
-    const std::size_t twin = loaded.input_face_to_face[row];
-    std::vector<Point> corner_points;
-    for (auto v :
-         vertices_around_face(halfedge(Mesh::Face_index(Mesh::size_type(twin)), s.mesh), s.mesh))
-      corner_points.push_back(s.mesh.point(v));
-    if (dropped[row]) // a degenerate face has no area: three copies of one corner
-      corner_points.assign(3, corner_points.front());
-    std::vector<Mesh::Vertex_index> corners;
-    for (const Point &p : corner_points)
-      corners.push_back(s.mesh.add_vertex(p));
-    s.mesh.add_face(corners);
-    s.face_row.push_back(row);
-    s.loaded_face.push_back(twin);
-    ++s.removed_rows;
-  }
+  const std::size_t kept = num_faces(loaded.mesh);
+  for (std::size_t f = 0; f < s.face_row.size(); ++f)
+    s.loaded_face[f] = f < kept ? f : loaded.input_face_to_face[s.face_row[f]];
+  s.removed_rows = s.face_row.size() - kept;
   return s;
 }
 

@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE polygon_soup_to_triangle_mesh_with_repair
 #include <boost/test/unit_test.hpp>
 
+#include <msseg/io/add_removed_input_faces.h>
 #include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -134,6 +135,41 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_errors) {
                     "every face is degenerate (2 faces with fewer than 3 distinct vertices)");
   BOOST_CHECK_EQUAL(message({Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)}, {{0, 1, 2}}),
                     "every face has zero area (1 face with collinear vertices)");
+}
+
+// add_removed_input_faces (msseg/io/add_removed_input_faces.h), tested here to spare a test
+// module: the closed pyramid's six faces, then a reversed copy of face 1 (a duplicate) and a
+// face with a repeated index (degenerate): each removed face comes back as a face of its own,
+// the duplicate with its twin's corners, the degenerate one with no area.
+BOOST_AUTO_TEST_CASE(add_removed_input_faces_gives_every_input_face_a_face) {
+  const Polygons polygons = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4},
+                             {0, 2, 1}, {0, 3, 2}, {4, 2, 1}, {0, 0, 4}};
+  Mesh mesh;
+  const msseg::io::Mesh_repair_report report =
+      msseg::io::polygon_soup_to_triangle_mesh_with_repair(square_and_apex, polygons, mesh);
+  BOOST_REQUIRE_EQUAL(report.removed_duplicate_faces, 1u);
+  BOOST_REQUIRE_EQUAL(report.dropped_degenerate_faces, 1u);
+  BOOST_REQUIRE_EQUAL(mesh.number_of_faces(), 6u);
+  const std::size_t vertices = mesh.number_of_vertices();
+  const std::vector<std::size_t> face_input = msseg::io::add_removed_input_faces(mesh, report);
+  BOOST_REQUIRE_EQUAL(mesh.number_of_faces(), 8u);
+  BOOST_CHECK_EQUAL(mesh.number_of_vertices(), vertices + 6);
+  const std::vector<std::size_t> expected_rows = {6, 7};
+  BOOST_CHECK_EQUAL_COLLECTIONS(face_input.begin(), face_input.begin() + 6,
+                                report.face_to_input_face.begin(), report.face_to_input_face.end());
+  BOOST_CHECK_EQUAL_COLLECTIONS(face_input.begin() + 6, face_input.end(), expected_rows.begin(),
+                                expected_rows.end());
+  auto corners = [&](std::size_t f) {
+    std::vector<Point> points;
+    for (auto v : vertices_around_face(mesh.halfedge(Mesh::Face_index(Mesh::size_type(f))), mesh))
+      points.push_back(mesh.point(v));
+    std::sort(points.begin(), points.end());
+    return points;
+  };
+  const std::vector<Point> twin = corners(report.input_face_to_face[6]), copy = corners(6);
+  BOOST_CHECK(copy == twin);
+  const std::vector<Point> degenerate = corners(7);
+  BOOST_CHECK(degenerate[0] == degenerate[1] && degenerate[1] == degenerate[2]);
 }
 
 // The repair's own test of an oriented manifold (the skip of step 6, and the check after it)
