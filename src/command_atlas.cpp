@@ -35,12 +35,8 @@ namespace {
 namespace po = boost::program_options;
 
 /// Everything `msseg atlas` reads from its command line.
-struct Atlas_options {
-  std::string input, png, checker, method = "lscm";
-  Bandwidths bandwidths;
-  Growth_settings growth;
-  Mesh_output output;
-  Run_settings run;
+struct Atlas_options : Segmentation_options {
+  std::string png, checker, method = "lscm";
   int resolution = msseg::Atlas_defaults::resolution;
   int gutter = msseg::Atlas_defaults::gutter;
   double max_stretch = msseg::Atlas_defaults::maximum_stretch;
@@ -56,12 +52,7 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
       "to a disk, flattens it (LSCM with a free boundary, or ARAP), splits charts with flipped\n"
       "or overlapping triangles or stretch above --max-stretch, and packs the charts into the\n"
       "unit square. OUT.obj holds the positions bit for bit, the UVs (vt) and f v/vt.");
-  line.visible.add_options()("help,h", "print this help and exit");
-  line.visible.add(mesh_output_options(o.output, ".obj"))
-      .add(growth_options(o.growth))
-      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
-                                           "edges where larger, at most 0.8"))
-      .add(run_options(o.run));
+  add_segmentation_options(line, o, ".obj");
   po::options_description atlas("atlas");
   atlas.add_options()("resolution", po::value(&o.resolution)->default_value(o.resolution),
                       "the atlas's side in texels")(
@@ -74,22 +65,8 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
       "png", po::value(&o.png), "draw the UV layout, charts coloured as in segment")(
       "checker", po::value(&o.checker), "render the mesh with a checkerboard through the UVs");
   line.visible.add(atlas);
-  line.hidden.add_options()("input", po::value(&o.input));
-  line.positional.add("input", 1);
-  reject_negative_values(args, {{"--charts", "-n"},
-                                {"--seed", ""},
-                                {"--threads", ""},
-                                {"--max-iterations", ""},
-                                {"--max-charts", ""}});
-  if (!line.parse(args))
+  if (!parse_segmentation_options(line, args, o, "atlas", "OUT.obj", {".obj"}))
     return false;
-  finish_mesh_output(o.output, line.vm);
-  if (o.input.empty())
-    throw Usage_error("missing INPUT mesh (see 'msseg atlas --help')");
-  if (o.output.path.empty())
-    throw Usage_error("missing -o OUT.obj (see 'msseg atlas --help')");
-  if (extension_of(o.output.path) != ".obj")
-    throw Usage_error("OUTPUT must end in .obj, not '" + o.output.path + "'");
   if (o.method != "lscm" && o.method != "arap")
     throw Usage_error("--method must be lscm or arap, not '" + o.method + "'");
   if (o.gutter < 0)
@@ -98,14 +75,8 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
     throw Usage_error("--resolution must be above twice the gutter and at most 65536");
   if (!(o.max_stretch >= 1))
     throw Usage_error("--max-stretch must be at least 1");
-  finish_growth_settings(o.growth, line.vm);
-  check_run_settings(o.run);
-  check_bandwidths(o.bandwidths);
-  for (const auto &[option, path] :
-       {std::pair{"--png", &o.png}, std::pair{"--checker", &o.checker}})
-    if (!path->empty() && extension_of(*path) != ".png")
-      throw Usage_error(std::string(option) + " must end in .png (it writes PNG only), not '" +
-                        *path + "'");
+  check_png_path("--png", o.png);
+  check_png_path("--checker", o.checker);
   return true;
 }
 

@@ -27,12 +27,8 @@ namespace {
 namespace po = boost::program_options;
 
 /// Everything `msseg segment` reads from its command line.
-struct Segment_options {
-  std::string input, labels, png;
-  Bandwidths bandwidths;
-  Growth_settings growth;
-  Mesh_output output;
-  Run_settings run;
+struct Segment_options : Segmentation_options {
+  std::string labels, png;
 };
 
 /// parses and checks `args`; returns false on --help.
@@ -42,39 +38,15 @@ bool parse_segment_options(const Arguments &args, Segment_options &o) {
       "Cuts a triangle mesh into charts: mean-shift filtering of the face normals, then\n"
       "iterated region growing (Yamauchi et al. 2005). OUTPUT is .ply (face colours and an int\n"
       "property 'chart'; binary unless --ascii) or .off (face colours).");
-  line.visible.add_options()("help,h", "print this help and exit");
-  line.visible.add(mesh_output_options(o.output, ".ply or .off"))
-      .add(growth_options(o.growth))
-      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
-                                           "edges where larger, at most 0.8"))
-      .add(run_options(o.run));
+  add_segmentation_options(line, o, ".ply or .off");
   po::options_description more_output;
   more_output.add_options()("labels", po::value(&o.labels),
                             "write one chart id per input face (PSB .seg format)")(
       "png", po::value(&o.png), "also render the charts to this PNG image");
   line.visible.add(more_output);
-  line.hidden.add_options()("input", po::value(&o.input));
-  line.positional.add("input", 1);
-  reject_negative_values(args, {{"--charts", "-n"},
-                                {"--seed", ""},
-                                {"--threads", ""},
-                                {"--max-iterations", ""},
-                                {"--max-charts", ""}});
-  if (!line.parse(args))
+  if (!parse_segmentation_options(line, args, o, "segment", "OUTPUT", {".ply", ".off"}))
     return false;
-  finish_mesh_output(o.output, line.vm);
-  if (o.input.empty())
-    throw Usage_error("missing INPUT mesh (see 'msseg segment --help')");
-  if (o.output.path.empty())
-    throw Usage_error("missing -o OUTPUT (see 'msseg segment --help')");
-  const std::string ext = extension_of(o.output.path);
-  if (ext != ".ply" && ext != ".off")
-    throw Usage_error("OUTPUT must end in .ply or .off, not '" + o.output.path + "'");
-  finish_growth_settings(o.growth, line.vm);
-  check_run_settings(o.run);
-  check_bandwidths(o.bandwidths);
-  if (!o.png.empty() && extension_of(o.png) != ".png")
-    throw Usage_error("--png must end in .png (it writes PNG only), not '" + o.png + "'");
+  check_png_path("--png", o.png);
   return true;
 }
 

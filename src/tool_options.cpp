@@ -233,6 +233,52 @@ void reject_negative_values(const Arguments &args,
   }
 }
 
+void add_segmentation_options(Command_line &line, Segmentation_options &o,
+                              const std::string &formats) {
+  line.visible.add_options()("help,h", "print this help and exit");
+  line.visible.add(mesh_output_options(o.output, formats))
+      .add(growth_options(o.growth))
+      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
+                                           "edges where larger, at most 0.8"))
+      .add(run_options(o.run));
+  line.hidden.add_options()("input", po::value(&o.input));
+  line.positional.add("input", 1);
+}
+
+bool parse_segmentation_options(Command_line &line, const Arguments &args, Segmentation_options &o,
+                                const std::string &command, const std::string &output_name,
+                                const std::vector<std::string> &extensions) {
+  reject_negative_values(args, {{"--charts", "-n"},
+                                {"--seed", ""},
+                                {"--threads", ""},
+                                {"--max-iterations", ""},
+                                {"--max-charts", ""}});
+  if (!line.parse(args))
+    return false;
+  finish_mesh_output(o.output, line.vm);
+  const std::string see = " (see 'msseg " + command + " --help')";
+  if (o.input.empty())
+    throw Usage_error("missing INPUT mesh" + see);
+  if (o.output.path.empty())
+    throw Usage_error("missing -o " + output_name + see);
+  const std::string ext = extension_of(o.output.path);
+  if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
+    std::string choices;
+    for (std::size_t k = 0; k < extensions.size(); ++k)
+      choices += (k == 0 ? "" : " or ") + extensions[k];
+    throw Usage_error("OUTPUT must end in " + choices + ", not '" + o.output.path + "'");
+  }
+  finish_growth_settings(o.growth, line.vm);
+  check_run_settings(o.run);
+  check_bandwidths(o.bandwidths);
+  return true;
+}
+
+void check_png_path(const std::string &option, const std::string &path) {
+  if (!path.empty() && extension_of(path) != ".png")
+    throw Usage_error(option + " must end in .png (it writes PNG only), not '" + path + "'");
+}
+
 std::string extension_of(const std::string &path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

@@ -118,6 +118,30 @@ boost::program_options::options_description run_options(Run_settings &r);
 /// throws `Usage_error` for too many threads.
 void check_run_settings(const Run_settings &r);
 
+/// What `msseg segment` and `msseg atlas` read alike: INPUT, -o, and the options of the
+/// segmentation (chart growth, the bandwidths, --threads and --stats).
+struct Segmentation_options {
+  std::string input;
+  Mesh_output output;
+  Growth_settings growth;
+  Bandwidths bandwidths;
+  Run_settings run;
+};
+/// adds to `line` --help, -o (`formats` names its extensions in the help), the growth,
+/// bandwidth and run options, and the positional INPUT, all read into `o`.
+void add_segmentation_options(Command_line &line, Segmentation_options &o,
+                              const std::string &formats);
+/// parses `args` with `line` (see `Command_line::parse`) and checks what
+/// `add_segmentation_options` added: INPUT and -o given (the messages call -o's value
+/// `output_name` and point to `msseg command --help`), -o ending in one of `extensions`, the
+/// growth, run and bandwidth options. Returns false on --help; throws `Usage_error`.
+bool parse_segmentation_options(Command_line &line, const Arguments &args, Segmentation_options &o,
+                                const std::string &command, const std::string &output_name,
+                                const std::vector<std::string> &extensions);
+
+/// throws `Usage_error` unless `path` is empty or ends in .png (`option` writes PNG only).
+void check_png_path(const std::string &option, const std::string &path);
+
 /// Boost.Program_options reads "-3" into an unsigned option as 2^64 - 3 (lexical_cast wraps):
 /// throws `Usage_error` when one of the unsigned options `names` (long, short) is negative.
 void reject_negative_values(const Arguments &args,
