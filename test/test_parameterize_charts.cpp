@@ -274,53 +274,53 @@ BOOST_AUTO_TEST_CASE(cut_charts_to_disks_cuts_the_handle_of_a_holed_torus) {
   BOOST_TEST(stats.cut_edges >= 12u);
 }
 
-BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_ribbon_that_overlaps_itself) {
-  // Flattened, 3 turns of the ramp cover the annulus about 3 times: one chart overlaps itself,
-  // so it must be split, and the atlas ends with no overlap.
-  const Soup soup = spiral_ramp(3, 40);
-  Atlas<Surface_mesh> atlas;
-  const Surface_mesh mesh = mesh_with_charts(soup, atlas);
-  msseg::Atlas_statistics stats;
-  const std::size_t n = msseg::parameterize_charts(
-      mesh, atlas.chart, atlas.uv,
-      mp::maximum_stretch(std::numeric_limits<double>::infinity(), mp::atlas_statistics(&stats)));
-  BOOST_TEST(stats.splits_for_overlaps >= 1u);
-  BOOST_TEST(n >= 2u);
-  const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, atlas.chart, atlas.uv);
-  BOOST_TEST(metrics.flipped_triangles == 0u);
-  BOOST_TEST(metrics.overlapping_triangle_pairs == 0u);
-}
+namespace {
 
-BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_chart_with_flipped_triangles) {
-  // A unit square of 10 x 10 cells whose vertices jump up to 0.2 (two cells) in z: LSCM folds
-  // some of its spikes over (flipped triangles), so the chart is split until no piece flips.
+/// A unit square of 10 x 10 cells whose vertices jump up to 0.2 (two cells) in z: LSCM folds
+/// some of its spikes over (flipped triangles).
+Soup jumpy_square() {
   Soup soup = shapes::plane(10);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jump(-0.2, 0.2);
   for (Point &p : soup.points)
     p = Point(p.x(), p.y(), jump(rng));
+  return soup;
+}
+
+/// the statistics of the atlas of `soup` without a stretch limit, after checking that splits
+/// left at least two charts and no flipped or overlapping triangle.
+msseg::Atlas_statistics atlas_after_splits(const Soup &soup) {
   Atlas<Surface_mesh> atlas;
   const Surface_mesh mesh = mesh_with_charts(soup, atlas);
   msseg::Atlas_statistics stats;
   const std::size_t n = msseg::parameterize_charts(
       mesh, atlas.chart, atlas.uv,
       mp::maximum_stretch(std::numeric_limits<double>::infinity(), mp::atlas_statistics(&stats)));
-  BOOST_TEST(stats.splits_for_flips >= 1u);
   BOOST_TEST(n >= 2u);
   const msseg::Atlas_metrics metrics = msseg::compute_atlas_metrics(mesh, atlas.chart, atlas.uv);
   BOOST_TEST(metrics.flipped_triangles == 0u);
   BOOST_TEST(metrics.overlapping_triangle_pairs == 0u);
+  return stats;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_ribbon_that_overlaps_itself) {
+  // Flattened, 3 turns of the ramp cover the annulus about 3 times: one chart overlaps itself,
+  // so it must be split, and the atlas ends with no overlap.
+  BOOST_TEST(atlas_after_splits(spiral_ramp(3, 40)).splits_for_overlaps >= 1u);
+}
+
+BOOST_AUTO_TEST_CASE(parameterize_charts_splits_a_chart_with_flipped_triangles) {
+  // The jumpy square's chart is split until no piece flips.
+  BOOST_TEST(atlas_after_splits(jumpy_square()).splits_for_flips >= 1u);
 }
 
 BOOST_AUTO_TEST_CASE(parameterize_charts_is_the_same_under_each_concurrency_tag) {
   // The jumpy square of the test above takes several rounds of flattening and splitting, the
   // step that runs in parallel: Sequential_tag must give the default tag's atlas bit for bit
   // (without TBB the default is sequential too, and this holds trivially).
-  Soup soup = shapes::plane(10);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> jump(-0.2, 0.2);
-  for (Point &p : soup.points)
-    p = Point(p.x(), p.y(), jump(rng));
+  const Soup soup = jumpy_square();
   Atlas<Surface_mesh> parallel, sequential;
   const Surface_mesh mesh = mesh_with_charts(soup, parallel);
   mesh_with_charts(soup, sequential);

@@ -41,6 +41,21 @@ Atlas_charts disk_charts(const Mesh &m, FaceChartMap chart_map, Atlas_seams &sea
   return charts;
 }
 
+/// writes each face's chart of `charts` to `chart_map`, and the seams to the named parameter
+/// `seam_edge_map` of `np` where it is given.
+template <class Mesh, class FaceChartMap, class NamedParameters>
+void write_charts_and_seams(const Mesh &m, const Atlas_charts &charts, const Atlas_seams &seams,
+                            FaceChartMap chart_map, const NamedParameters &np) {
+  for (std::size_t f = 0; f < m.number_of_faces(); ++f)
+    put(chart_map, m.face_handles[f], charts.chart[f]);
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::seam_edge_map_t>::value) {
+    auto seam_map = CGAL::parameters::get_parameter(np, internal_np::seam_edge_map);
+    for (std::size_t e = 0; e < m.number_of_edges(); ++e)
+      put(seam_map, m.edge_handles[e], seams.on_edge(e));
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgMSSegAtlas
@@ -91,14 +106,7 @@ std::size_t cut_charts_to_disks(const FaceGraph &g, FaceChartMap chart_map,
   std::vector<std::size_t> pending;
   internal::Atlas_charts charts = internal::disk_charts(m, chart_map, seams, local, pending);
   internal::renumber_by_lowest_face(charts);
-  for (std::size_t f = 0; f < m.number_of_faces(); ++f)
-    put(chart_map, m.face_handles[f], charts.chart[f]);
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                        internal_np::seam_edge_map_t>::value) {
-    auto seam_map = get_parameter(np, internal_np::seam_edge_map);
-    for (std::size_t e = 0; e < m.number_of_edges(); ++e)
-      put(seam_map, m.edge_handles[e], seams.on_edge(e));
-  }
+  internal::write_charts_and_seams(m, charts, seams, chart_map, np);
   local.charts = charts.size();
   if (stats)
     *stats = local;

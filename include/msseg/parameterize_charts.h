@@ -201,14 +201,7 @@ std::size_t parameterize_charts(const FaceGraph &g, FaceChartMap chart_map, Half
   for (std::size_t h = 0; h < m.number_of_halfedges(); ++h)
     if (m.face[h] != Mesh::none)
       put(uv_map, m.halfedge_handles[h], Point_2(corner_uv[h][0], corner_uv[h][1]));
-  for (std::size_t f = 0; f < m.number_of_faces(); ++f)
-    put(chart_map, m.face_handles[f], charts.chart[f]);
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                        internal_np::seam_edge_map_t>::value) {
-    auto seam_map = get_parameter(np, internal_np::seam_edge_map);
-    for (std::size_t e = 0; e < m.number_of_edges(); ++e)
-      put(seam_map, m.edge_handles[e], seams.on_edge(e));
-  }
+  internal::write_charts_and_seams(m, charts, seams, chart_map, np);
   if (stats)
     *stats = s;
   return charts.size();
