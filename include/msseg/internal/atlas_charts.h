@@ -6,6 +6,7 @@
 #define MSSEG_INTERNAL_ATLAS_CHARTS_H
 
 #include <msseg/internal/atlas_seams.h>
+#include <msseg/internal/renumber_by_lowest_face.h>
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -81,18 +82,13 @@ void clear_cuts(const Mesh &m, Atlas_seams &seams, const Atlas_charts &charts, s
 
 /// renumbers the charts by lowest face index (the order `connected_charts` gives).
 inline void renumber_by_lowest_face(Atlas_charts &charts) {
-  std::vector<std::size_t> order(charts.size());
-  for (std::size_t c = 0; c < order.size(); ++c)
-    order[c] = c;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return charts.faces[a].front() < charts.faces[b].front();
-  });
+  const Lowest_face_numbering n = number_by_lowest_face(
+      charts.chart.size(), charts.size(), [&](std::size_t f) { return charts.chart[f]; });
+  for (std::size_t &c : charts.chart)
+    c = n.number[c];
   std::vector<std::vector<std::size_t>> faces(charts.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    faces[k] = std::move(charts.faces[order[k]]);
-    for (std::size_t f : faces[k])
-      charts.chart[f] = k;
-  }
+  for (std::size_t c = 0; c < faces.size(); ++c)
+    faces[n.number[c]] = std::move(charts.faces[c]);
   charts.faces = std::move(faces);
 }
 

@@ -7,6 +7,7 @@
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
+#include <msseg/internal/renumber_by_lowest_face.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -161,20 +162,14 @@ inline std::size_t prune_small_regions(const Face_graph &graph, const Face_data 
   return changed;
 }
 
-/// renumbers mode ids to 0..k-1 by lowest face; returns k.
+/// renumbers mode ids to 0..k-1 by lowest face; returns k. A face without a mode (~0) keeps
+/// that id.
 inline std::size_t compact_ids(std::vector<std::uint32_t> &id) {
-  std::vector<std::uint32_t> remap;
-  std::uint32_t next = 0;
-  for (std::uint32_t &m : id) {
-    if (m == ~std::uint32_t(0))
-      continue;
-    if (m >= remap.size())
-      remap.resize(m + 1, ~std::uint32_t(0));
-    if (remap[m] == ~std::uint32_t(0))
-      remap[m] = next++;
-    m = remap[m];
-  }
-  return next;
+  std::size_t modes = 0;
+  for (std::uint32_t m : id)
+    if (m != ~std::uint32_t(0))
+      modes = std::max<std::size_t>(modes, std::size_t(m) + 1);
+  return renumber_by_lowest_face(id, modes);
 }
 
 } // namespace internal
