@@ -9,7 +9,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
@@ -17,7 +19,6 @@
 #include <functional>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -45,42 +46,29 @@ std::size_t mark_cut_vertices(const FaceGraph &g, LabelMap labels, VertexIndexMa
   return count;
 }
 
-/// Dijkstra over the edge graph from every marked vertex at once: the edge-path distance of
-/// each vertex to the nearest marked one (infinity where none is reachable).
+/// the edge-path distance of each vertex to the nearest marked one (infinity where none is
+/// reachable): Boost's Dijkstra over the edge graph, from every marked vertex at once.
 template <class FaceGraph, class VertexPointMap, class VertexIndexMap, class GeomTraits>
 std::vector<double> distances_to_marked(const FaceGraph &g, VertexPointMap vpm, VertexIndexMap vim,
                                         const GeomTraits &gt, const std::vector<char> &marked) {
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
-  const double infinity = std::numeric_limits<double>::infinity();
-  std::vector<double> distance(num_vertices(g), infinity);
-  std::vector<vertex_descriptor> vertex_at(num_vertices(g));
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (auto v : vertices(g)) {
-    const std::size_t i = get(vim, v);
-    vertex_at[i] = v;
-    if (marked[i]) {
-      distance[i] = 0;
-      queue.emplace(0., i);
-    }
-  }
+  using edge_descriptor = typename boost::graph_traits<FaceGraph>::edge_descriptor;
+  std::vector<vertex_descriptor> sources;
+  for (auto v : vertices(g))
+    if (marked[get(vim, v)])
+      sources.push_back(v);
   auto squared_distance = gt.compute_squared_distance_3_object();
-  while (!queue.empty()) {
-    const auto [d, i] = queue.top();
-    queue.pop();
-    if (d > distance[i])
-      continue; // a stale entry
-    const vertex_descriptor v = vertex_at[i];
-    for (auto h : CGAL::halfedges_around_target(v, g)) {
-      const vertex_descriptor w = source(h, g);
-      const std::size_t j = get(vim, w);
-      const double length = std::sqrt(CGAL::to_double(squared_distance(get(vpm, v), get(vpm, w))));
-      if (d + length < distance[j]) {
-        distance[j] = d + length;
-        queue.emplace(distance[j], j);
-      }
-    }
-  }
+  const auto length =
+      boost::make_function_property_map<edge_descriptor, double>([&](const edge_descriptor &e) {
+        return std::sqrt(
+            CGAL::to_double(squared_distance(get(vpm, source(e, g)), get(vpm, target(e, g)))));
+      });
+  std::vector<double> distance(num_vertices(g));
+  boost::dijkstra_shortest_paths(g, sources.begin(), sources.end(), boost::dummy_property_map(),
+                                 boost::make_iterator_property_map(distance.begin(), vim), length,
+                                 vim, std::less<double>(), std::plus<double>(),
+                                 std::numeric_limits<double>::infinity(), 0.,
+                                 boost::default_dijkstra_visitor());
   return distance;
 }
 
