@@ -8,7 +8,8 @@ namespace msseg {
 
 /// \ingroup PkgMSSegSegmentation
 /// Where the Lloyd iterations of chart growth stand: not begun, still running, or why they
-/// stopped.
+/// stopped. A finished run reports one of the last three; `not_run` and `running` describe a
+/// `Chart_growing` before `initialize()` and between its steps.
 enum class Stop_reason {
   not_run,        ///< no iteration has run (`Chart_growing::initialize()` not called)
   running,        ///< initialised, and the iterations go on
@@ -71,7 +72,8 @@ struct Segmentation_statistics {
   // Stage 2, chart growth.
   std::size_t charts = 0;     ///< charts returned
   std::size_t iterations = 0; ///< Lloyd iterations (Phase 1 + Phase 2), seeding included
-  Stop_reason stop_reason = Stop_reason::not_run; ///< why the iterations stopped
+  /// why the iterations stopped; `not_run` until `grow_charts()` fills it
+  Stop_reason stop_reason = Stop_reason::not_run;
   std::size_t removed_seeds = 0; ///< seeds whose chart could not grow, moved elsewhere
   double growth_seconds = 0;     ///< wall-clock time of stage 2
   /// the automatic chart count (`automatic_number_of_charts`); zero when N_c was given.

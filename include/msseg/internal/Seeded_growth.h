@@ -32,7 +32,7 @@ namespace internal {
 template <class Cost, class ConcurrencyTag> class Seeded_growth {
 public:
   /// the fewest faces to grow (cleared faces and sources) for which Phase 1 runs on several
-  /// threads: below it, on stanford-bunny (69k faces) and crank (100k), they gained nothing.
+  /// threads: below it, more threads gained nothing (doc/performance.md).
   static constexpr std::size_t concurrent_growth_minimum = 131072;
 
   Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,

@@ -48,14 +48,14 @@ Shifted_faces shift_faces_to_modes(const Face_data &data, double h_g, double h_n
   std::vector<Feature> &modes = out.modes;
   std::vector<unsigned int> &iterations = out.iterations;
   std::vector<std::size_t> &visited = out.visited;
-  // Measured with the vectorised step: the optimum is flat, 0.25 best by 2-8% against 0.1,
-  // 0.4 and 0.5 on fandisk, camel, mannequin-devil and igea.
+  // The fastest slack measured; the optimum is flat (doc/performance.md, "What each change
+  // bought").
   constexpr double cache_slack = 0.25;
   const double reach = (1. + cache_slack) * h_g;
   // Nearby faces share k-d tree queries: the faces of a grid cell of side h_g share one that
   // also covers their points' first moves, and a face whose point leaves it queries for
-  // itself, covering its next h_g of travel. Covers of 0.25-1 h_g measured alike; cells of
-  // 0.5 h_g and less were slower (doc/performance.md).
+  // itself, covering its next h_g of travel. Cell side and covers as measured fastest
+  // (doc/performance.md).
   const Window_groups groups(data, h_g, ConcurrencyTag());
   const double group_cover = 0.5 * h_g, face_cover = h_g;
   const Mean_shift_engine engine(data, h_g, h_n, literal);

@@ -49,8 +49,8 @@ inline std::string lower_extension(std::string format) {
 }
 
 /// all the bytes of `in`, read in blocks into a string reserved to the size when the stream
-/// can tell it (a character at a time cost a tenth of a second on a 9 MB file, and growing
-/// the string as much again).
+/// can tell it: a character at a time, and growing the string, cost several times as long
+/// (doc/performance.md, "Reading").
 inline std::string read_all_bytes(std::istream &in) {
   std::string bytes;
   const std::istream::pos_type start = in.tellg();

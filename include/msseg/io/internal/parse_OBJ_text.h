@@ -2,10 +2,10 @@
 //
 // Reading OBJ text from memory, for the files CGAL 5.5's `read_OBJ()` reads plainly: `v` lines
 // of three decimal numbers, `f` lines of indices (with optional `/vt/vn` parts) separated by
-// spaces, comments, `vt`, `vn` and grouping lines. It gives the soup that reader gives, an order
-// of magnitude faster (numbers with `std::from_chars`, correctly rounded like the `strtod`
-// behind `operator>>`). Any other line, or a file that reader would refuse, makes it give up,
-// and the caller runs CGAL's reader, whose quirks (an index read by `operator>>` into an int,
+// spaces, comments, `vt`, `vn` and grouping lines. It gives the soup that reader gives, faster
+// (doc/performance.md, "Reading"; numbers with `std::from_chars`, correctly rounded like the
+// `strtod` behind `operator>>`). Any other line, or a file that reader would refuse, makes it give
+// up, and the caller runs CGAL's reader, whose quirks (an index read by `operator>>` into an int,
 // then `ignore(256, ' ')`) stay where they are.
 #ifndef MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H
 #define MSSEG_IO_INTERNAL_PARSE_OBJ_TEXT_H

@@ -364,8 +364,8 @@ void orient_triangle_soup(std::vector<Point> &points, std::vector<Triangle> &tri
     report.actions.push_back("split " +
                              plural(report.non_manifold_vertices, "non-manifold vertex") +
                              ", adding " + plural(report.added_vertex_copies, "vertex copy"));
-  // The test of PMP::is_polygon_soup_a_polygon_mesh(), which took as long as the orientation
-  // itself on crank (0.33-0.52 s against 0.02 s; doc/robustness.md).
+  // The test of PMP::is_polygon_soup_a_polygon_mesh(), on flat arrays: CGAL's took as long as
+  // the orientation itself (doc/robustness.md).
   if (!is_oriented_manifold_triangle_soup(points.size(), triangles))
     throw std::logic_error("msseg: the oriented soup is not a polygon mesh");
 }
