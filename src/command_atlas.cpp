@@ -90,39 +90,6 @@ void add_outputs(const Atlas_options &o, Output_files &outputs) {
       outputs.add(option, *path);
 }
 
-/// segments `loaded` into `chart`, as msseg segment does; returns the number of charts.
-std::size_t segment(const Atlas_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
-                    msseg::Segmentation_statistics &stats, Progress &progress) {
-  auto chart_map =
-      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-  std::function<bool(double)> callback = [&](double p) {
-    progress.fraction(p);
-    return true;
-  };
-  namespace mp = msseg::parameters;
-  const Growth_settings &g = o.growth;
-  auto np = mp::automatic_number_of_charts(
-      g.automatic_charts,
-      mp::minimum_patch_share(
-          g.patch_share,
-          mp::literal(g.literal,
-                      mp::use_mean_shift(
-                          g.use_mean_shift,
-                          mp::maximum_growth_iterations(
-                              g.max_iterations,
-                              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(
-                                                         callback)))))));
-  try {
-    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
-        return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
-      });
-    });
-  } catch (const std::invalid_argument &e) {
-    throw Usage_error("'" + o.input + "': " + e.what());
-  }
-}
-
 /// The atlas as the writers and renderers take it: per face the UV of each corner (in the
 /// order of vertices_around_face) and the OBJ numbering.
 struct Corner_atlas {
@@ -270,20 +237,12 @@ int atlas(const Arguments &args) {
   total.start();
   io.start();
   Progress progress(quiet);
-  progress.line("reading " + o.input);
-  Loaded_mesh loaded = load_mesh(o.input);
-  for (const std::string &r : loaded.repairs)
-    if (!quiet)
-      std::cerr << "msseg atlas: repaired: " << r << "\n";
+  Loaded_mesh loaded = load_input(o, "atlas", progress);
   const double read_seconds = io.time();
 
   msseg::Segmentation_statistics seg_stats;
   std::vector<std::size_t> chart(num_faces(loaded.mesh));
-  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
-                " charts");
-  const std::size_t segments = segment(o, loaded, chart, seg_stats, progress);
-  progress.done();
+  const std::size_t segments = segment_with_options(o, loaded.mesh, chart, seg_stats, progress);
 
   progress.line("building the atlas");
   const Mesh &mesh = loaded.mesh;

@@ -152,41 +152,6 @@ std::string chart_count_note(const Segment_options &o, const Loaded_mesh &loaded
          " seeds whose charts could not grow were removed, and their faces may not take one)";
 }
 
-/// segments `loaded` into `chart`; returns the number of charts.
-std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
-                    msseg::Segmentation_statistics &stats, Progress &progress) {
-  auto chart_map =
-      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-  std::function<bool(double)> callback = [&](double p) {
-    progress.fraction(p);
-    return true;
-  };
-  namespace mp = msseg::parameters;
-  const Growth_settings &g = o.growth;
-  auto np = mp::automatic_number_of_charts(
-      g.automatic_charts,
-      mp::minimum_patch_share(
-          g.patch_share,
-          mp::literal(g.literal,
-                      mp::feature_seeding(
-                          g.feature_seeding,
-                          mp::use_mean_shift(
-                              g.use_mean_shift,
-                              mp::maximum_growth_iterations(
-                                  g.max_iterations,
-                                  mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
-                                                             .callback(callback))))))));
-  try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
-    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
-        return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
-      });
-    });
-  } catch (const std::invalid_argument &e) { // a mesh the segmentation refuses, e.g. all slivers
-    throw Usage_error("'" + o.input + "': " + e.what());
-  }
-}
-
 int segment_command(const Arguments &args) {
   Segment_options o;
   if (!parse_segment_options(args, o))
@@ -199,20 +164,12 @@ int segment_command(const Arguments &args) {
   CGAL::Real_timer io_timer;
   io_timer.start();
   Progress progress(quiet);
-  progress.line("reading " + o.input);
-  Loaded_mesh loaded = load_mesh(o.input);
-  for (const std::string &r : loaded.repairs)
-    if (!quiet)
-      std::cerr << "msseg segment: repaired: " << r << "\n";
+  Loaded_mesh loaded = load_input(o, "segment", progress);
   timings.read = io_timer.time();
 
   msseg::Segmentation_statistics stats;
   std::vector<std::size_t> chart(num_faces(loaded.mesh));
-  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
-                " charts");
-  const std::size_t count = segment(o, loaded, chart, stats, progress);
-  progress.done();
+  const std::size_t count = segment_with_options(o, loaded.mesh, chart, stats, progress);
 
   const std::string note = chart_count_note(o, loaded, count, stats);
   if (!note.empty() && !quiet)

@@ -319,4 +319,53 @@ void Progress::done() {
     std::cerr << "\n";
 }
 
+Loaded_mesh load_input(const Segmentation_options &o, const std::string &command,
+                       Progress &progress) {
+  progress.line("reading " + o.input);
+  Loaded_mesh loaded = load_mesh(o.input);
+  for (const std::string &r : loaded.repairs)
+    if (!o.output.quiet)
+      std::cerr << "msseg " << command << ": repaired: " << r << "\n";
+  return loaded;
+}
+
+std::size_t segment_with_options(const Segmentation_options &o, const Mesh &mesh,
+                                 std::vector<std::size_t> &chart,
+                                 msseg::Segmentation_statistics &stats, Progress &progress) {
+  progress.line("segmenting " + std::to_string(num_faces(mesh)) + " faces into " +
+                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
+                " charts");
+  auto chart_map = boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, mesh));
+  std::function<bool(double)> callback = [&](double p) {
+    progress.fraction(p);
+    return true;
+  };
+  namespace mp = msseg::parameters;
+  const Growth_settings &g = o.growth;
+  auto np = mp::automatic_number_of_charts(
+      g.automatic_charts,
+      mp::minimum_patch_share(
+          g.patch_share,
+          mp::literal(g.literal,
+                      mp::feature_seeding(
+                          g.feature_seeding,
+                          mp::use_mean_shift(
+                              g.use_mean_shift,
+                              mp::maximum_growth_iterations(
+                                  g.max_iterations,
+                                  mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
+                                                             .callback(callback))))))));
+  try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
+    const std::size_t count = with_bandwidths(o.bandwidths, np, [&](const auto &params) {
+      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
+        return msseg::segment_mesh(mesh, g.charts, chart_map, all);
+      });
+    });
+    progress.done();
+    return count;
+  } catch (const std::invalid_argument &e) { // a mesh the segmentation refuses, e.g. all slivers
+    throw Usage_error("'" + o.input + "': " + e.what());
+  }
+}
+
 } // namespace msseg_tool

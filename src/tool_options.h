@@ -8,8 +8,10 @@
 #include "chart_cost_option.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "mesh_io.h"
 
 #include <msseg/parameters.h>
+#include <msseg/segmentation_statistics.h>
 
 #include <boost/program_options.hpp>
 
@@ -165,6 +167,18 @@ private:
   bool quiet_, terminal_;
   int last_step_ = -1;
 };
+
+/// loads `o.input` (see `load_mesh()`), saying so on `progress` and each repair on stderr
+/// (after "msseg command: ") unless -o's --quiet.
+Loaded_mesh load_input(const Segmentation_options &o, const std::string &command,
+                       Progress &progress);
+
+/// segments `mesh` into `chart` (one id per face) with the options of `o`, as `msseg segment`
+/// does, reporting the growth on `progress`; returns the number of charts. A mesh the library
+/// refuses (all slivers) becomes a `Usage_error` naming `o.input`.
+std::size_t segment_with_options(const Segmentation_options &o, const Mesh &mesh,
+                                 std::vector<std::size_t> &chart,
+                                 msseg::Segmentation_statistics &stats, Progress &progress);
 
 } // namespace msseg_tool
 
