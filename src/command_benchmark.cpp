@@ -29,8 +29,8 @@ namespace {
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-const char *const benchmark_usage =
-    "usage: msseg benchmark PSB_DIR [--methods LIST] [--models IDS] [--distance D] [--json FILE]";
+const char *const benchmark_usage = "usage: msseg benchmark PSB_DIR [--methods LIST] [--models "
+                                    "IDS] [--chart-cost COST] [--json FILE]";
 
 // The benchmark's categories, 20 model ids each from id 1 (Spring, 261-280, has no files).
 const char *const category_names[] = {"Human", "Cup",     "Glasses", "Airplane", "Ant",
@@ -160,13 +160,14 @@ bool parse_benchmark_options(const Arguments &args, Benchmark_options &o) {
       "model and averaged (see doc/metrics.md); tables give the means per category\n"
       "and over all models, then one summary line per method. Progress goes to\n"
       "stderr.");
-  std::string methods_text = "ours,vsa,sdf", models_text, distance = "crease-concavity";
+  std::string methods_text = "ours,vsa,sdf", models_text;
+  Chart_cost_text chart_cost;
   line.visible.add_options()("help,h", "print this help and exit")(
       "methods", po::value<std::string>(&methods_text)->default_value(methods_text),
       "comma-separated methods (see 'msseg compare --help')")(
       "models", po::value<std::string>(&models_text)->value_name("IDS"),
       "only these model ids, e.g. 1-4,21 (default: every off/<id>.off)");
-  line.visible.add(method_options(o.settings, distance));
+  line.visible.add(method_options(o.settings, chart_cost));
   line.visible.add_options()(
       "json", po::value<std::string>(&o.json_path)->value_name("FILE"),
       "also write per-model, per-category and overall results as JSON to FILE");
@@ -177,7 +178,7 @@ bool parse_benchmark_options(const Arguments &args, Benchmark_options &o) {
   if (o.psb_dir.empty())
     throw Usage_error(std::string("missing PSB_DIR (") + benchmark_usage + ")");
   o.methods = parse_methods(methods_text);
-  finish_method_settings(o.settings, distance);
+  finish_method_settings(o.settings, chart_cost, line.vm);
   const fs::path root(o.psb_dir);
   if (!fs::is_directory(root / "off") || !fs::is_directory(root / "seg" / "Benchmark"))
     throw Usage_error("'" + o.psb_dir + "' is not a PSB folder (no off/ and seg/Benchmark/)");
@@ -276,7 +277,7 @@ std::string results_table(const Benchmark_options &o, Benchmark_results &results
     return std::find(o.methods.begin(), o.methods.end(), method) != o.methods.end();
   };
   if (runs("ours") || runs("ours-no-ms"))
-    out << "ours and ours-no-ms with --distance " << chart_distance_name(o.settings.distance)
+    out << "ours and ours-no-ms with --chart-cost " << chart_distance_name(o.settings.distance)
         << "\n\n";
   for (const std::string &method : o.methods) {
     out << "method " << method << " (means per model; CD over models where defined)\n"

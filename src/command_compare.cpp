@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 const char *const compare_usage =
     "usage: msseg compare MESH [--charts N] [--reference REF.seg ...] [--methods LIST] "
-    "[--distance D] [--json FILE] [--save-labels DIR]";
+    "[--chart-cost COST] [--json FILE] [--save-labels DIR]";
 
 /// the most frequent segment count among the references (the PSB's nSeg-ByModel rule), the
 /// smallest on ties.
@@ -64,7 +64,8 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
                     "each method's segmentation is also written to DIR/<method>.seg, one line\n"
                     "per input face, for 'msseg render' or 'msseg evaluate'. Methods:\n" +
                         method_descriptions());
-  std::string methods_text, distance = "crease-concavity";
+  std::string methods_text;
+  Chart_cost_text chart_cost;
   line.visible.add_options()("help,h", "print this help and exit")(
       "charts", po::value<std::size_t>(&o.charts)->value_name("N"),
       "segments asked of ours and VSA (default: the most frequent segment count of the "
@@ -73,7 +74,7 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
       "a ground-truth segmentation (repeatable); adds the PSB metrics, averaged over them")(
       "methods", po::value<std::string>(&methods_text)->value_name("LIST"),
       "comma-separated methods to run (default: all)");
-  line.visible.add(method_options(o.settings, distance));
+  line.visible.add(method_options(o.settings, chart_cost));
   line.visible.add_options()("sharp-angle",
                              po::value<double>(&o.settings.sharp_angle)->default_value(60),
                              "dihedral angle in degrees above which sharp_edges_segmentation cuts")(
@@ -91,7 +92,7 @@ bool parse_compare_options(const Arguments &args, Compare_options &o) {
     throw Usage_error(std::string("missing MESH (") + compare_usage + ")");
   if (line.vm.count("charts") && o.charts == 0)
     throw Usage_error("--charts must be at least 1");
-  finish_method_settings(o.settings, distance);
+  finish_method_settings(o.settings, chart_cost, line.vm);
   if (!(o.settings.sharp_angle > 0 && o.settings.sharp_angle < 180))
     throw Usage_error("--sharp-angle must be in (0, 180)");
   o.methods = methods_text.empty() ? method_names() : parse_methods(methods_text);
@@ -125,7 +126,7 @@ std::string table_head(const Compare_options &o, const Loaded_mesh &loaded,
   table << "mesh " << o.mesh_path << ": " << loaded.input_face_to_face.size() << " faces; "
         << o.settings.charts << " charts asked of ours and vsa";
   if (o.settings.distance != Chart_distance::crease_concavity)
-    table << "; ours with --distance " << chart_distance_name(o.settings.distance);
+    table << "; ours with --chart-cost " << chart_distance_name(o.settings.distance);
   if (references > 0)
     table << "; metrics averaged over " << references
           << (references == 1 ? " reference" : " references");

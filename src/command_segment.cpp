@@ -119,7 +119,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                       {"hg", s.geometric_bandwidth},
                       {"hg_absolute", s.geometric_bandwidth_absolute},
                       {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(o.growth.chart_distance)},
+                      {"distance", chart_distance_name(o.growth.chart_cost)},
                       {"mean_shift", o.growth.use_mean_shift},
                       {"literal", o.growth.literal},
                       {"seeding", o.growth.seeding},

@@ -86,7 +86,7 @@ const std::vector<std::string> &method_names() {
 std::string method_descriptions() {
   return "  ours        mean-shift filtered normals, then chart growth (msseg segment)\n"
          "  ours-no-ms  the same on the raw face normals (the paper's ablation)\n"
-         "              (both with the chart distance of --distance)\n"
+         "              (both with the chart cost of --chart-cost)\n"
          "  ours-mcgim  chart growth with MCGIM's edge cost (Sander et al. 2003)\n"
          "  vsa         CGAL Variational_shape_approximation: L21 metric, hierarchical\n"
          "              seeding, relaxation, region teleportation\n"

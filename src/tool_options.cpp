@@ -102,10 +102,6 @@ po::options_description growth_options(Growth_settings &g) {
       ("patch-share", po::value(&g.patch_share)->default_value(g.patch_share, to_text(g.patch_share)),
        "with --charts auto: the smallest patch that counts as a chart, a share in (0, 1] of "
        "the mean chart area of --max-charts charts; smaller gives more, finer charts")
-      ("distance", po::value(&g.distance)->default_value(g.distance),
-       "chart distance: crease-concavity (creases beyond the noise, then concave turning), "
-       "feature (the paper's eq. 3; the default under --literal), crease (squared normal "
-       "difference), mcgim (eq. 4) or auto (crease on CAD-like meshes, else feature)")
       ("no-mean-shift", "grow charts on the raw face normals")
       ("literal", "follow the paper to the letter: plain mean, no pruning, no seed repair, the "
        "paper's seeding")
@@ -117,6 +113,9 @@ po::options_description growth_options(Growth_settings &g) {
       ("max-iterations", po::value(&g.max_iterations)->default_value(g.max_iterations),
        "limit on Lloyd iterations once all seeds are placed");
   // clang-format on
+  add_chart_cost_options(options, g.chart_cost_text,
+                         "the edge cost of chart growth; feature "
+                         "under --literal");
   return options;
 }
 
@@ -153,30 +152,52 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
   g.literal = vm.count("literal") > 0;
   g.use_mean_shift = vm.count("no-mean-shift") == 0;
   parse_chart_count(g, vm);
-  if (g.literal && vm["distance"].defaulted())
-    g.distance = "feature"; // the paper to the letter, its eq. 3 included
   if (g.literal && vm["seeding"].defaulted())
     g.seeding = "paper";
   if (g.seeding != "features" && g.seeding != "paper")
     throw Usage_error("--seeding must be features or paper, not '" + g.seeding + "'");
   g.feature_seeding = g.seeding == "features";
-  g.chart_distance = parse_chart_distance(g.distance);
+  // the paper to the letter, its eq. 3 included
+  const Chart_distance fallback =
+      g.literal ? Chart_distance::feature : parse_chart_distance(g.chart_cost_text.name);
+  g.chart_cost = chart_cost_given(g.chart_cost_text, vm, fallback, true);
 }
 
-po::options_description method_options(Method_settings &s, std::string &distance) {
+void add_chart_cost_options(po::options_description &options, Chart_cost_text &text,
+                            const std::string &help) {
+  options.add_options()("chart-cost",
+                        po::value(&text.name)->default_value(text.name)->value_name("COST"),
+                        (help + ": " + chart_cost_names(true, true)).c_str())(
+      "distance", po::value(&text.alias)->value_name("COST"),
+      "the same as --chart-cost (its earlier name)");
+}
+
+Chart_distance chart_cost_given(const Chart_cost_text &text, const po::variables_map &vm,
+                                Chart_distance fallback, bool allow_mcgim) {
+  const bool named = !vm["chart-cost"].defaulted();
+  if (vm.count("distance") > 0) {
+    if (named)
+      throw Usage_error("--distance is --chart-cost's earlier name: give one of them");
+    return parse_chart_distance(text.alias, allow_mcgim);
+  }
+  return named ? parse_chart_distance(text.name, allow_mcgim) : fallback;
+}
+
+po::options_description method_options(Method_settings &s, Chart_cost_text &chart_cost) {
   po::options_description options;
   options.add_options()("sdf-clusters", po::value<std::size_t>(&s.sdf_clusters)->default_value(5),
-                        "number of SDF clusters of CGAL's SDF segmentation")(
-      "distance", po::value<std::string>(&distance)->default_value(distance)->value_name("D"),
-      "chart distance of ours and ours-no-ms: crease-concavity (the default), feature "
-      "(eq. 3), crease (squared normal difference) or auto (see 'msseg segment --help')");
+                        "number of SDF clusters of CGAL's SDF segmentation");
+  add_chart_cost_options(options, chart_cost,
+                         "the edge cost of ours and ours-no-ms (ours-mcgim runs mcgim)");
   return options;
 }
 
-void finish_method_settings(Method_settings &s, const std::string &distance) {
+void finish_method_settings(Method_settings &s, const Chart_cost_text &chart_cost,
+                            const po::variables_map &vm) {
   if (s.sdf_clusters < 2)
     throw Usage_error("--sdf-clusters must be at least 2");
-  s.distance = parse_chart_distance(distance, false);
+  s.distance =
+      chart_cost_given(chart_cost, vm, parse_chart_distance(chart_cost.name, false), false);
 }
 
 po::options_description mesh_output_options(Mesh_output &o, const std::string &formats) {
@@ -357,7 +378,7 @@ std::size_t segment_with_options(const Segmentation_options &o, const Mesh &mesh
                                                              .callback(callback))))))));
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     const std::size_t count = with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
+      return run_with_chart_cost(g.chart_cost, params, [&](const auto &all) {
         return msseg::segment_mesh(mesh, g.charts, chart_map, all);
       });
     });

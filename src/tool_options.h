@@ -74,15 +74,31 @@ auto with_bandwidths(const Bandwidths &b, const NamedParameters &np, F &&f) {
   return f(np);
 }
 
+/// --chart-cost and its earlier name --distance, as given.
+struct Chart_cost_text {
+  std::string name = "crease-concavity"; ///< --chart-cost
+  std::string alias;                     ///< --distance
+};
+/// adds --chart-cost (`help` says what it applies to) and --distance, read into `text`.
+void add_chart_cost_options(boost::program_options::options_description &options,
+                            Chart_cost_text &text, const std::string &help);
+/// the model named by --chart-cost or --distance, `fallback` when neither is given; throws
+/// `Usage_error` when both are given or the name is none of the table's
+/// (`chart_cost_names()`; `allow_mcgim` as `parse_chart_distance()`'s).
+Chart_distance chart_cost_given(const Chart_cost_text &text,
+                                const boost::program_options::variables_map &vm,
+                                Chart_distance fallback, bool allow_mcgim);
+
 /// The options of chart growth.
 struct Growth_settings {
-  std::size_t charts = 20;                   ///< N_c, or its upper bound when `automatic_charts`
-  std::string charts_text = "20";            ///< --charts as given: a count or "auto"
-  bool automatic_charts = false;             ///< --charts auto
-  std::size_t max_charts = 0;                ///< --max-charts; set to the library's default
-  double patch_share = 0;                    ///< --patch-share; set to the library's default
-  std::string distance = "crease-concavity"; ///< `feature` under --literal unless given
-  Chart_distance chart_distance = Chart_distance::crease_concavity; ///< `distance`, parsed
+  std::size_t charts = 20;        ///< N_c, or its upper bound when `automatic_charts`
+  std::string charts_text = "20"; ///< --charts as given: a count or "auto"
+  bool automatic_charts = false;  ///< --charts auto
+  std::size_t max_charts = 0;     ///< --max-charts; set to the library's default
+  double patch_share = 0;         ///< --patch-share; set to the library's default
+  Chart_cost_text chart_cost_text;
+  /// `chart_cost_text`, parsed: `feature` under --literal unless given
+  Chart_distance chart_cost = Chart_distance::crease_concavity;
   bool literal = false, use_mean_shift = true;
   std::string seeding = "features"; ///< `paper` under --literal unless given
   bool feature_seeding = true;      ///< `seeding`, parsed
@@ -94,12 +110,13 @@ boost::program_options::options_description growth_options(Growth_settings &g);
 void finish_growth_settings(Growth_settings &g, const boost::program_options::variables_map &vm);
 
 struct Method_settings;
-/// --sdf-clusters and --distance of the methods compare and benchmark run; `distance` gets
-/// the name given, for `finish_method_settings`.
+/// --sdf-clusters and --chart-cost of the methods compare and benchmark run; `chart_cost`
+/// gets the name given, for `finish_method_settings`.
 boost::program_options::options_description method_options(Method_settings &s,
-                                                           std::string &distance);
-/// checks `s` and sets its distance from `distance`; throws `Usage_error`.
-void finish_method_settings(Method_settings &s, const std::string &distance);
+                                                           Chart_cost_text &chart_cost);
+/// checks `s` and sets its chart cost from `chart_cost`; throws `Usage_error`.
+void finish_method_settings(Method_settings &s, const Chart_cost_text &chart_cost,
+                            const boost::program_options::variables_map &vm);
 
 /// The written mesh: -o, --ascii and --quiet.
 struct Mesh_output {

@@ -217,7 +217,7 @@ BOOST_AUTO_TEST_CASE(compare_distance_option) {
   const Run run = files.compare(files.path("cube.off") + " --charts 6 --methods ours" +
                                 " --distance crease --save-labels " + files.path("crease"));
   BOOST_TEST_REQUIRE(run.status == 0, run.err);
-  BOOST_TEST(run.out.find("ours with --distance crease") != std::string::npos, run.out);
+  BOOST_TEST(run.out.find("ours with --chart-cost crease") != std::string::npos, run.out);
   const std::vector<long> seg = read_labels(files.path("crease") + "/ours.seg");
   BOOST_TEST(seg.size() == 192u);
   BOOST_TEST(same_partition(seg, read_labels(files.path("sides.seg"))));
@@ -274,10 +274,10 @@ BOOST_AUTO_TEST_CASE(benchmark_on_a_one_model_folder) {
   const std::string tool = std::string("'") + MSSEG_TOOL_PATH + "' benchmark " + psb.string();
   const std::string out = files.path("bench.txt");
   int raw = std::system(
-      (tool + " --methods ours,sharp --distance crease >'" + out + "' 2>/dev/null").c_str());
+      (tool + " --methods ours,sharp --chart-cost crease >'" + out + "' 2>/dev/null").c_str());
   BOOST_TEST_REQUIRE((WIFEXITED(raw) && WEXITSTATUS(raw) == 0));
   const std::string text = Files::read(out);
-  BOOST_TEST(text.find("ours and ours-no-ms with --distance crease") != std::string::npos, text);
+  BOOST_TEST(text.find("ours and ours-no-ms with --chart-cost crease") != std::string::npos, text);
   // The overall table's rows: method, models, seconds, segments, CD, HD, ...
   const std::size_t overall = text.find("overall\n");
   BOOST_TEST_REQUIRE(overall != std::string::npos, text);

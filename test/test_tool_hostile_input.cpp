@@ -353,14 +353,25 @@ BOOST_AUTO_TEST_CASE(repairable_input_gives_the_documented_result) {
   for (const char *options :
        {"--hg 0.5 --hn 0.5", "--literal", "--no-mean-shift", "--distance mcgim"})
     expect_success(box, triangle, options, 1, std::string("single triangle ") + options);
-  // The chart cost recorded: the default, the paper's eq. 3 under --literal unless one is given.
+  // The chart cost recorded: the default, the paper's eq. 3 under --literal unless one is given
+  // (by --chart-cost or its earlier name --distance).
   for (const auto &[options, distance] : std::vector<std::pair<std::string, std::string>>{
            {"", "crease-concavity"},
            {"--literal", "feature"},
+           {"--chart-cost mcgim", "mcgim"},
+           {"--distance auto", "auto"},
+           {"--literal --chart-cost crease", "crease"},
            {"--literal --distance crease", "crease"}}) {
     json = expect_success(box, triangle, options, 1, "single triangle " + options);
     BOOST_TEST(json["parameters"]["distance"].get<std::string>() == distance, options);
   }
+  const std::string to_triangle = quote(triangle) + " -o " + quote(box.out("t.ply")) + " --quiet ";
+  expect_error(box.segment(to_triangle + "--chart-cost crease --distance crease"),
+               "--distance is --chart-cost's earlier name: give one of them", "both names");
+  expect_error(box.segment(to_triangle + "--distance creases"),
+               "--chart-cost must be crease-concavity, feature, crease, mcgim or auto, not "
+               "'creases'",
+               "a cost by no name");
 
   // a triangle in OBJ, STL and PLY
   expect_success(box, box.write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "", 1,

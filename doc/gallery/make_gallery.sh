@@ -46,7 +46,7 @@ for row in "${comparisons[@]}"; do
   mesh="$meshes/$file"
   say "$name: ours, mcgim$([ $vsa = yes ] && echo ', vsa') with N_c = $charts"
   segment "$name-ours" "$mesh" "$charts"
-  segment "$name-mcgim" "$mesh" "$charts" --distance mcgim --no-mean-shift
+  segment "$name-mcgim" "$mesh" "$charts" --chart-cost mcgim --no-mean-shift
   panels=("$work/$name-ours.seg" "$work/$name-mcgim.seg")
   size=600x300
   if [ $vsa = yes ]; then
@@ -63,7 +63,7 @@ done
 # 2a. A noisy mechanical part: the default chart cost against the paper's eq. 3. The noise is
 #     uniform in a ball of 0.3 mean edges per vertex (fixed seed), written as OFF with Python.
 noisy="$work/fandisk-noisy.off"
-say "noisy fandisk: default against --distance feature"
+say "noisy fandisk: default against --chart-cost feature"
 python3 - "$meshes/fandisk.off" "$noisy" <<'PY'
 import math, random, sys
 words = open(sys.argv[1]).read().split()
@@ -86,7 +86,7 @@ with open(sys.argv[2], "w") as out:
         out.write("3 " + " ".join(f) + "\n")
 PY
 segment noisy-default "$noisy" 12
-segment noisy-feature "$noisy" 12 --distance feature
+segment noisy-feature "$noisy" 12 --chart-cost feature
 "$msseg" render "$noisy" "$work/noisy-feature.seg" "$work/noisy-default.seg" \
   -o "$gallery/default_noisy_fandisk.png" --views -1,0.5,-1 --up 0,1,0 --size 600x300
 
@@ -139,7 +139,7 @@ lines on chart boundaries and silhouettes (see \`doc/rendering.md\`).
 ## Ours, MCGIM and VSA at the same number of charts (the paper's Figure 6)
 
 Left: ours (\`msseg segment\`, default bandwidths). Second: MCGIM's edge cost on the raw
-face normals (\`--distance mcgim --no-mean-shift\`). $vsa_note
+face normals (\`--chart-cost mcgim --no-mean-shift\`). $vsa_note
 
 | picture | mesh | N_c |
 |---|---|---|
@@ -154,7 +154,7 @@ face normals (\`--distance mcgim --no-mean-shift\`). $vsa_note
 
 fandisk.off with every vertex moved uniformly in a ball of 0.3 mean edges, N_c = 12 (its crease
 patches, as in `test_segment_fandisk`), seen from below the fan. Left: the
-paper's eq. 3 (\`--distance feature\`, the previous default): it adds up the turning of the
+paper's eq. 3 (\`--chart-cost feature\`, the previous default): it adds up the turning of the
 curved faces and cuts them, leaving crease-bounded faces without a chart. Right: the default,
 \`crease-concavity\` (\`doc/manual.md\`, "The default chart cost"), whose charts follow the
 creases.
