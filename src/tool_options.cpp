@@ -113,9 +113,8 @@ po::options_description growth_options(Growth_settings &g) {
       ("max-iterations", po::value(&g.max_iterations)->default_value(g.max_iterations),
        "limit on Lloyd iterations once all seeds are placed");
   // clang-format on
-  add_chart_cost_options(options, g.chart_cost_text,
-                         "the edge cost of chart growth; feature "
-                         "under --literal");
+  add_chart_cost_options(options, g.chart_cost_text, "the edge cost of chart growth",
+                         "; feature is the default under --literal");
   return options;
 }
 
@@ -164,10 +163,10 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
 }
 
 void add_chart_cost_options(po::options_description &options, Chart_cost_text &text,
-                            const std::string &help) {
+                            const std::string &help, const std::string &note) {
   options.add_options()("chart-cost",
                         po::value(&text.name)->default_value(text.name)->value_name("COST"),
-                        (help + ": " + chart_cost_names(true, true)).c_str())(
+                        (help + ": " + chart_cost_names(true, true) + note).c_str())(
       "distance", po::value(&text.alias)->value_name("COST"),
       "the same as --chart-cost (its earlier name)");
 }
@@ -187,8 +186,8 @@ po::options_description method_options(Method_settings &s, Chart_cost_text &char
   po::options_description options;
   options.add_options()("sdf-clusters", po::value<std::size_t>(&s.sdf_clusters)->default_value(5),
                         "number of SDF clusters of CGAL's SDF segmentation");
-  add_chart_cost_options(options, chart_cost,
-                         "the edge cost of ours and ours-no-ms (ours-mcgim runs mcgim)");
+  add_chart_cost_options(options, chart_cost, "the edge cost of ours and ours-no-ms",
+                         " (ours-mcgim runs mcgim)");
   return options;
 }
 

@@ -79,9 +79,10 @@ struct Chart_cost_text {
   std::string name = "crease-concavity"; ///< --chart-cost
   std::string alias;                     ///< --distance
 };
-/// adds --chart-cost (`help` says what it applies to) and --distance, read into `text`.
+/// adds --chart-cost (its help: `help`, the names, `note`) and --distance, read into `text`.
 void add_chart_cost_options(boost::program_options::options_description &options,
-                            Chart_cost_text &text, const std::string &help);
+                            Chart_cost_text &text, const std::string &help,
+                            const std::string &note);
 /// the model named by --chart-cost or --distance, `fallback` when neither is given; throws
 /// `Usage_error` when both are given or the name is none of the table's
 /// (`chart_cost_names()`; `allow_mcgim` as `parse_chart_distance()`'s).
