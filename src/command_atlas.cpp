@@ -35,12 +35,8 @@ namespace {
 namespace po = boost::program_options;
 
 /// Everything `msseg atlas` reads from its command line.
-struct Atlas_options {
-  std::string input, png, checker, method = "lscm";
-  Bandwidths bandwidths;
-  Growth_settings growth;
-  Mesh_output output;
-  Run_settings run;
+struct Atlas_options : Segmentation_options {
+  std::string png, checker, method = "lscm";
   int resolution = msseg::Atlas_defaults::resolution;
   int gutter = msseg::Atlas_defaults::gutter;
   double max_stretch = msseg::Atlas_defaults::maximum_stretch;
@@ -56,12 +52,7 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
       "to a disk, flattens it (LSCM with a free boundary, or ARAP), splits charts with flipped\n"
       "or overlapping triangles or stretch above --max-stretch, and packs the charts into the\n"
       "unit square. OUT.obj holds the positions bit for bit, the UVs (vt) and f v/vt.");
-  line.visible.add_options()("help,h", "print this help and exit");
-  line.visible.add(mesh_output_options(o.output, ".obj"))
-      .add(growth_options(o.growth))
-      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
-                                           "edges where larger, at most 0.8"))
-      .add(run_options(o.run));
+  add_segmentation_options(line, o, ".obj");
   po::options_description atlas("atlas");
   atlas.add_options()("resolution", po::value(&o.resolution)->default_value(o.resolution),
                       "the atlas's side in texels")(
@@ -74,22 +65,8 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
       "png", po::value(&o.png), "draw the UV layout, charts coloured as in segment")(
       "checker", po::value(&o.checker), "render the mesh with a checkerboard through the UVs");
   line.visible.add(atlas);
-  line.hidden.add_options()("input", po::value(&o.input));
-  line.positional.add("input", 1);
-  reject_negative_values(args, {{"--charts", "-n"},
-                                {"--seed", ""},
-                                {"--threads", ""},
-                                {"--max-iterations", ""},
-                                {"--max-charts", ""}});
-  if (!line.parse(args))
+  if (!parse_segmentation_options(line, args, o, "atlas", "OUT.obj", {".obj"}))
     return false;
-  finish_mesh_output(o.output, line.vm);
-  if (o.input.empty())
-    throw Usage_error("missing INPUT mesh (see 'msseg atlas --help')");
-  if (o.output.path.empty())
-    throw Usage_error("missing -o OUT.obj (see 'msseg atlas --help')");
-  if (extension_of(o.output.path) != ".obj")
-    throw Usage_error("OUTPUT must end in .obj, not '" + o.output.path + "'");
   if (o.method != "lscm" && o.method != "arap")
     throw Usage_error("--method must be lscm or arap, not '" + o.method + "'");
   if (o.gutter < 0)
@@ -98,14 +75,8 @@ bool parse_atlas_options(const Arguments &args, Atlas_options &o) {
     throw Usage_error("--resolution must be above twice the gutter and at most 65536");
   if (!(o.max_stretch >= 1))
     throw Usage_error("--max-stretch must be at least 1");
-  finish_growth_settings(o.growth, line.vm);
-  check_run_settings(o.run);
-  check_bandwidths(o.bandwidths);
-  for (const auto &[option, path] :
-       {std::pair{"--png", &o.png}, std::pair{"--checker", &o.checker}})
-    if (!path->empty() && extension_of(*path) != ".png")
-      throw Usage_error(std::string(option) + " must end in .png (it writes PNG only), not '" +
-                        *path + "'");
+  check_png_path("--png", o.png);
+  check_png_path("--checker", o.checker);
   return true;
 }
 
@@ -117,39 +88,6 @@ void add_outputs(const Atlas_options &o, Output_files &outputs) {
         std::pair{"--checker", &o.checker}})
     if (!path->empty())
       outputs.add(option, *path);
-}
-
-/// segments `loaded` into `chart`, as msseg segment does; returns the number of charts.
-std::size_t segment(const Atlas_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
-                    msseg::Segmentation_statistics &stats, Progress &progress) {
-  auto chart_map =
-      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-  std::function<bool(double)> callback = [&](double p) {
-    progress.fraction(p);
-    return true;
-  };
-  namespace mp = msseg::parameters;
-  const Growth_settings &g = o.growth;
-  auto np = mp::automatic_number_of_charts(
-      g.automatic_charts,
-      mp::minimum_patch_share(
-          g.patch_share,
-          mp::literal(g.literal,
-                      mp::use_mean_shift(
-                          g.use_mean_shift,
-                          mp::maximum_growth_iterations(
-                              g.max_iterations,
-                              mp::statistics(&stats, CGAL::parameters::random_seed(g.seed).callback(
-                                                         callback)))))));
-  try {
-    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
-        return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
-      });
-    });
-  } catch (const std::invalid_argument &e) {
-    throw Usage_error("'" + o.input + "': " + e.what());
-  }
 }
 
 /// The atlas as the writers and renderers take it: per face the UV of each corner (in the
@@ -275,7 +213,7 @@ statistics_json(const Atlas_options &o, const Loaded_mesh &loaded, std::size_t s
   js["parameters"] = {{"charts", charts},
                       {"hg", s.geometric_bandwidth},
                       {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(o.growth.chart_distance)},
+                      {"distance", chart_distance_name(o.growth.chart_cost)},
                       {"seed", o.growth.seed},
                       {"threads", o.run.threads},
                       {"method", o.method},
@@ -299,20 +237,12 @@ int atlas(const Arguments &args) {
   total.start();
   io.start();
   Progress progress(quiet);
-  progress.line("reading " + o.input);
-  Loaded_mesh loaded = load_mesh(o.input);
-  for (const std::string &r : loaded.repairs)
-    if (!quiet)
-      std::cerr << "msseg atlas: repaired: " << r << "\n";
+  Loaded_mesh loaded = load_input(o, "atlas", progress);
   const double read_seconds = io.time();
 
   msseg::Segmentation_statistics seg_stats;
   std::vector<std::size_t> chart(num_faces(loaded.mesh));
-  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
-                " charts");
-  const std::size_t segments = segment(o, loaded, chart, seg_stats, progress);
-  progress.done();
+  const std::size_t segments = segment_with_options(o, loaded.mesh, chart, seg_stats, progress);
 
   progress.line("building the atlas");
   const Mesh &mesh = loaded.mesh;

@@ -27,12 +27,8 @@ namespace {
 namespace po = boost::program_options;
 
 /// Everything `msseg segment` reads from its command line.
-struct Segment_options {
-  std::string input, labels, png;
-  Bandwidths bandwidths;
-  Growth_settings growth;
-  Mesh_output output;
-  Run_settings run;
+struct Segment_options : Segmentation_options {
+  std::string labels, png;
 };
 
 /// parses and checks `args`; returns false on --help.
@@ -42,39 +38,15 @@ bool parse_segment_options(const Arguments &args, Segment_options &o) {
       "Cuts a triangle mesh into charts: mean-shift filtering of the face normals, then\n"
       "iterated region growing (Yamauchi et al. 2005). OUTPUT is .ply (face colours and an int\n"
       "property 'chart'; binary unless --ascii) or .off (face colours).");
-  line.visible.add_options()("help,h", "print this help and exit");
-  line.visible.add(mesh_output_options(o.output, ".ply or .off"))
-      .add(growth_options(o.growth))
-      .add(bandwidth_options(o.bandwidths, "0.3, or 1.5 x the median normal difference across "
-                                           "edges where larger, at most 0.8"))
-      .add(run_options(o.run));
+  add_segmentation_options(line, o, ".ply or .off");
   po::options_description more_output;
   more_output.add_options()("labels", po::value(&o.labels),
                             "write one chart id per input face (PSB .seg format)")(
       "png", po::value(&o.png), "also render the charts to this PNG image");
   line.visible.add(more_output);
-  line.hidden.add_options()("input", po::value(&o.input));
-  line.positional.add("input", 1);
-  reject_negative_values(args, {{"--charts", "-n"},
-                                {"--seed", ""},
-                                {"--threads", ""},
-                                {"--max-iterations", ""},
-                                {"--max-charts", ""}});
-  if (!line.parse(args))
+  if (!parse_segmentation_options(line, args, o, "segment", "OUTPUT", {".ply", ".off"}))
     return false;
-  finish_mesh_output(o.output, line.vm);
-  if (o.input.empty())
-    throw Usage_error("missing INPUT mesh (see 'msseg segment --help')");
-  if (o.output.path.empty())
-    throw Usage_error("missing -o OUTPUT (see 'msseg segment --help')");
-  const std::string ext = extension_of(o.output.path);
-  if (ext != ".ply" && ext != ".off")
-    throw Usage_error("OUTPUT must end in .ply or .off, not '" + o.output.path + "'");
-  finish_growth_settings(o.growth, line.vm);
-  check_run_settings(o.run);
-  check_bandwidths(o.bandwidths);
-  if (!o.png.empty() && extension_of(o.png) != ".png")
-    throw Usage_error("--png must end in .png (it writes PNG only), not '" + o.png + "'");
+  check_png_path("--png", o.png);
   return true;
 }
 
@@ -147,7 +119,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
                       {"hg", s.geometric_bandwidth},
                       {"hg_absolute", s.geometric_bandwidth_absolute},
                       {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(o.growth.chart_distance)},
+                      {"distance", chart_distance_name(o.growth.chart_cost)},
                       {"mean_shift", o.growth.use_mean_shift},
                       {"literal", o.growth.literal},
                       {"seeding", o.growth.seeding},
@@ -180,41 +152,6 @@ std::string chart_count_note(const Segment_options &o, const Loaded_mesh &loaded
          " seeds whose charts could not grow were removed, and their faces may not take one)";
 }
 
-/// segments `loaded` into `chart`; returns the number of charts.
-std::size_t segment(const Segment_options &o, Loaded_mesh &loaded, std::vector<std::size_t> &chart,
-                    msseg::Segmentation_statistics &stats, Progress &progress) {
-  auto chart_map =
-      boost::make_iterator_property_map(chart.begin(), get(CGAL::face_index, loaded.mesh));
-  std::function<bool(double)> callback = [&](double p) {
-    progress.fraction(p);
-    return true;
-  };
-  namespace mp = msseg::parameters;
-  const Growth_settings &g = o.growth;
-  auto np = mp::automatic_number_of_charts(
-      g.automatic_charts,
-      mp::minimum_patch_share(
-          g.patch_share,
-          mp::literal(g.literal,
-                      mp::feature_seeding(
-                          g.feature_seeding,
-                          mp::use_mean_shift(
-                              g.use_mean_shift,
-                              mp::maximum_growth_iterations(
-                                  g.max_iterations,
-                                  mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
-                                                             .callback(callback))))))));
-  try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
-    return with_bandwidths(o.bandwidths, np, [&](const auto &params) {
-      return run_with_chart_cost(g.chart_distance, params, [&](const auto &all) {
-        return msseg::segment_mesh(loaded.mesh, g.charts, chart_map, all);
-      });
-    });
-  } catch (const std::invalid_argument &e) { // a mesh the segmentation refuses, e.g. all slivers
-    throw Usage_error("'" + o.input + "': " + e.what());
-  }
-}
-
 int segment_command(const Arguments &args) {
   Segment_options o;
   if (!parse_segment_options(args, o))
@@ -227,20 +164,12 @@ int segment_command(const Arguments &args) {
   CGAL::Real_timer io_timer;
   io_timer.start();
   Progress progress(quiet);
-  progress.line("reading " + o.input);
-  Loaded_mesh loaded = load_mesh(o.input);
-  for (const std::string &r : loaded.repairs)
-    if (!quiet)
-      std::cerr << "msseg segment: repaired: " << r << "\n";
+  Loaded_mesh loaded = load_input(o, "segment", progress);
   timings.read = io_timer.time();
 
   msseg::Segmentation_statistics stats;
   std::vector<std::size_t> chart(num_faces(loaded.mesh));
-  progress.line("segmenting " + std::to_string(num_faces(loaded.mesh)) + " faces into " +
-                (o.growth.automatic_charts ? "at most " : "") + std::to_string(o.growth.charts) +
-                " charts");
-  const std::size_t count = segment(o, loaded, chart, stats, progress);
-  progress.done();
+  const std::size_t count = segment_with_options(o, loaded.mesh, chart, stats, progress);
 
   const std::string note = chart_count_note(o, loaded, count, stats);
   if (!note.empty() && !quiet)

@@ -8,8 +8,10 @@
 #include "chart_cost_option.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "mesh_io.h"
 
 #include <msseg/parameters.h>
+#include <msseg/segmentation_statistics.h>
 
 #include <boost/program_options.hpp>
 
@@ -72,15 +74,32 @@ auto with_bandwidths(const Bandwidths &b, const NamedParameters &np, F &&f) {
   return f(np);
 }
 
+/// --chart-cost and its earlier name --distance, as given.
+struct Chart_cost_text {
+  std::string name = "crease-concavity"; ///< --chart-cost
+  std::string alias;                     ///< --distance
+};
+/// adds --chart-cost (its help: `help`, the names, `note`) and --distance, read into `text`.
+void add_chart_cost_options(boost::program_options::options_description &options,
+                            Chart_cost_text &text, const std::string &help,
+                            const std::string &note);
+/// the model named by --chart-cost or --distance, `fallback` when neither is given; throws
+/// `Usage_error` when both are given or the name is none of the table's
+/// (`chart_cost_names()`; `allow_mcgim` as `parse_chart_distance()`'s).
+Chart_distance chart_cost_given(const Chart_cost_text &text,
+                                const boost::program_options::variables_map &vm,
+                                Chart_distance fallback, bool allow_mcgim);
+
 /// The options of chart growth.
 struct Growth_settings {
-  std::size_t charts = 20;                   ///< N_c, or its upper bound when `automatic_charts`
-  std::string charts_text = "20";            ///< --charts as given: a count or "auto"
-  bool automatic_charts = false;             ///< --charts auto
-  std::size_t max_charts = 0;                ///< --max-charts; set to the library's default
-  double patch_share = 0;                    ///< --patch-share; set to the library's default
-  std::string distance = "crease-concavity"; ///< `feature` under --literal unless given
-  Chart_distance chart_distance = Chart_distance::crease_concavity; ///< `distance`, parsed
+  std::size_t charts = 20;        ///< N_c, or its upper bound when `automatic_charts`
+  std::string charts_text = "20"; ///< --charts as given: a count or "auto"
+  bool automatic_charts = false;  ///< --charts auto
+  std::size_t max_charts = 0;     ///< --max-charts; set to the library's default
+  double patch_share = 0;         ///< --patch-share; set to the library's default
+  Chart_cost_text chart_cost_text;
+  /// `chart_cost_text`, parsed: `feature` under --literal unless given
+  Chart_distance chart_cost = Chart_distance::crease_concavity;
   bool literal = false, use_mean_shift = true;
   std::string seeding = "features"; ///< `paper` under --literal unless given
   bool feature_seeding = true;      ///< `seeding`, parsed
@@ -92,12 +111,13 @@ boost::program_options::options_description growth_options(Growth_settings &g);
 void finish_growth_settings(Growth_settings &g, const boost::program_options::variables_map &vm);
 
 struct Method_settings;
-/// --sdf-clusters and --distance of the methods compare and benchmark run; `distance` gets
-/// the name given, for `finish_method_settings`.
+/// --sdf-clusters and --chart-cost of the methods compare and benchmark run; `chart_cost`
+/// gets the name given, for `finish_method_settings`.
 boost::program_options::options_description method_options(Method_settings &s,
-                                                           std::string &distance);
-/// checks `s` and sets its distance from `distance`; throws `Usage_error`.
-void finish_method_settings(Method_settings &s, const std::string &distance);
+                                                           Chart_cost_text &chart_cost);
+/// checks `s` and sets its chart cost from `chart_cost`; throws `Usage_error`.
+void finish_method_settings(Method_settings &s, const Chart_cost_text &chart_cost,
+                            const boost::program_options::variables_map &vm);
 
 /// The written mesh: -o, --ascii and --quiet.
 struct Mesh_output {
@@ -117,6 +137,30 @@ struct Run_settings {
 boost::program_options::options_description run_options(Run_settings &r);
 /// throws `Usage_error` for too many threads.
 void check_run_settings(const Run_settings &r);
+
+/// What `msseg segment` and `msseg atlas` read alike: INPUT, -o, and the options of the
+/// segmentation (chart growth, the bandwidths, --threads and --stats).
+struct Segmentation_options {
+  std::string input;
+  Mesh_output output;
+  Growth_settings growth;
+  Bandwidths bandwidths;
+  Run_settings run;
+};
+/// adds to `line` --help, -o (`formats` names its extensions in the help), the growth,
+/// bandwidth and run options, and the positional INPUT, all read into `o`.
+void add_segmentation_options(Command_line &line, Segmentation_options &o,
+                              const std::string &formats);
+/// parses `args` with `line` (see `Command_line::parse`) and checks what
+/// `add_segmentation_options` added: INPUT and -o given (the messages call -o's value
+/// `output_name` and point to `msseg command --help`), -o ending in one of `extensions`, the
+/// growth, run and bandwidth options. Returns false on --help; throws `Usage_error`.
+bool parse_segmentation_options(Command_line &line, const Arguments &args, Segmentation_options &o,
+                                const std::string &command, const std::string &output_name,
+                                const std::vector<std::string> &extensions);
+
+/// throws `Usage_error` unless `path` is empty or ends in .png (`option` writes PNG only).
+void check_png_path(const std::string &option, const std::string &path);
 
 /// Boost.Program_options reads "-3" into an unsigned option as 2^64 - 3 (lexical_cast wraps):
 /// throws `Usage_error` when one of the unsigned options `names` (long, short) is negative.
@@ -141,6 +185,18 @@ private:
   bool quiet_, terminal_;
   int last_step_ = -1;
 };
+
+/// loads `o.input` (see `load_mesh()`), saying so on `progress` and each repair on stderr
+/// (after "msseg command: ") unless -o's --quiet.
+Loaded_mesh load_input(const Segmentation_options &o, const std::string &command,
+                       Progress &progress);
+
+/// segments `mesh` into `chart` (one id per face) with the options of `o`, as `msseg segment`
+/// does, reporting the growth on `progress`; returns the number of charts. A mesh the library
+/// refuses (all slivers) becomes a `Usage_error` naming `o.input`.
+std::size_t segment_with_options(const Segmentation_options &o, const Mesh &mesh,
+                                 std::vector<std::size_t> &chart,
+                                 msseg::Segmentation_statistics &stats, Progress &progress);
 
 } // namespace msseg_tool
 
