@@ -36,16 +36,6 @@ Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
   return s;
 }
 
-/// the label of every face of `scoring`, from labels per row.
-std::vector<std::size_t> scoring_labels(const Scoring_mesh &scoring,
-                                        const std::vector<std::size_t> &row_labels) {
-  std::vector<std::size_t> labels;
-  labels.reserve(scoring.face_row.size());
-  for (std::size_t row : scoring.face_row)
-    labels.push_back(row_labels[row]);
-  return labels;
-}
-
 std::size_t count_segments(const std::vector<std::size_t> &labels) {
   return std::unordered_set<std::size_t>(labels.begin(), labels.end()).size();
 }
@@ -113,9 +103,11 @@ py::dict evaluate(const py::object &V, const py::object &F, const py::object &la
     // Rows that the repair removed (duplicate, degenerate) are scored as faces of their own.
     const Scoring_mesh scoring = scoring_mesh(loaded);
     const auto index = get(CGAL::face_index, scoring.mesh);
-    const std::vector<std::size_t> mesh_labels = scoring_labels(scoring, file_labels);
+    const std::vector<std::size_t> mesh_labels =
+        msseg::io::labels_of_input_faces(scoring.face_row, file_labels);
     for (const std::vector<std::size_t> &r : file_references) {
-      const std::vector<std::size_t> mesh_reference = scoring_labels(scoring, r);
+      const std::vector<std::size_t> mesh_reference =
+          msseg::io::labels_of_input_faces(scoring.face_row, r);
       per_reference.push_back(msseg::segmentation_metrics(
           scoring.mesh, boost::make_iterator_property_map(mesh_labels.begin(), index),
           boost::make_iterator_property_map(mesh_reference.begin(), index)));

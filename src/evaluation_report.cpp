@@ -43,11 +43,7 @@ Scoring_mesh scoring_mesh(const Loaded_mesh &loaded) {
 
 std::vector<std::size_t> scoring_labels_of_rows(const Scoring_mesh &scoring,
                                                 const std::vector<std::size_t> &row_labels) {
-  std::vector<std::size_t> labels;
-  labels.reserve(scoring.face_row.size());
-  for (std::size_t row : scoring.face_row)
-    labels.push_back(row_labels[row]);
-  return labels;
+  return msseg::io::labels_of_input_faces(scoring.face_row, row_labels);
 }
 
 std::vector<std::size_t> scoring_labels_of_faces(const Scoring_mesh &scoring,

@@ -11,6 +11,7 @@
 #include <msseg/internal/feature_patches.h>
 #include <msseg/internal/merge_weakest_boundaries.h>
 #include <msseg/internal/recover_narrow_features.h>
+#include <msseg/internal/renumber_by_lowest_face.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
 
@@ -289,16 +290,13 @@ public:
   /// writes chart ids in [0, number_of_charts() - 1], numbered by their lowest face index.
   /// \pre every face is in a chart: after `run()`, `finish()`, or `step()` returned false
   template <class FaceChartMap> std::size_t write_charts(FaceChartMap charts) const {
+    using Chart_id = typename boost::property_traits<FaceChartMap>::value_type;
     const std::vector<internal::Chart_label> &label = growth_.labels();
-    std::vector<std::uint32_t> renumber(seeds_.size(), internal::no_index);
-    std::uint32_t next = 0;
-    for (std::size_t f = 0; f < data_.size(); ++f) {
-      std::uint32_t &r = renumber[label[f].chart];
-      if (r == internal::no_index)
-        r = next++;
-      put(charts, faces_[f], typename boost::property_traits<FaceChartMap>::value_type(r));
-    }
-    return next;
+    const internal::Lowest_face_numbering numbering = internal::number_by_lowest_face(
+        data_.size(), seeds_.size(), [&](std::size_t f) { return label[f].chart; });
+    for (std::size_t f = 0; f < data_.size(); ++f)
+      put(charts, faces_[f], Chart_id(numbering.number[label[f].chart]));
+    return numbering.count;
   }
 
   /// the number of seeds, so of charts once grown.
@@ -310,7 +308,8 @@ public:
       out.push_back(faces_[s]);
     return out;
   }
-  /// where the iterations stand: `Stop_reason::running` until they stop.
+  /// where the iterations stand: `Stop_reason::not_run` before `initialize()`, `running` until
+  /// they stop, then why they stopped.
   Stop_reason stop_reason() const { return stop_; }
   /// the iterations since `initialize()`.
   std::size_t iterations() const { return iterations_; }

@@ -6,6 +6,7 @@
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/face_adjacency.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/renumber_by_lowest_face.h>
 
 #include <algorithm>
 #include <cmath>
@@ -117,22 +118,6 @@ inline double outward_sign(const Face_data &data) {
   for (std::size_t f = 0; f < data.size(); ++f)
     flux += data.area[f] * (data.centroid[f] - centre).dot(data.normal[f]);
   return flux >= 0 ? 1. : -1.;
-}
-
-/// renumbers `label` by lowest face (first appearance), through `root` (label -> its class);
-/// returns the number of classes.
-template <class Root>
-std::size_t renumber_by_lowest_face(std::vector<std::uint32_t> &label, std::size_t classes,
-                                    Root root) {
-  std::vector<std::uint32_t> id(classes, ~std::uint32_t(0));
-  std::uint32_t next = 0;
-  for (std::uint32_t &l : label) {
-    std::uint32_t &r = id[root(l)];
-    if (r == ~std::uint32_t(0))
-      r = next++;
-    l = r;
-  }
-  return next;
 }
 
 /// joins adjacent patches whose shared boundary is a smooth convex bend of the input: it has

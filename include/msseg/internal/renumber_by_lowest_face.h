@@ -50,16 +50,10 @@ std::size_t renumber_by_lowest_face(std::vector<Label> &label, std::size_t class
   return n.count;
 }
 
-/// the same, each label its own class. (Not through the overload above: an older one of the
-/// same name, for `std::uint32_t` labels without that bound, would be chosen.)
+/// the same, each label its own class.
 template <class Label>
 std::size_t renumber_by_lowest_face(std::vector<Label> &label, std::size_t classes) {
-  const Lowest_face_numbering n =
-      number_by_lowest_face(label.size(), classes, [&](std::size_t f) { return label[f]; });
-  for (Label &l : label)
-    if (std::size_t(l) < classes)
-      l = Label(n.number[std::size_t(l)]);
-  return n.count;
+  return renumber_by_lowest_face(label, classes, [](Label l) { return l; });
 }
 
 } // namespace internal

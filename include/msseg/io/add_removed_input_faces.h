@@ -48,6 +48,18 @@ std::vector<std::size_t> add_removed_input_faces(CGAL::Surface_mesh<Point> &mesh
   return face_input;
 }
 
+/// the label of every face of a mesh completed by `add_removed_input_faces()`, whose result is
+/// `face_input`, from `input_labels`, one per input face.
+inline std::vector<std::size_t>
+labels_of_input_faces(const std::vector<std::size_t> &face_input,
+                      const std::vector<std::size_t> &input_labels) {
+  std::vector<std::size_t> labels;
+  labels.reserve(face_input.size());
+  for (std::size_t input : face_input)
+    labels.push_back(input_labels[input]);
+  return labels;
+}
+
 } // namespace msseg::io
 
 #endif
