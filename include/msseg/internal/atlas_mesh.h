@@ -25,8 +25,6 @@
 namespace msseg {
 namespace internal {
 
-/// The mesh by indices. A corner is a halfedge `h` with a face: the corner of `target(h)` in
-/// `face(h)`. UVs are stored per halfedge index.
 // The graph functions, unqualified so that argument-dependent lookup finds them for every
 // FaceGraph model at instantiation (CGAL's, OpenMesh's), outside `Atlas_mesh`, whose members
 // `next`, `target`, `edge` and `face` would hide them.
@@ -57,6 +55,8 @@ template <class F, class G> auto halfedge_of(F f, const G &g) {
 }
 } // namespace atlas_graph
 
+/// The mesh by indices. A corner is a halfedge `h` with a face: the corner of `target(h)` in
+/// `face(h)`. UVs are stored per halfedge index.
 template <class FaceGraph, class VertexPointMap> struct Atlas_mesh {
   using Graph_traits = boost::graph_traits<FaceGraph>;
   using face_descriptor = typename Graph_traits::face_descriptor;
