@@ -80,6 +80,24 @@ BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_every_step) {
                    "removed 1 vertex used by no face"}));
 }
 
+namespace {
+
+// the triangles of `mesh` as vertex indices, each rotated to start at its lowest.
+Polygons triangles_of(const Mesh &mesh) {
+  Polygons triangles;
+  for (auto f : faces(mesh)) {
+    triangles.emplace_back();
+    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
+      triangles.back().push_back(std::size_t(v));
+    std::rotate(triangles.back().begin(),
+                std::min_element(triangles.back().begin(), triangles.back().end()),
+                triangles.back().end());
+  }
+  return triangles;
+}
+
+} // namespace
+
 BOOST_AUTO_TEST_CASE(a_pentagon_whose_projection_crosses_itself_gets_a_fan) {
   // Seen along its normal, this non-planar pentagon crosses itself; CGAL 5.5's constrained
   // triangulation crashed on it. It gets the fan from its first vertex instead.
@@ -90,16 +108,21 @@ BOOST_AUTO_TEST_CASE(a_pentagon_whose_projection_crosses_itself_gets_a_fan) {
       msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
   BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
   BOOST_REQUIRE_EQUAL(num_faces(mesh), 3u);
-  std::vector<std::vector<std::size_t>> triangles;
-  for (auto f : faces(mesh)) {
-    triangles.emplace_back();
-    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
-      triangles.back().push_back(std::size_t(v));
-    std::rotate(triangles.back().begin(),
-                std::min_element(triangles.back().begin(), triangles.back().end()),
-                triangles.back().end());
-  }
-  BOOST_CHECK(triangles == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
+  BOOST_CHECK(triangles_of(mesh) == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
+}
+
+BOOST_AUTO_TEST_CASE(a_pentagon_whose_corners_project_together_gets_a_fan) {
+  // Four corners lie in the plane x = 0 and its normal is the x axis, so corner 0 projects onto
+  // corner 2: CGAL 5.5's constrained triangulation merges them and fails (a crash in a release
+  // build; found by the fuzzer, test/fuzz/regressions/triangulate_corners_projected_together.obj).
+  const std::vector<Point> points = {Point(1, 0, 1), Point(0, 1, 2), Point(0, 0, 1), Point(0, 0, 0),
+                                     Point(0, 1, 1)};
+  Mesh mesh;
+  const msseg::io::Mesh_repair_report report =
+      msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
+  BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
+  BOOST_REQUIRE_EQUAL(num_faces(mesh), 3u);
+  BOOST_CHECK(triangles_of(mesh) == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
 }
 
 BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_vertex_point_map) {

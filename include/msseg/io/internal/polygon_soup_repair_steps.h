@@ -170,8 +170,10 @@ inline std::vector<std::size_t> drop_degenerate_polygons(Polygons &polygons,
 }
 
 /// whether the face `f` of `small`, seen along its normal as CGAL's `triangulate_face()`
-/// projects it, is a simple polygon. CGAL 5.5's constrained triangulation of a face whose
-/// projection crosses itself reads a vertex it never made (a crash), so such faces get a fan.
+/// projects it, is a simple polygon with distinct corners. CGAL 5.5's constrained
+/// triangulation of a face whose projection crosses itself reads a vertex it never made (a
+/// crash), and one whose corners project to one point breaks its precondition `vaa != vbb`
+/// (test/fuzz/regressions/triangulate_corners_projected_together.obj), so such faces get a fan.
 /// Quadrilaterals are split without a triangulation, so they always pass.
 template <class Small_mesh>
 bool projects_to_a_simple_polygon(const Small_mesh &small, typename Small_mesh::Face_index f) {
@@ -185,8 +187,15 @@ bool projects_to_a_simple_polygon(const Small_mesh &small, typename Small_mesh::
   std::vector<typename Small_mesh::Point> corners;
   for (auto v : CGAL::vertices_around_face(small.halfedge(f), small))
     corners.push_back(small.point(v));
-  return CGAL::is_simple_2(corners.begin(), corners.end(),
-                           CGAL::Projection_traits_3<Kernel>(normal));
+  const CGAL::Projection_traits_3<Kernel> projection(normal);
+  // The triangulation merges corners that its Less_xy_2 cannot tell apart.
+  std::vector<typename Small_mesh::Point> sorted = corners;
+  const auto less_xy = projection.less_xy_2_object();
+  std::sort(sorted.begin(), sorted.end(), less_xy);
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (!less_xy(sorted[i - 1], sorted[i]))
+      return false;
+  return CGAL::is_simple_2(corners.begin(), corners.end(), projection);
 }
 
 /// triangulates the polygon `polygon` (distinct indices into `points`, at least 4) with
