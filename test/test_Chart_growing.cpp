@@ -21,6 +21,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <queue>
 #include <set>
 #include <vector>
@@ -404,6 +405,82 @@ BOOST_AUTO_TEST_CASE(chart_dependent_cost_regrows_fully_and_alike) {
   full.grow();
   BOOST_TEST(charts_of(partial, mesh) == charts_of(full, mesh));
   BOOST_TEST(a.number_of_charts() == 8u);
+}
+
+namespace {
+
+/// whether `patch` is `reference` up to a renumbering, and numbered by lowest face.
+bool same_partition_by_lowest_face(const std::vector<std::uint32_t> &patch,
+                                   const std::vector<int> &reference) {
+  std::map<int, std::uint32_t> patch_of;
+  std::set<std::uint32_t> used;
+  std::uint32_t next = 0;
+  for (std::size_t f = 0; f < patch.size(); ++f) {
+    const auto [it, first] = patch_of.emplace(reference[f], patch[f]);
+    if (first && (patch[f] != next++ || !used.insert(patch[f]).second))
+      return false;
+    if (it->second != patch[f])
+      return false;
+  }
+  return true;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(the_weakest_boundaries_merge_first_and_small_noisy_patches_before_faces) {
+  // A cube of 4 x 4 x 2 triangles a side, with its raw normals as filtered normals: a boundary
+  // inside a side has no jump, one along a cube edge a jump of sqrt(2), one around a face whose
+  // normal is flipped a jump of 2.
+  namespace mi = msseg::internal;
+  const Soup soup = cube(4);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  const auto np = CGAL::parameters::default_values();
+  const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+  const mi::Face_data data = mi::collect_face_data(mesh, np);
+  const std::size_t faces = data.size();
+  BOOST_REQUIRE_EQUAL(faces, 6u * 32u);
+  // Each side in two halves (its first 16 triangles, then the rest): the 6 jumpless boundaries
+  // go first, leaving exactly the sides.
+  std::vector<std::uint32_t> halves(faces);
+  std::vector<int> seen_on_side(6, 0);
+  for (std::size_t f = 0; f < faces; ++f)
+    halves[f] = std::uint32_t(2 * soup.true_face[f] + (seen_on_side[soup.true_face[f]]++ >= 16));
+  std::vector<std::uint32_t> patch = halves;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, data.normal, patch, 12, 6, 0., 0., 0.) ==
+             6u);
+  BOOST_TEST(same_partition_by_lowest_face(patch, soup.true_face));
+  // Asked for more patches than there are: none merges, they are only renumbered.
+  patch = halves;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, data.normal, patch, 12, 20, 0., 0., 0.) ==
+             12u);
+  std::vector<int> halves_reference(halves.begin(), halves.end());
+  BOOST_TEST(same_partition_by_lowest_face(patch, halves_reference));
+
+  // The 6 sides, and one triangle inside side 0 flipped, a patch of its own (a noise spot):
+  // 1/32 of a side's area, bounded by a jump of 2.
+  std::size_t spot = faces;
+  for (std::size_t f = 0, k = 0; f < faces && spot == faces; ++f)
+    if (soup.true_face[f] == 0 && k++ == 10) // square (1, 1) of the 4 x 4: inside the side
+      spot = f;
+  std::vector<mi::Vector3> normal = data.normal;
+  normal[spot] = -normal[spot];
+  std::vector<std::uint32_t> sides_and_spot(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+    sides_and_spot[f] = f == spot ? 6u : std::uint32_t(soup.true_face[f]);
+  // On a clean mesh (noise 0) size does not count: a cube edge (sqrt(2)) is weaker than the
+  // spot's boundary (2), so two sides merge and the spot stays a patch of one face.
+  patch = sides_and_spot;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, normal, patch, 7, 6, 1., 0., 0.) == 6u);
+  BOOST_TEST(std::count(patch.begin(), patch.end(), patch[spot]) == 1);
+  // On a noisy one (noise 1) with a side's area as the least area of a face of the part, the
+  // spot's boundary weighs 2 / 32 < sqrt(2): the spot joins side 0, leaving the sides.
+  patch = sides_and_spot;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, normal, patch, 7, 6, 1., 0., 1.) == 6u);
+  BOOST_TEST(same_partition_by_lowest_face(patch, soup.true_face));
+  // The same by faces rather than area: the spot has 1 of a side's 32.
+  patch = sides_and_spot;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, normal, patch, 7, 6, 0., 32., 1.) == 6u);
+  BOOST_TEST(same_partition_by_lowest_face(patch, soup.true_face));
 }
 
 BOOST_AUTO_TEST_CASE(a_non_positive_epsilon_is_refused) {
