@@ -8,8 +8,9 @@
 # (3) every public header, and test/test_genericity.cpp (every FaceGraph model, three kernels,
 #     both concurrency tags), with the other two pairs, GCC 12 at C++20 and Clang 14 at C++17,
 #     with TBB and warnings as errors, syntax only (no code is generated);
-# (4) the libFuzzer target test/fuzz/fuzz_load_and_segment.cpp built with Clang and run for
-#     MSSEG_FUZZ_SECONDS (default 60) on a copy of test/fuzz/corpus.
+# (4) the libFuzzer target test/fuzz/fuzz_load_and_segment.cpp built with Clang (in the
+#     background during (2) and (3)) and run for MSSEG_FUZZ_SECONDS (default 60) on a copy of
+#     test/fuzz/corpus, after replaying test/fuzz/regressions.
 # Fails on any test failure, sanitizer report, label difference, warning, or fuzzer finding.
 #
 # Environment: MSSEG_JOBS (default 2), MSSEG_FUZZ_SECONDS (default 60),
@@ -55,6 +56,16 @@ export LSAN_OPTIONS=suppressions=$PWD/test/sanitizer/lsan.supp:print_suppression
 # shellcheck disable=SC2086  # ctest_args is a list of arguments
 ctest --test-dir build-asan --output-on-failure -j"$jobs" $ctest_args
 echo "== ASan + UBSan suite done after $(since)"
+
+# The fuzz target (one translation unit, one core) builds in the background while steps 2 and 3,
+# which leave a core idle much of the time, run; step 4 waits for it.
+mkdir -p build-fuzz
+clang++ -std=c++20 -g -O1 -fno-omit-frame-pointer \
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 \
+  test/fuzz/fuzz_load_and_segment.cpp -o build-fuzz/fuzz_load_and_segment -lgmp -lmpfr \
+  > build-fuzz/build.log 2>&1 &
+fuzz_build=$!
 
 echo "== 2/4: labels without TBB (build-asan/msseg) against those with TBB (build/msseg)"
 meshes=build/cgal-data/data/meshes
@@ -102,11 +113,11 @@ xargs -P "$jobs" -L 1 bash -c 'syntax_check "$@"' _ < "$checks/list"
 echo "== $(wc -l < "$checks/all_public_headers.cpp") public headers and test_genericity.cpp checked with both pairs after $(since)"
 
 echo "== 4/4: libFuzzer target, ${fuzz_seconds} s (build-fuzz)"
-mkdir -p build-fuzz
-clang++ -std=c++20 -g -O1 -fno-omit-frame-pointer \
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 \
-  test/fuzz/fuzz_load_and_segment.cpp -o build-fuzz/fuzz_load_and_segment -lgmp -lmpfr
+if ! wait "$fuzz_build"; then
+  cat build-fuzz/build.log
+  echo "the fuzz target did not build" >&2
+  exit 1
+fi
 # libFuzzer writes new inputs to the first folder: keep the committed seeds untouched.
 rm -rf build-fuzz/corpus build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/oom-*
 mkdir -p build-fuzz/corpus
