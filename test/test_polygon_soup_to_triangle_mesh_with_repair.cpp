@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -111,18 +112,62 @@ BOOST_AUTO_TEST_CASE(a_pentagon_whose_projection_crosses_itself_gets_a_fan) {
   BOOST_CHECK(triangles_of(mesh) == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
 }
 
-BOOST_AUTO_TEST_CASE(a_pentagon_whose_corners_project_together_gets_a_fan) {
-  // Four corners lie in the plane x = 0 and its normal is the x axis, so corner 0 projects onto
-  // corner 2: CGAL 5.5's constrained triangulation merges them and fails (a crash in a release
-  // build; found by the fuzzer, test/fuzz/regressions/triangulate_corners_projected_together.obj).
-  const std::vector<Point> points = {Point(1, 0, 1), Point(0, 1, 2), Point(0, 0, 1), Point(0, 0, 0),
-                                     Point(0, 1, 1)};
+// whether `triangles` triangulate the polygon 0, 1, ..., n - 1 with its orientation: n - 2
+// triangles, each side of the polygon in one of them and in its direction, each other edge in
+// two, once each way.
+bool triangulates_polygon(const Polygons &triangles, std::size_t n) {
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  for (const std::vector<std::size_t> &t : triangles)
+    for (std::size_t k = 0; k < 3; ++k)
+      ++directed[{t[k], t[(k + 1) % 3]}];
+  for (std::size_t i = 0; i < n; ++i)
+    if (directed[{i, (i + 1) % n}] != 1 || directed.count({(i + 1) % n, i}))
+      return false;
+  for (const auto &[edge, count] : directed) {
+    const bool side = edge.second == (edge.first + 1) % n;
+    if (count != 1 || (!side && directed.count({edge.second, edge.first}) != 1))
+      return false;
+  }
+  return triangles.size() == n - 2;
+}
+
+BOOST_AUTO_TEST_CASE(pentagons_that_broke_CGALs_triangulation_are_triangulated) {
+  // The fuzzer's finds (test/fuzz/regressions/triangulate_*), on which CGAL 5.5's
+  // triangulate_face() crashed a release build: corner 0 projects onto corner 2 along the
+  // normal it computes; a corner 1e16 away from the others.
+  for (const std::vector<Point> &points :
+       {std::vector<Point>{Point(1, 0, 1), Point(0, 1, 2), Point(0, 0, 1), Point(0, 0, 0),
+                           Point(0, 1, 1)},
+        std::vector<Point>{Point(1, 3, 1), Point(4, 1, 2), Point(1, 1, 0), Point(0, 0, 0),
+                           Point(4, 46744073709551615., 1)}}) {
+    Mesh mesh;
+    const msseg::io::Mesh_repair_report report =
+        msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}},
+                                                             mesh);
+    BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(mesh));
+    BOOST_CHECK(triangulates_polygon(triangles_of(mesh), 5));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_non_convex_hexagon_is_triangulated_inside) {
+  // An L in the plane z = 0, area 3, listed from the corner (2, 0), which cannot see the corner
+  // (1, 2): the fan from it would hold a clockwise triangle. Every triangle must turn
+  // counterclockwise, and their areas add up to 3.
+  const std::vector<Point> points = {Point(2, 0, 0), Point(2, 1, 0), Point(1, 1, 0),
+                                     Point(1, 2, 0), Point(0, 2, 0), Point(0, 0, 0)};
   Mesh mesh;
-  const msseg::io::Mesh_repair_report report =
-      msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4}}, mesh);
-  BOOST_CHECK_EQUAL(report.triangulated_faces, 1u);
-  BOOST_REQUIRE_EQUAL(num_faces(mesh), 3u);
-  BOOST_CHECK(triangles_of(mesh) == Polygons({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
+  msseg::io::polygon_soup_to_triangle_mesh_with_repair(points, Polygons{{0, 1, 2, 3, 4, 5}}, mesh);
+  const Polygons triangles = triangles_of(mesh);
+  BOOST_CHECK(triangulates_polygon(triangles, 6));
+  double area = 0;
+  for (const std::vector<std::size_t> &t : triangles) {
+    const Kernel::Vector_3 n =
+        CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]);
+    BOOST_TEST(n.z() > 0);
+    area += n.z() / 2;
+  }
+  BOOST_TEST(area == 3., boost::test_tools::tolerance(1e-12));
 }
 
 BOOST_AUTO_TEST_CASE(polygon_soup_to_triangle_mesh_with_repair_vertex_point_map) {

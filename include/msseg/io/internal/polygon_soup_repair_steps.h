@@ -15,15 +15,15 @@
 #include <msseg/io/internal/text_cursor.h>
 #include <msseg/io/internal/triangles_around_vertices.h>
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Kernel_traits.h>
-#include <CGAL/Polygon_2_algorithms.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Projection_traits_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -169,63 +169,127 @@ inline std::vector<std::size_t> drop_degenerate_polygons(Polygons &polygons,
   return dropped;
 }
 
-/// whether the face `f` of `small`, seen along its normal as CGAL's `triangulate_face()`
-/// projects it, is a simple polygon with distinct corners. CGAL 5.5's constrained
-/// triangulation of a face whose projection crosses itself reads a vertex it never made (a
-/// crash), and one whose corners project to one point breaks its precondition `vaa != vbb`
-/// (test/fuzz/regressions/triangulate_corners_projected_together.obj), so such faces get a fan.
-/// Quadrilaterals are split without a triangulation, so they always pass.
-template <class Small_mesh>
-bool projects_to_a_simple_polygon(const Small_mesh &small, typename Small_mesh::Face_index f) {
-  using Kernel = typename CGAL::Kernel_traits<typename Small_mesh::Point>::Kernel;
-  if (small.degree(f) <= 4)
-    return true;
-  const typename Kernel::Vector_3 normal =
-      CGAL::Polygon_mesh_processing::compute_face_normal(f, small);
-  if (normal == CGAL::NULL_VECTOR)
-    return false;
-  std::vector<typename Small_mesh::Point> corners;
-  for (auto v : CGAL::vertices_around_face(small.halfedge(f), small))
-    corners.push_back(small.point(v));
-  const CGAL::Projection_traits_3<Kernel> projection(normal);
-  // The triangulation merges corners that its Less_xy_2 cannot tell apart.
-  std::vector<typename Small_mesh::Point> sorted = corners;
-  const auto less_xy = projection.less_xy_2_object();
-  std::sort(sorted.begin(), sorted.end(), less_xy);
-  for (std::size_t i = 1; i < sorted.size(); ++i)
-    if (!less_xy(sorted[i - 1], sorted[i]))
-      return false;
-  return CGAL::is_simple_2(corners.begin(), corners.end(), projection);
+/// the constrained Delaunay triangulation of `polygon` (at least 5 distinct indices into
+/// `points`) in the plane of its Newell normal, oriented like the polygon; empty when it cannot
+/// be a triangulation of the polygon: a degenerate projection, two corners projected to one
+/// point, or two sides that cross or touch. CGAL 5.5's `triangulate_face()` crashed on each of
+/// these: its projection traits decide with rounded predicates, which contradict one another on
+/// such polygons (test/fuzz/regressions/triangulate_*). Here the corners are projected once, and
+/// the 2D triangulation decides with exact predicates and throws where the sides meet.
+template <class Point>
+std::vector<Triangle> triangulate_projected_polygon(const std::vector<Point> &points,
+                                                    const std::vector<std::size_t> &polygon) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
+  using Cdt =
+      CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>,
+                                                 CGAL::No_constraint_intersection_tag>;
+  using Vector = std::array<double, 3>;
+  const std::size_t n = polygon.size();
+  const auto corner = [&](std::size_t i) { // relative to corner 0, for precision
+    const Point &p = points[polygon[i]], &o = points[polygon[0]];
+    return Vector{{CGAL::to_double(p.x()) - CGAL::to_double(o.x()),
+                   CGAL::to_double(p.y()) - CGAL::to_double(o.y()),
+                   CGAL::to_double(p.z()) - CGAL::to_double(o.z())}};
+  };
+  const auto cross = [](const Vector &a, const Vector &b) {
+    return Vector{
+        {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  };
+  const auto dot = [](const Vector &a, const Vector &b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  const auto unit = [&](Vector a) {
+    const double length = std::sqrt(dot(a, a));
+    for (double &c : a)
+      c = length > 0 && std::isfinite(length) ? c / length : 0.;
+    return a;
+  };
+  Vector normal{{0., 0., 0.}}; // Newell's: the sum of the cross products around the polygon
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector c = cross(corner(i), corner((i + 1) % n));
+    for (int k = 0; k < 3; ++k)
+      normal[k] += c[k];
+  }
+  normal = unit(normal);
+  if (dot(normal, normal) == 0.)
+    return {};
+  // u, v with u x v = normal: the polygon turns counterclockwise in (u, v).
+  const std::size_t least = std::abs(normal[0]) <= std::abs(normal[1])
+                                ? (std::abs(normal[0]) <= std::abs(normal[2]) ? 0 : 2)
+                                : (std::abs(normal[1]) <= std::abs(normal[2]) ? 1 : 2);
+  Vector axis{{0., 0., 0.}};
+  axis[least] = 1.;
+  const Vector u = unit(cross(normal, axis)), v = cross(normal, u);
+  Cdt cdt;
+  std::vector<typename Cdt::Vertex_handle> corners;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector c = corner(i);
+    const double x = dot(c, u), y = dot(c, v);
+    if (!std::isfinite(x) || !std::isfinite(y))
+      return {};
+    corners.push_back(cdt.insert(K::Point_2(x, y)));
+    corners.back()->info() = i;
+  }
+  if (cdt.number_of_vertices() != n || cdt.dimension() != 2)
+    return {};
+  try {
+    for (std::size_t i = 0; i < n; ++i)
+      cdt.insert_constraint(corners[i], corners[(i + 1) % n]);
+  } catch (const typename Cdt::Intersection_of_constraints_exception &) {
+    return {};
+  }
+  // The faces outside: reached from the infinite face without crossing a side.
+  std::set<typename Cdt::Face_handle> outside{cdt.infinite_face()};
+  std::vector<typename Cdt::Face_handle> stack{cdt.infinite_face()};
+  while (!stack.empty()) {
+    const typename Cdt::Face_handle f = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < 3; ++i)
+      if (!f->is_constrained(i) && outside.insert(f->neighbor(i)).second)
+        stack.push_back(f->neighbor(i));
+  }
+  std::vector<Triangle> triangles;
+  for (typename Cdt::Face_handle f : cdt.finite_face_handles())
+    if (!outside.count(f))
+      triangles.push_back(Triangle{{polygon[f->vertex(0)->info()], polygon[f->vertex(1)->info()],
+                                    polygon[f->vertex(2)->info()]}});
+  if (triangles.size() != n - 2)
+    return {};
+  return triangles;
 }
 
-/// triangulates the polygon `polygon` (distinct indices into `points`, at least 4) with
-/// CGAL's `triangulate_face()` (a constrained Delaunay triangulation in the polygon's
-/// plane), falling back to a fan from the first vertex when that fails or cannot work
-/// (a degenerate polygon, or one whose projection crosses itself). Orientation is kept.
+/// triangulates the polygon `polygon` (distinct indices into `points`, at least 4), keeping its
+/// orientation: a quadrilateral by CGAL's `triangulate_face()` (the diagonal whose triangles'
+/// normals agree best), a larger polygon by `triangulate_projected_polygon()`, so that
+/// non-convex polygons work; a fan from the first vertex where these fail.
 template <class Point>
 std::vector<Triangle> triangulate_polygon(const std::vector<Point> &points,
                                           const std::vector<std::size_t> &polygon) {
-  typedef CGAL::Surface_mesh<Point> Small_mesh;
-  Small_mesh small;
-  std::vector<typename Small_mesh::Vertex_index> vertices;
-  for (std::size_t index : polygon)
-    vertices.push_back(small.add_vertex(points[index]));
-  typename Small_mesh::Face_index f = CGAL::Euler::add_face(vertices, small);
   std::vector<Triangle> triangles;
-  if (f != Small_mesh::null_face() && projects_to_a_simple_polygon(small, f) &&
-      CGAL::Polygon_mesh_processing::triangulate_face(f, small) && CGAL::is_triangle_mesh(small)) {
-    for (typename Small_mesh::Face_index g : small.faces()) {
-      Triangle t;
-      std::size_t k = 0;
-      for (typename Small_mesh::Vertex_index v :
-           CGAL::vertices_around_face(small.halfedge(g), small))
-        t[k++] = polygon[static_cast<std::size_t>(v)]; // small's vertex i is polygon[i]
-      triangles.push_back(t);
-    }
-    if (triangles.size() == polygon.size() - 2)
-      return triangles;
-    triangles.clear();
+  if (polygon.size() > 4) {
+    triangles = triangulate_projected_polygon(points, polygon);
+  } else {
+    typedef CGAL::Surface_mesh<Point> Small_mesh;
+    Small_mesh small;
+    std::vector<typename Small_mesh::Vertex_index> vertices;
+    for (std::size_t index : polygon)
+      vertices.push_back(small.add_vertex(points[index]));
+    typename Small_mesh::Face_index f = CGAL::Euler::add_face(vertices, small);
+    if (f != Small_mesh::null_face() && CGAL::Polygon_mesh_processing::triangulate_face(f, small))
+      for (typename Small_mesh::Face_index g : small.faces()) {
+        Triangle t;
+        std::size_t k = 0;
+        for (typename Small_mesh::Vertex_index v :
+             CGAL::vertices_around_face(small.halfedge(g), small))
+          t[k++] = polygon[static_cast<std::size_t>(v)]; // small's vertex i is polygon[i]
+        triangles.push_back(t);
+      }
   }
+  if (triangles.size() == polygon.size() - 2)
+    return triangles;
+  triangles.clear();
   for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
     triangles.push_back(Triangle{{polygon[0], polygon[i], polygon[i + 1]}});
   return triangles;
