@@ -6,8 +6,7 @@
 #include <msseg/internal/Chart_interiors.h>
 #include <msseg/internal/Seeded_growth.h>
 #include <msseg/internal/bandwidths.h>
-#include <msseg/internal/face_adjacency.h>
-#include <msseg/internal/face_data.h>
+#include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/feature_patches.h>
 #include <msseg/internal/merge_weakest_boundaries.h>
 #include <msseg/internal/recover_narrow_features.h>
@@ -27,6 +26,7 @@
 #include <numeric>
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace msseg {
@@ -92,7 +92,15 @@ public:
   template <class FaceNormalMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Chart_growing(const FaceGraph &g, const FaceNormalMap &normals,
                 const NamedParameters &np = CGAL::parameters::default_values())
-      : data_(internal::collect_face_data(g, np)), graph_(internal::build_face_graph(g, np)),
+      : Chart_growing(g, internal::collect_faces_and_dual_graph(g, np), normals, np) {}
+
+  /// \cond SKIP_IN_MANUAL
+  // The same on the faces and dual graph of `g` built beforehand (by `segment_mesh()`, for
+  // both stages), which it takes over.
+  template <class FaceNormalMap, class NamedParameters>
+  Chart_growing(const FaceGraph &g, internal::Faces_and_dual_graph &&prepared,
+                const FaceNormalMap &normals, const NamedParameters &np)
+      : data_(std::move(prepared.data)), graph_(std::move(prepared.graph)),
         literal_(CGAL::parameters::choose_parameter(
             CGAL::parameters::get_parameter(np, internal_np::literal), false)),
         growth_(make_growth(g, normals, np)), interiors_(graph_, data_.centroid) {
@@ -109,6 +117,7 @@ public:
     components_ = internal::label_components(graph_, component_,
                                              [](std::uint32_t, std::uint32_t) { return true; });
   }
+  /// \endcond
 
   /// clears the state and places the seeds of feature seeding, or else the first seed on a
   /// face drawn with `random_seed`.

@@ -2,8 +2,7 @@
 #ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 #define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 
-#include <msseg/internal/face_adjacency.h>
-#include <msseg/internal/face_data.h>
+#include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/feature_patches.h>
 #include <msseg/mean_shift_face_normals.h>
 #include <msseg/parameters.h>
@@ -90,6 +89,51 @@ inline std::size_t count_patches_with_interior(const std::vector<double> &area,
   return k;
 }
 
+/// `msseg::estimate_number_of_charts()` on the faces and dual graph of `g` built beforehand.
+/// \pre `maximum` is at least 1
+template <class FaceGraph, class FaceNormalMap, class NamedParameters>
+Chart_count_estimate
+estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepared,
+                          FaceNormalMap normals, std::size_t maximum, const NamedParameters &np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double share = choose_parameter(get_parameter(np, internal_np::minimum_patch_share),
+                                        Chart_count_defaults::minimum_patch_share);
+  if (!(share > 0 && share <= 1))
+    throw std::invalid_argument("minimum patch share must be in (0, 1], got " +
+                                std::to_string(share));
+  const Face_data &data = prepared.data;
+  const Face_graph &graph = prepared.graph;
+  const double h_n = normal_bandwidth(graph, data, np);
+
+  const std::vector<Vector3> normal = face_normal_vectors(g, normals, np);
+  Chart_count_estimate estimate;
+  estimate.maximum = maximum;
+  estimate.feature_threshold = h_n;
+  estimate.minimum_patch_share = share;
+  const double h_g = absolute_geometric_bandwidth(data, np);
+  const Feature_patches patches = find_feature_patches(graph, data, normal, h_n, h_g,
+                                                       Chart_count_defaults::crease_boundary_share);
+  estimate.jumps = patches.jumps;
+  estimate.patches = patches.count;
+  // A chart needs a face whose stage-1 window, the ball of radius h_g about its centroid, lies
+  // in its patch; and stage 2 takes the seed of a chart below `share` of the mean chart area,
+  // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
+  // in a patch, the depths say nothing, and the areas alone decide.
+  // A narrower patch still counts when its boundary is a crease of the input nearly all
+  // along (a gear's tooth land, a bevel between creases): the input itself, not stage 1's
+  // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
+  // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
+  const double total = std::accumulate(patches.area.begin(), patches.area.end(), 0.);
+  estimate.counted_patches = count_patches_with_interior(
+      patches.area, patches.depth, patches.crease_bounded,
+      Least_patch_depth{h_g, data.mean_edge_length}, share * total / double(maximum), estimate);
+  if (estimate.counted_patches == 0)
+    estimate.counted_patches = count_significant_patches(patches.area, share, estimate);
+  estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
+  return estimate;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMSSegSegmentation
@@ -170,46 +214,10 @@ template <class FaceGraph, class FaceNormalMap,
 Chart_count_estimate
 estimate_number_of_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t maximum,
                           const NamedParameters &np = CGAL::parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   if (maximum == 0)
     throw std::invalid_argument("the maximum number of charts must be at least 1");
-  const double share = choose_parameter(get_parameter(np, internal_np::minimum_patch_share),
-                                        Chart_count_defaults::minimum_patch_share);
-  if (!(share > 0 && share <= 1))
-    throw std::invalid_argument("minimum patch share must be in (0, 1], got " +
-                                std::to_string(share));
-  const internal::Face_data data = internal::collect_face_data(g, np);
-  const internal::Face_graph graph = internal::build_face_graph(g, np);
-  const double h_n = internal::normal_bandwidth(graph, data, np);
-
-  const std::vector<internal::Vector3> normal = internal::face_normal_vectors(g, normals, np);
-  Chart_count_estimate estimate;
-  estimate.maximum = maximum;
-  estimate.feature_threshold = h_n;
-  estimate.minimum_patch_share = share;
-  const double h_g = internal::absolute_geometric_bandwidth(data, np);
-  const internal::Feature_patches patches = internal::find_feature_patches(
-      graph, data, normal, h_n, h_g, Chart_count_defaults::crease_boundary_share);
-  estimate.jumps = patches.jumps;
-  estimate.patches = patches.count;
-  // A chart needs a face whose stage-1 window, the ball of radius h_g about its centroid, lies
-  // in its patch; and stage 2 takes the seed of a chart below `share` of the mean chart area,
-  // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
-  // in a patch, the depths say nothing, and the areas alone decide.
-  // A narrower patch still counts when its boundary is a crease of the input nearly all
-  // along (a gear's tooth land, a bevel between creases): the input itself, not stage 1's
-  // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
-  // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
-  const double total = std::accumulate(patches.area.begin(), patches.area.end(), 0.);
-  estimate.counted_patches =
-      internal::count_patches_with_interior(patches.area, patches.depth, patches.crease_bounded,
-                                            internal::Least_patch_depth{h_g, data.mean_edge_length},
-                                            share * total / double(maximum), estimate);
-  if (estimate.counted_patches == 0)
-    estimate.counted_patches = internal::count_significant_patches(patches.area, share, estimate);
-  estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
-  return estimate;
+  return internal::estimate_number_of_charts(g, internal::collect_faces_and_dual_graph(g, np),
+                                             normals, maximum, np);
 }
 
 } // namespace msseg

@@ -12,27 +12,28 @@
 #include <CGAL/Real_timer.h>
 
 #include <functional>
+#include <utility>
 
 namespace msseg {
 
 namespace internal {
 
+// `timer`, started by the caller, gives the statistics' stage 2 time.
 template <class Cost, class ConcurrencyTag, class FaceGraph, class FaceNormalMap,
           class FaceChartMap, class NamedParameters>
-std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
-                                  std::size_t number_of_charts, FaceChartMap charts,
-                                  const NamedParameters &np) {
+std::size_t grow_charts_with_cost(const FaceGraph &g, Faces_and_dual_graph &&prepared,
+                                  FaceNormalMap normals, std::size_t number_of_charts,
+                                  FaceChartMap charts, const NamedParameters &np,
+                                  const CGAL::Real_timer &timer) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  CGAL::Real_timer timer;
-  timer.start();
   Chart_count_estimate estimate;
   if (choose_parameter(get_parameter(np, internal_np::automatic_number_of_charts), false)) {
-    estimate = estimate_number_of_charts(g, normals, number_of_charts, np);
+    estimate = internal::estimate_number_of_charts(g, prepared, normals, number_of_charts, np);
     number_of_charts = estimate.number_of_charts;
   }
   using Growing = Chart_growing<FaceGraph, Cost, ConcurrencyTag>;
-  Growing growing(g, normals, np);
+  Growing growing(g, std::move(prepared), normals, np);
   // CGAL's `callback` convention: called with the progress in [0, 1]; false stops early.
   std::function<bool(double)> callback = choose_parameter(
       get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
@@ -57,6 +58,32 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, FaceNormalMap normals,
     stats->chart_count = estimate;
   }
   return count;
+}
+
+/// `msseg::grow_charts()` on the faces and dual graph of `g` built beforehand, which it takes
+/// over; `timer`, started by the caller, gives the statistics' stage 2 time.
+/// \pre `number_of_charts` is at least 1
+template <class ConcurrencyTag, class FaceGraph, class FaceNormalMap, class FaceChartMap,
+          class NamedParameters>
+std::size_t grow_charts(const FaceGraph &g, Faces_and_dual_graph &&prepared, FaceNormalMap normals,
+                        std::size_t number_of_charts, FaceChartMap charts,
+                        const NamedParameters &np, const CGAL::Real_timer &timer) {
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::chart_cost_t>::value) {
+    using Cost = typename CGAL::internal_np::Lookup_named_param_def<
+        internal_np::chart_cost_t, NamedParameters, Crease_and_concavity_chart_cost>::type;
+    return grow_charts_with_cost<Cost, ConcurrencyTag>(g, std::move(prepared), normals,
+                                                       number_of_charts, charts, np, timer);
+  } else {
+    // `literal` is the paper to the letter, its eq. 3 included.
+    const bool literal = CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::literal), false);
+    if (literal)
+      return grow_charts_with_cost<Feature_sensitive_chart_cost, ConcurrencyTag>(
+          g, std::move(prepared), normals, number_of_charts, charts, np, timer);
+    return grow_charts_with_cost<Crease_and_concavity_chart_cost, ConcurrencyTag>(
+        g, std::move(prepared), normals, number_of_charts, charts, np, timer);
+  }
 }
 
 } // namespace internal
@@ -186,22 +213,10 @@ std::size_t grow_charts(const FaceGraph &g, FaceNormalMap normals, std::size_t n
                         const NamedParameters &np = CGAL::parameters::default_values()) {
   if (number_of_charts == 0)
     throw std::invalid_argument("the number of charts must be at least 1");
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                        internal_np::chart_cost_t>::value) {
-    using Cost = typename CGAL::internal_np::Lookup_named_param_def<
-        internal_np::chart_cost_t, NamedParameters, Crease_and_concavity_chart_cost>::type;
-    return internal::grow_charts_with_cost<Cost, ConcurrencyTag>(g, normals, number_of_charts,
-                                                                 charts, np);
-  } else {
-    // `literal` is the paper to the letter, its eq. 3 included.
-    const bool literal = CGAL::parameters::choose_parameter(
-        CGAL::parameters::get_parameter(np, internal_np::literal), false);
-    if (literal)
-      return internal::grow_charts_with_cost<Feature_sensitive_chart_cost, ConcurrencyTag>(
-          g, normals, number_of_charts, charts, np);
-    return internal::grow_charts_with_cost<Crease_and_concavity_chart_cost, ConcurrencyTag>(
-        g, normals, number_of_charts, charts, np);
-  }
+  CGAL::Real_timer timer;
+  timer.start();
+  return internal::grow_charts<ConcurrencyTag>(g, internal::collect_faces_and_dual_graph(g, np),
+                                               normals, number_of_charts, charts, np, timer);
 }
 
 } // namespace msseg

@@ -3,8 +3,7 @@
 #define MSSEG_MEAN_SHIFT_FACE_NORMALS_H
 
 #include <msseg/internal/bandwidths.h>
-#include <msseg/internal/face_adjacency.h>
-#include <msseg/internal/face_data.h>
+#include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/mode_clustering.h>
 #include <msseg/internal/shift_faces_to_modes.h>
 #include <msseg/parameters.h>
@@ -21,6 +20,85 @@
 #include <vector>
 
 namespace msseg {
+
+namespace internal {
+
+/// `msseg::mean_shift_face_normals()` on the faces and dual graph of `g` built beforehand;
+/// `timer`, started by the caller, gives the statistics' stage 1 time.
+template <class ConcurrencyTag, class FaceGraph, class FaceNormalMap, class NamedParameters>
+std::size_t mean_shift_face_normals(const FaceGraph &g, const Faces_and_dual_graph &prepared,
+                                    FaceNormalMap filtered_normals, const NamedParameters &np,
+                                    const CGAL::Real_timer &timer) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Geom_traits = typename CGAL::GetGeomTraits<FaceGraph, NamedParameters>::type;
+  using Vector_3 = typename Geom_traits::Vector_3;
+
+  const Face_data &data = prepared.data;
+  const Face_graph &graph = prepared.graph;
+  const double h_g = absolute_geometric_bandwidth(data, np);
+  const double h_n = normal_bandwidth(graph, data, np);
+  const unsigned int max_iterations =
+      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                       Mean_shift_defaults::number_of_iterations);
+  const double tolerance = choose_parameter(get_parameter(np, internal_np::convergence_tolerance),
+                                            Mean_shift_defaults::convergence_tolerance);
+  const double merge = choose_parameter(get_parameter(np, internal_np::mode_merge_tolerance),
+                                        Mean_shift_defaults::mode_merge_tolerance);
+  if (!(tolerance >= 0) || !(merge >= 0))
+    throw std::invalid_argument("tolerances must be non-negative numbers");
+  const bool literal = choose_parameter(get_parameter(np, internal_np::literal), false);
+  const double min_area = choose_parameter(
+      get_parameter(np, internal_np::minimum_region_area),
+      CGAL_PI * std::pow(Mean_shift_defaults::minimum_region_radius_in_windows * h_g, 2));
+  Segmentation_statistics *stats = choose_parameter(
+      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
+
+  const std::size_t n = data.size();
+  const Shifted_faces shifted =
+      shift_faces_to_modes<ConcurrencyTag>(data, h_g, h_n, literal, max_iterations, tolerance);
+  const std::vector<Feature> &modes = shifted.modes;
+
+  std::vector<std::uint32_t> mode_id =
+      cluster_modes<ConcurrencyTag>(modes, data.degenerate, h_g, h_n, merge);
+  std::vector<Vector3> normal(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double len = modes[i].q.norm();
+    normal[i] = len > 0 ? Vector3(modes[i].q / len) : Vector3::Zero();
+  }
+  const std::size_t pruned =
+      prune_small_regions(graph, data, mode_id, normal, literal ? 0. : min_area);
+  const std::size_t mode_count = compact_ids(mode_id);
+
+  auto fim = CGAL::get_initialized_face_index_map(g, np);
+  for (auto f : faces(g)) {
+    const Vector3 &m = normal[get(fim, f)];
+    put(filtered_normals, f, Vector_3(m.x(), m.y(), m.z()));
+  }
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::face_mode_map_t>::value) {
+    auto mode_map = CGAL::parameters::get_parameter(np, internal_np::face_mode_map);
+    using Mode = typename boost::property_traits<decltype(mode_map)>::value_type;
+    for (auto f : faces(g))
+      if (mode_id[get(fim, f)] != ~std::uint32_t(0))
+        put(mode_map, f, Mode(mode_id[get(fim, f)]));
+  }
+
+  if (stats) {
+    stats->geometric_bandwidth = h_g / data.longest_bbox_edge;
+    stats->geometric_bandwidth_absolute = h_g;
+    stats->normal_bandwidth = h_n;
+    stats->modes = mode_count;
+    stats->degenerate_faces = std::count(data.degenerate.begin(), data.degenerate.end(), true);
+    stats->pruned_faces = pruned - std::min(pruned, stats->degenerate_faces);
+    stats->mean_shift_iterations = shifted.mean_iterations();
+    stats->neighbours_per_face = shifted.mean_neighbours();
+    stats->mean_shift_seconds = timer.time();
+  }
+  return mode_count;
+}
+
+} // namespace internal
 
 /// \ingroup PkgMSSegSegmentation
 /// computes, for each face, the unit normal of its mean-shift mode in the 6-D space of face
@@ -135,75 +213,10 @@ template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGrap
 std::size_t
 mean_shift_face_normals(const FaceGraph &g, FaceNormalMap filtered_normals,
                         const NamedParameters &np = CGAL::parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using Geom_traits = typename CGAL::GetGeomTraits<FaceGraph, NamedParameters>::type;
-  using Vector_3 = typename Geom_traits::Vector_3;
-
   CGAL::Real_timer timer;
   timer.start();
-  const internal::Face_data data = internal::collect_face_data(g, np);
-  const double h_g = internal::absolute_geometric_bandwidth(data, np);
-  const internal::Face_graph graph = internal::build_face_graph(g, np);
-  const double h_n = internal::normal_bandwidth(graph, data, np);
-  const unsigned int max_iterations =
-      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                       Mean_shift_defaults::number_of_iterations);
-  const double tolerance = choose_parameter(get_parameter(np, internal_np::convergence_tolerance),
-                                            Mean_shift_defaults::convergence_tolerance);
-  const double merge = choose_parameter(get_parameter(np, internal_np::mode_merge_tolerance),
-                                        Mean_shift_defaults::mode_merge_tolerance);
-  if (!(tolerance >= 0) || !(merge >= 0))
-    throw std::invalid_argument("tolerances must be non-negative numbers");
-  const bool literal = choose_parameter(get_parameter(np, internal_np::literal), false);
-  const double min_area = choose_parameter(
-      get_parameter(np, internal_np::minimum_region_area),
-      CGAL_PI * std::pow(Mean_shift_defaults::minimum_region_radius_in_windows * h_g, 2));
-  Segmentation_statistics *stats = choose_parameter(
-      get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
-
-  const std::size_t n = data.size();
-  const internal::Shifted_faces shifted = internal::shift_faces_to_modes<ConcurrencyTag>(
-      data, h_g, h_n, literal, max_iterations, tolerance);
-  const std::vector<internal::Feature> &modes = shifted.modes;
-
-  std::vector<std::uint32_t> mode_id =
-      internal::cluster_modes<ConcurrencyTag>(modes, data.degenerate, h_g, h_n, merge);
-  std::vector<internal::Vector3> normal(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double len = modes[i].q.norm();
-    normal[i] = len > 0 ? internal::Vector3(modes[i].q / len) : internal::Vector3::Zero();
-  }
-  const std::size_t pruned =
-      internal::prune_small_regions(graph, data, mode_id, normal, literal ? 0. : min_area);
-  const std::size_t mode_count = internal::compact_ids(mode_id);
-
-  auto fim = CGAL::get_initialized_face_index_map(g, np);
-  for (auto f : faces(g)) {
-    const internal::Vector3 &m = normal[get(fim, f)];
-    put(filtered_normals, f, Vector_3(m.x(), m.y(), m.z()));
-  }
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                        internal_np::face_mode_map_t>::value) {
-    auto mode_map = CGAL::parameters::get_parameter(np, internal_np::face_mode_map);
-    using Mode = typename boost::property_traits<decltype(mode_map)>::value_type;
-    for (auto f : faces(g))
-      if (mode_id[get(fim, f)] != ~std::uint32_t(0))
-        put(mode_map, f, Mode(mode_id[get(fim, f)]));
-  }
-
-  if (stats) {
-    stats->geometric_bandwidth = h_g / data.longest_bbox_edge;
-    stats->geometric_bandwidth_absolute = h_g;
-    stats->normal_bandwidth = h_n;
-    stats->modes = mode_count;
-    stats->degenerate_faces = std::count(data.degenerate.begin(), data.degenerate.end(), true);
-    stats->pruned_faces = pruned - std::min(pruned, stats->degenerate_faces);
-    stats->mean_shift_iterations = shifted.mean_iterations();
-    stats->neighbours_per_face = shifted.mean_neighbours();
-    stats->mean_shift_seconds = timer.time();
-  }
-  return mode_count;
+  return internal::mean_shift_face_normals<ConcurrencyTag>(
+      g, internal::collect_faces_and_dual_graph(g, np), filtered_normals, np, timer);
 }
 
 } // namespace msseg

@@ -3,12 +3,15 @@
 #define MSSEG_SEGMENT_MESH_H
 
 #include <msseg/grow_charts.h>
+#include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/mean_shift_face_normals.h>
 
+#include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <boost/property_map/property_map.hpp>
 
+#include <utility>
 #include <vector>
 
 namespace msseg {
@@ -178,18 +181,23 @@ std::size_t segment_mesh(const FaceGraph &g, std::size_t number_of_charts, FaceC
   Segmentation_statistics *stats = choose_parameter(
       get_parameter(np, internal_np::statistics), static_cast<Segmentation_statistics *>(nullptr));
 
+  // The faces and the dual graph, built once for both stages (stage 1's time includes them).
+  CGAL::Real_timer timer;
+  timer.start();
+  internal::Faces_and_dual_graph prepared = internal::collect_faces_and_dual_graph(g, np);
   if (use_mean_shift) {
-    mean_shift_face_normals<ConcurrencyTag>(g, normals, np);
+    internal::mean_shift_face_normals<ConcurrencyTag>(g, prepared, normals, np, timer);
   } else {
-    const internal::Face_data data = internal::collect_face_data(g, np);
     for (auto f : faces(g)) {
-      const internal::Vector3 &n = data.normal[get(fim, f)];
+      const internal::Vector3 &n = prepared.data.normal[get(fim, f)];
       normals[f] = Vector_3(n.x(), n.y(), n.z());
     }
     if (stats)
       *stats = Segmentation_statistics();
   }
-  return grow_charts<ConcurrencyTag>(g, normals, number_of_charts, charts, np);
+  timer.reset();
+  return internal::grow_charts<ConcurrencyTag>(g, std::move(prepared), normals, number_of_charts,
+                                               charts, np, timer);
 }
 
 } // namespace msseg
