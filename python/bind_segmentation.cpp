@@ -23,6 +23,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace msseg_python {
@@ -127,23 +128,41 @@ auto run_with_chart_cost(const std::string &name, const NamedParameters &np, Run
   return run(mp::chart_cost(msseg::Feature_sensitive_chart_cost(), np));
 }
 
-/// the statistics of stage 1 under the keys of the tool's --stats JSON.
-void add_mean_shift_statistics(py::dict &d, const msseg::Segmentation_statistics &s) {
-  d["modes"] = s.modes;
-  d["pruned_faces"] = s.pruned_faces;
-  d["degenerate_faces"] = s.degenerate_faces;
-  d["mean_shift_iterations_per_face"] = s.mean_shift_iterations;
-  d["neighbours_per_face"] = s.neighbours_per_face;
-  d["hg"] = s.geometric_bandwidth;
-  d["hg_absolute"] = s.geometric_bandwidth_absolute;
-  d["hn"] = s.normal_bandwidth;
-  d["mean_shift_seconds"] = s.mean_shift_seconds;
+/// `value` for Python: a stop reason by its name, the chart count estimate as a dict.
+template <class T> py::object statistic_object(const T &value) {
+  if constexpr (std::is_same_v<T, msseg::Stop_reason>) {
+    return py::str(msseg::to_string(value));
+  } else if constexpr (std::is_same_v<T, msseg::Chart_count_estimate>) {
+    py::dict d;
+    msseg::for_each_field(value, [&](const char *name, const auto &field, msseg::Statistic_kind) {
+      d[name] = statistic_object(field);
+    });
+    return std::move(d);
+  } else {
+    return py::cast(value);
+  }
 }
 
-py::dict run_statistics(const Loaded_mesh &loaded, const msseg::Segmentation_statistics &s) {
-  py::dict d("input_faces"_a = loaded.report.input_face_to_face.size(),
-             "faces"_a = num_faces(loaded.mesh), "repairs"_a = loaded.report.actions);
-  add_mean_shift_statistics(d, s);
+/// the mesh's statistics: its faces before and after the repair, and the repairs.
+py::dict mesh_statistics(const Loaded_mesh &loaded) {
+  return py::dict("input_faces"_a = loaded.report.input_face_to_face.size(),
+                  "faces"_a = num_faces(loaded.mesh), "repairs"_a = loaded.report.actions);
+}
+
+/// a visitor of the library's lists of statistics (`msseg::for_each_field()`) that adds each
+/// to `d` under its name, flat (all kinds at the top, as the keys of the tool's --stats), and
+/// `chart_count` only `with_chart_count`.
+auto add_statistics_to(py::dict &d, bool with_chart_count) {
+  return [&d, with_chart_count](const std::string &name, const auto &value, msseg::Statistic_kind) {
+    if (name != "chart_count" || with_chart_count)
+      d[name.c_str()] = statistic_object(value);
+  };
+}
+
+/// the mesh's statistics and stage 1's.
+py::dict mean_shift_statistics(const Loaded_mesh &loaded, const msseg::Segmentation_statistics &s) {
+  py::dict d = mesh_statistics(loaded);
+  msseg::for_each_mean_shift_field(s, add_statistics_to(d, false));
   return d;
 }
 
@@ -174,7 +193,6 @@ py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
                                   const std::optional<py::dict> &statistics) {
   Loaded_mesh loaded;
   std::vector<std::size_t> chart;
-  std::size_t count = 0;
   msseg::Segmentation_statistics stats;
   {
     py::gil_scoped_release release;
@@ -196,7 +214,7 @@ py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
                         request.max_iterations,
                         mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
-      count = run_with_chart_cost(request.chart_cost, params, [&](const auto &all) {
+      run_with_chart_cost(request.chart_cost, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
       });
     });
@@ -205,28 +223,13 @@ py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
       vector_to_array<std::int32_t>(values_of_input_rows(loaded, chart));
   if (!statistics)
     return result;
-  py::dict d = run_statistics(loaded, stats);
-  d["charts"] = count;
-  d["iterations"] = stats.iterations;
-  d["stop_reason"] = msseg::to_string(stats.stop_reason);
-  d["removed_seeds"] = stats.removed_seeds;
-  d["growth_seconds"] = stats.growth_seconds;
+  py::dict d = mesh_statistics(loaded);
+  msseg::for_each_field(stats, add_statistics_to(d, request.automatic));
   d["parameters"] = py::dict(
       "charts"_a = request.charts, "distance"_a = request.chart_cost,
       "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
       "seeding"_a = request.feature_seeding ? "features" : "paper", "seed"_a = request.seed,
       "threads"_a = request.threads, "max_iterations"_a = request.max_iterations);
-  if (request.automatic) {
-    const msseg::Chart_count_estimate &c = stats.chart_count;
-    d["chart_count"] =
-        py::dict("chosen"_a = c.number_of_charts, "maximum"_a = c.maximum, "jumps"_a = c.jumps,
-                 "patches"_a = c.patches, "counted_patches"_a = c.counted_patches,
-                 "narrow_crease_patches"_a = c.narrow_crease_patches,
-                 "feature_threshold"_a = c.feature_threshold,
-                 "minimum_patch_share"_a = c.minimum_patch_share,
-                 "smallest_counted_share"_a = c.smallest_counted_share,
-                 "largest_uncounted_share"_a = c.largest_uncounted_share);
-  }
   fill_statistics(statistics, d);
   return result;
 }
@@ -295,7 +298,7 @@ py::tuple mean_shift_face_normals(const py::object &V, const py::object &F,
   py::array_t<double> result = normals_of_input_faces(loaded, normals);
   py::array_t<std::int32_t> mode_ids =
       vector_to_array<std::int32_t>(values_of_input_rows(loaded, modes));
-  fill_statistics(statistics, run_statistics(loaded, stats));
+  fill_statistics(statistics, mean_shift_statistics(loaded, stats));
   return py::make_tuple(result, mode_ids);
 }
 
@@ -346,7 +349,7 @@ py::array_t<double> smooth_mesh(const py::object &V, const py::object &F, std::o
     });
   }
   py::array_t<double> result = positions_of_input_vertices(input, before, loaded.mesh);
-  fill_statistics(statistics, run_statistics(loaded, stats));
+  fill_statistics(statistics, mean_shift_statistics(loaded, stats));
   return result;
 }
 

@@ -20,6 +20,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <type_traits>
 
 namespace msseg_tool {
 namespace {
@@ -74,61 +76,59 @@ struct Timings {
   double read = 0, write = 0;
 };
 
-/// why `--charts auto` chose its count: the estimate's values.
-nlohmann::ordered_json chart_count_json(const msseg::Chart_count_estimate &c) {
-  return {{"chosen", c.number_of_charts},
-          {"maximum", c.maximum},
-          {"jumps", c.jumps},
-          {"patches", c.patches},
-          {"counted_patches", c.counted_patches},
-          {"narrow_crease_patches", c.narrow_crease_patches},
-          {"feature_threshold", c.feature_threshold},
-          {"minimum_patch_share", c.minimum_patch_share},
-          {"smallest_counted_share", c.smallest_counted_share},
-          {"largest_uncounted_share", c.largest_uncounted_share}};
+/// `value` as JSON: a stop reason by its name, the chart count estimate as an object.
+template <class T> nlohmann::ordered_json statistic_json(const T &value) {
+  if constexpr (std::is_same_v<T, msseg::Stop_reason>) {
+    return msseg::to_string(value);
+  } else if constexpr (std::is_same_v<T, msseg::Chart_count_estimate>) {
+    nlohmann::ordered_json js;
+    msseg::for_each_field(value, [&](const char *name, const auto &field, msseg::Statistic_kind) {
+      js[name] = statistic_json(field);
+    });
+    return js;
+  } else {
+    return value;
+  }
 }
 
 nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_mesh &loaded,
-                                       std::size_t count, const msseg::Segmentation_statistics &s,
-                                       const Timings &t) {
+                                       const msseg::Segmentation_statistics &s, const Timings &t) {
   nlohmann::ordered_json js;
   js["input"] = o.input;
   js["input_faces"] = loaded.input_face_to_face.size();
   js["faces"] = num_faces(loaded.mesh);
-  js["charts"] = count;
-  js["modes"] = s.modes;
-  js["iterations"] = s.iterations;
-  js["stop_reason"] = msseg::to_string(s.stop_reason);
-  js["removed_seeds"] = s.removed_seeds;
-  js["pruned_faces"] = s.pruned_faces;
-  js["degenerate_faces"] = s.degenerate_faces;
-  js["mean_shift_iterations_per_face"] = s.mean_shift_iterations;
-  js["neighbours_per_face"] = s.neighbours_per_face;
-  if (o.growth.automatic_charts)
-    js["chart_count"] = chart_count_json(s.chart_count);
+  // The library's list, the bandwidths under "parameters", the times under "seconds".
+  nlohmann::ordered_json bandwidths, seconds;
+  seconds["read"] = t.read;
+  msseg::for_each_field(s, [&](const std::string &name, const auto &value,
+                               msseg::Statistic_kind kind) {
+    if (kind == msseg::Statistic_kind::parameter)
+      bandwidths[name] = statistic_json(value);
+    else if (kind == msseg::Statistic_kind::seconds)
+      seconds[name.substr(0, name.size() - std::string("_seconds").size())] = statistic_json(value);
+    else if (name != "chart_count" || o.growth.automatic_charts)
+      js[name] = statistic_json(value);
+  });
+  seconds["write"] = t.write;
   js["repairs"] = loaded.repairs;
-  js["seconds"] = {{"read", t.read},
-                   {"mean_shift", s.mean_shift_seconds},
-                   {"growth", s.growth_seconds},
-                   {"write", t.write}};
+  js["seconds"] = seconds;
   js["peak_resident_megabytes"] = peak_resident_megabytes();
-  nlohmann::ordered_json charts = o.growth.charts;
+  nlohmann::ordered_json &parameters = js["parameters"];
   if (o.growth.automatic_charts)
-    charts = "auto";
-  js["parameters"] = {{"charts", charts},
-                      {"hg", s.geometric_bandwidth},
-                      {"hg_absolute", s.geometric_bandwidth_absolute},
-                      {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(o.growth.chart_cost)},
-                      {"mean_shift", o.growth.use_mean_shift},
-                      {"literal", o.growth.literal},
-                      {"seeding", o.growth.seeding},
-                      {"seed", o.growth.seed},
-                      {"threads", o.run.threads},
-                      {"max_iterations", o.growth.max_iterations}};
+    parameters["charts"] = "auto";
+  else
+    parameters["charts"] = o.growth.charts;
+  parameters.update(bandwidths);
+  parameters["distance"] = chart_distance_name(o.growth.chart_cost);
+  parameters["mean_shift"] = o.growth.use_mean_shift;
+  parameters["literal"] = o.growth.literal;
+  parameters["seeding"] = o.growth.seeding;
+  parameters["seed"] = o.growth.seed;
+  parameters["threads"] = o.run.threads;
+  parameters["max_iterations"] = o.growth.max_iterations;
   if (o.growth.automatic_charts) {
-    js["parameters"]["max_charts"] = o.growth.max_charts;
-    js["parameters"]["patch_share"] = o.growth.patch_share;
+    parameters["max_charts"] = o.growth.max_charts;
+    parameters["patch_share"] = o.growth.patch_share;
   }
   return js;
 }
@@ -186,7 +186,7 @@ int segment_command(const Arguments &args) {
                   png_bytes(render_segmentation(loaded.mesh, chart, count, Render_options())));
   timings.write = io_timer.time();
   if (!o.run.stats_path.empty()) {
-    nlohmann::ordered_json js = statistics_json(o, loaded, count, stats, timings);
+    nlohmann::ordered_json js = statistics_json(o, loaded, stats, timings);
     if (!note.empty())
       js["note"] = note;
     outputs.write(o.run.stats_path, js.dump(2) + "\n");

@@ -9,6 +9,7 @@
 //   - give the same labels on CGAL::Surface_mesh and CGAL::Polyhedron_3;
 //   - stop with a stop reason, within the iteration limit.
 // Then termination on shapes that invite oscillation: a sphere and a flat disc, N_c > 1.
+// Last, the statistics' one list (segmentation_statistics.h) names every member once.
 #define BOOST_TEST_MODULE segment_properties
 #include <boost/test/unit_test.hpp>
 
@@ -31,6 +32,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace shapes;
@@ -249,6 +251,50 @@ Soup disc(int n) {
   return soup;
 }
 
+/// A member as a list of statistics visits it: its name, and where it lies in the struct.
+struct Listed_field {
+  std::string name;
+  std::size_t offset, size, alignment;
+  msseg::Statistic_kind kind;
+};
+
+/// the fields that `for_each` (a `for_each_*field` of segmentation_statistics.h) visits in `s`.
+template <class Statistics, class ForEach>
+std::vector<Listed_field> listed_fields(const Statistics &s, ForEach for_each) {
+  std::vector<Listed_field> out;
+  for_each(s, [&](const char *name, const auto &value, msseg::Statistic_kind kind) {
+    using T = std::decay_t<decltype(value)>;
+    const std::size_t offset =
+        std::size_t(reinterpret_cast<const char *>(&value) - reinterpret_cast<const char *>(&s));
+    out.push_back({name, offset, sizeof(T), alignof(T), kind});
+  });
+  return out;
+}
+
+std::size_t round_up(std::size_t n, std::size_t alignment) {
+  return (n + alignment - 1) / alignment * alignment;
+}
+
+/// checks that `fields` are the members of a struct of `size` bytes aligned to `alignment`, in
+/// any order: taken by offset, each lies where the previous one's end puts it, and the last
+/// one ends the struct, with no name twice. A member left out of the list leaves a gap.
+void check_members_listed(std::vector<Listed_field> fields, std::size_t size, std::size_t alignment,
+                          const std::string &what) {
+  std::sort(fields.begin(), fields.end(),
+            [](const Listed_field &a, const Listed_field &b) { return a.offset < b.offset; });
+  std::size_t end = 0;
+  std::set<std::string> names;
+  for (const Listed_field &f : fields) {
+    BOOST_TEST(names.insert(f.name).second, what << ": " << f.name << " listed twice");
+    BOOST_TEST(f.offset == round_up(end, f.alignment),
+               what << ": " << f.name << " at byte " << f.offset << ", not where the member before"
+                    << " it ends (" << end << "): a member is left out or listed twice");
+    end = f.offset + f.size;
+  }
+  BOOST_TEST(round_up(end, alignment) == size,
+             what << ": the members after byte " << end << " of " << size << " are not listed");
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(random_meshes_keep_the_invariants) {
@@ -335,4 +381,36 @@ BOOST_AUTO_TEST_CASE(sphere_and_flat_disc_terminate_within_the_limit) {
   }
   for (const auto &st : stops)
     BOOST_TEST_MESSAGE(st.first << ": " << st.second << " runs");
+}
+
+// The one list of the statistics, which the tool's --stats and Python's dict write: every
+// member of both structs, once each (segmentation_statistics.h). A member added
+// without its line in the list fails here, unless it is small enough to fit in the padding
+// after `stop_reason` (4 bytes before an 8-byte member); the keys themselves are checked
+// against the tool's by python/tests/test_segment.py.
+BOOST_AUTO_TEST_CASE(statistics_lists_name_every_member) {
+  const msseg::Segmentation_statistics stats;
+  const std::vector<Listed_field> all =
+      listed_fields(stats, [](const auto &s, auto visit) { msseg::for_each_field(s, visit); });
+  check_members_listed(all, sizeof stats, alignof(msseg::Segmentation_statistics),
+                       "Segmentation_statistics");
+  BOOST_TEST(all.size() == 15u);
+  const std::vector<Listed_field> stage_1 = listed_fields(
+      stats, [](const auto &s, auto visit) { msseg::for_each_mean_shift_field(s, visit); });
+  const std::vector<Listed_field> stage_2 = listed_fields(
+      stats, [](const auto &s, auto visit) { msseg::for_each_growth_field(s, visit); });
+  BOOST_TEST(stage_1.size() + stage_2.size() == all.size());
+  BOOST_TEST((stage_1.back().offset < stage_2.front().offset)); // stage 1's members first
+  for (const Listed_field &f : all) {
+    // --stats writes a time under "seconds" as its name without "_seconds".
+    const bool seconds_name =
+        f.name.size() > 8 && f.name.compare(f.name.size() - 8, 8, "_seconds") == 0;
+    BOOST_TEST(seconds_name == (f.kind == msseg::Statistic_kind::seconds), f.name);
+  }
+  const msseg::Chart_count_estimate estimate;
+  const std::vector<Listed_field> chart_count =
+      listed_fields(estimate, [](const auto &c, auto visit) { msseg::for_each_field(c, visit); });
+  check_members_listed(chart_count, sizeof estimate, alignof(msseg::Chart_count_estimate),
+                       "Chart_count_estimate");
+  BOOST_TEST(chart_count.size() == 10u);
 }

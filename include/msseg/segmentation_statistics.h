@@ -80,6 +80,74 @@ struct Segmentation_statistics {
   Chart_count_estimate chart_count;
 };
 
+/// \ingroup PkgMSSegSegmentation
+/// What a statistic is, for a writer that groups them: `msseg segment --stats` puts the
+/// bandwidths under "parameters" and the times under "seconds" (without the suffix
+/// `_seconds`); Python's dict keeps all of them at the top.
+enum class Statistic_kind {
+  result,    ///< what the run found or did
+  parameter, ///< a value the run used, given or chosen by default (stage 1's bandwidths)
+  seconds    ///< a wall-clock time, named `..._seconds`
+};
+
+/// \ingroup PkgMSSegSegmentation
+/// calls `visit(name, value, kind)` on every member of `c`, `value` a const reference to the
+/// member, `name` its key in `--stats`' and Python's `chart_count`; `kind` is always
+/// `Statistic_kind::result`.
+template <class Visit> void for_each_field(const Chart_count_estimate &c, Visit &&visit) {
+  constexpr Statistic_kind result = Statistic_kind::result;
+  visit("chosen", c.number_of_charts, result);
+  visit("maximum", c.maximum, result);
+  visit("jumps", c.jumps, result);
+  visit("patches", c.patches, result);
+  visit("counted_patches", c.counted_patches, result);
+  visit("narrow_crease_patches", c.narrow_crease_patches, result);
+  visit("feature_threshold", c.feature_threshold, result);
+  visit("minimum_patch_share", c.minimum_patch_share, result);
+  visit("smallest_counted_share", c.smallest_counted_share, result);
+  visit("largest_uncounted_share", c.largest_uncounted_share, result);
+}
+
+/// \ingroup PkgMSSegSegmentation
+/// calls `visit(name, value, kind)` on every stage 1 member of `s`, in the order of the
+/// struct's declaration: `value` is a const reference to the member, `name` its key in
+/// `msseg segment --stats` and in Python's `statistics` dict, `kind` what it is.
+template <class Visit>
+void for_each_mean_shift_field(const Segmentation_statistics &s, Visit &&visit) {
+  visit("hg", s.geometric_bandwidth, Statistic_kind::parameter);
+  visit("hg_absolute", s.geometric_bandwidth_absolute, Statistic_kind::parameter);
+  visit("hn", s.normal_bandwidth, Statistic_kind::parameter);
+  visit("modes", s.modes, Statistic_kind::result);
+  visit("degenerate_faces", s.degenerate_faces, Statistic_kind::result);
+  visit("pruned_faces", s.pruned_faces, Statistic_kind::result);
+  visit("mean_shift_iterations_per_face", s.mean_shift_iterations, Statistic_kind::result);
+  visit("neighbours_per_face", s.neighbours_per_face, Statistic_kind::result);
+  visit("mean_shift_seconds", s.mean_shift_seconds, Statistic_kind::seconds);
+}
+
+/// \ingroup PkgMSSegSegmentation
+/// calls `visit(name, value, kind)` on every stage 2 member of `s`, as
+/// `for_each_mean_shift_field()` does; `stop_reason` comes as a `Stop_reason` (see
+/// `to_string()`), and `chart_count` as a `Chart_count_estimate`, whose own fields
+/// `for_each_field()` lists.
+template <class Visit> void for_each_growth_field(const Segmentation_statistics &s, Visit &&visit) {
+  visit("charts", s.charts, Statistic_kind::result);
+  visit("iterations", s.iterations, Statistic_kind::result);
+  visit("stop_reason", s.stop_reason, Statistic_kind::result);
+  visit("removed_seeds", s.removed_seeds, Statistic_kind::result);
+  visit("growth_seconds", s.growth_seconds, Statistic_kind::seconds);
+  visit("chart_count", s.chart_count, Statistic_kind::result);
+}
+
+/// \ingroup PkgMSSegSegmentation
+/// calls `visit(name, value, kind)` on every member of `s`, stage 1's then stage 2's
+/// (`for_each_mean_shift_field()`, `for_each_growth_field()`): the one list of the
+/// statistics, which the tool's `--stats` and Python's dict both write.
+template <class Visit> void for_each_field(const Segmentation_statistics &s, Visit &&visit) {
+  for_each_mean_shift_field(s, visit);
+  for_each_growth_field(s, visit);
+}
+
 } // namespace msseg
 
 #endif
