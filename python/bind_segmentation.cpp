@@ -8,11 +8,7 @@
 #include "mesh_from_arrays.h"
 #include "thread_limit.h"
 
-#include <msseg/Automatic_chart_cost.h>
-#include <msseg/Crease_and_concavity_chart_cost.h>
-#include <msseg/Crease_chart_cost.h>
-#include <msseg/Feature_sensitive_chart_cost.h>
-#include <msseg/Mcgim_chart_cost.h>
+#include <msseg/chart_cost_by_name.h>
 #include <msseg/segment_mesh.h>
 #include <msseg/smooth_mesh_with_mean_shift.h>
 
@@ -20,6 +16,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
@@ -96,36 +93,29 @@ void with_mean_shift_parameters(const Mean_shift_options &o, const NamedParamete
     run(all);
 }
 
-/// The models of `ChartCost` by the names of the tool's --distance, in the order the message
-/// lists them.
-constexpr const char *chart_cost_names[] = {"crease-concavity", "feature", "crease", "mcgim",
-                                            "auto"};
-
-/// `chart_cost` as its name; none is the library's default (`feature`, the paper's eq. 3,
-/// under `literal`).
+/// `chart_cost` as its name, one of the library's (`msseg::chart_cost_names`); none is the
+/// library's default (`feature`, the paper's eq. 3, under `literal`).
 std::string parse_chart_cost(const std::optional<std::string> &name, bool literal) {
   if (!name)
     return literal ? "feature" : "crease-concavity";
-  for (const char *known : chart_cost_names)
-    if (*name == known)
+  std::string choices;
+  const std::size_t n = std::size(msseg::chart_cost_names);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (*name == msseg::chart_cost_names[k].name)
       return *name;
-  throw std::invalid_argument(
-      "chart_cost must be 'crease-concavity', 'feature', 'crease', 'mcgim' or 'auto', not '" +
-      *name + "'");
+    choices += std::string(k == 0       ? ""
+                           : k + 1 == n ? " or "
+                                        : ", ") +
+               "'" + msseg::chart_cost_names[k].name + "'";
+  }
+  throw std::invalid_argument("chart_cost must be " + choices + ", not '" + *name + "'");
 }
 
 /// returns `run(np')`, with `np'` = `np` plus `chart_cost` set to the model named `name`.
 template <class NamedParameters, class Run>
 auto run_with_chart_cost(const std::string &name, const NamedParameters &np, Run run) {
-  if (name == "crease-concavity")
-    return run(mp::chart_cost(msseg::Crease_and_concavity_chart_cost(), np));
-  if (name == "crease")
-    return run(mp::chart_cost(msseg::Crease_chart_cost(), np));
-  if (name == "mcgim")
-    return run(mp::chart_cost(msseg::Mcgim_chart_cost(), np));
-  if (name == "auto")
-    return run(mp::chart_cost(msseg::Automatic_chart_cost(), np));
-  return run(mp::chart_cost(msseg::Feature_sensitive_chart_cost(), np));
+  return msseg::with_chart_cost_named(
+      name, [&](const auto &cost) { return run(mp::chart_cost(cost, np)); });
 }
 
 /// `value` for Python: a stop reason by its name, the chart count estimate as a dict.

@@ -213,7 +213,7 @@ statistics_json(const Atlas_options &o, const Loaded_mesh &loaded, std::size_t s
   js["parameters"] = {{"charts", charts},
                       {"hg", s.geometric_bandwidth},
                       {"hn", s.normal_bandwidth},
-                      {"distance", chart_distance_name(o.growth.chart_cost)},
+                      {"distance", o.growth.chart_cost},
                       {"seed", o.growth.seed},
                       {"threads", o.run.threads},
                       {"method", o.method},

@@ -277,8 +277,7 @@ std::string results_table(const Benchmark_options &o, Benchmark_results &results
     return std::find(o.methods.begin(), o.methods.end(), method) != o.methods.end();
   };
   if (runs("ours") || runs("ours-no-ms"))
-    out << "ours and ours-no-ms with --chart-cost " << chart_distance_name(o.settings.distance)
-        << "\n\n";
+    out << "ours and ours-no-ms with --chart-cost " << o.settings.distance << "\n\n";
   for (const std::string &method : o.methods) {
     out << "method " << method << " (means per model; CD over models where defined)\n"
         << table_header("category");
@@ -295,7 +294,7 @@ std::string results_table(const Benchmark_options &o, Benchmark_results &results
 nlohmann::ordered_json results_json(const Benchmark_options &o, Benchmark_results &results) {
   nlohmann::ordered_json json;
   json["psb"] = o.psb_dir;
-  json["distance"] = chart_distance_name(o.settings.distance);
+  json["distance"] = o.settings.distance;
   json["per_model"] = results.per_model;
   json["per_category"] = nlohmann::ordered_json::object();
   for (const std::string &method : o.methods) {

@@ -125,8 +125,8 @@ std::string table_head(const Compare_options &o, const Loaded_mesh &loaded,
   std::ostringstream table;
   table << "mesh " << o.mesh_path << ": " << loaded.input_face_to_face.size() << " faces; "
         << o.settings.charts << " charts asked of ours and vsa";
-  if (o.settings.distance != Chart_distance::crease_concavity)
-    table << "; ours with --chart-cost " << chart_distance_name(o.settings.distance);
+  if (o.settings.distance != "crease-concavity")
+    table << "; ours with --chart-cost " << o.settings.distance;
   if (references > 0)
     table << "; metrics averaged over " << references
           << (references == 1 ? " reference" : " references");
@@ -166,7 +166,7 @@ int compare(const Arguments &args) {
   json["mesh"] = o.mesh_path;
   json["faces"] = loaded.input_face_to_face.size();
   json["charts"] = o.settings.charts;
-  json["distance"] = chart_distance_name(o.settings.distance);
+  json["distance"] = o.settings.distance;
   json["references"] = o.reference_paths;
   json["methods"] = nlohmann::ordered_json::array();
   for (std::size_t m = 0; m < o.methods.size(); ++m) {

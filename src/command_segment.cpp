@@ -119,7 +119,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
   else
     parameters["charts"] = o.growth.charts;
   parameters.update(bandwidths);
-  parameters["distance"] = chart_distance_name(o.growth.chart_cost);
+  parameters["distance"] = o.growth.chart_cost;
   parameters["mean_shift"] = o.growth.use_mean_shift;
   parameters["literal"] = o.growth.literal;
   parameters["seeding"] = o.growth.seeding;

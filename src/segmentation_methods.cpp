@@ -25,7 +25,7 @@ std::vector<std::size_t> run_ours(const Mesh &mesh, const std::string &name,
                                   const Method_settings &settings) {
   std::vector<std::size_t> labels(num_faces(mesh), 0);
   auto map = boost::make_iterator_property_map(labels.begin(), get(CGAL::face_index, mesh));
-  const Chart_distance distance = name == "ours-mcgim" ? Chart_distance::mcgim : settings.distance;
+  const std::string distance = name == "ours-mcgim" ? "mcgim" : settings.distance;
   run_with_chart_cost(
       distance, msseg::parameters::use_mean_shift(name != "ours-no-ms"),
       [&](const auto &np) { return msseg::segment_mesh(mesh, settings.charts, map, np); });

@@ -21,7 +21,7 @@ struct Method_settings {
   std::size_t sdf_clusters = 5; ///< clusters of CGAL's SDF segmentation
   double sharp_angle = 60;      ///< dihedral angle threshold in degrees of sharp_edges_segmentation
   /// chart distance of ours and ours-no-ms (ours-mcgim always uses MCGIM's).
-  Chart_distance distance = Chart_distance::crease_concavity;
+  std::string distance = "crease-concavity";
 };
 
 struct Method_result {

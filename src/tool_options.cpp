@@ -157,8 +157,7 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
     throw Usage_error("--seeding must be features or paper, not '" + g.seeding + "'");
   g.feature_seeding = g.seeding == "features";
   // the paper to the letter, its eq. 3 included
-  const Chart_distance fallback =
-      g.literal ? Chart_distance::feature : parse_chart_distance(g.chart_cost_text.name);
+  const std::string fallback = g.literal ? "feature" : parse_chart_cost(g.chart_cost_text.name);
   g.chart_cost = chart_cost_given(g.chart_cost_text, vm, fallback, true);
 }
 
@@ -171,15 +170,15 @@ void add_chart_cost_options(po::options_description &options, Chart_cost_text &t
       "the same as --chart-cost (its earlier name)");
 }
 
-Chart_distance chart_cost_given(const Chart_cost_text &text, const po::variables_map &vm,
-                                Chart_distance fallback, bool allow_mcgim) {
+std::string chart_cost_given(const Chart_cost_text &text, const po::variables_map &vm,
+                             const std::string &fallback, bool allow_mcgim) {
   const bool named = !vm["chart-cost"].defaulted();
   if (vm.count("distance") > 0) {
     if (named)
       throw Usage_error("--distance is --chart-cost's earlier name: give one of them");
-    return parse_chart_distance(text.alias, allow_mcgim);
+    return parse_chart_cost(text.alias, allow_mcgim);
   }
-  return named ? parse_chart_distance(text.name, allow_mcgim) : fallback;
+  return named ? parse_chart_cost(text.name, allow_mcgim) : fallback;
 }
 
 po::options_description method_options(Method_settings &s, Chart_cost_text &chart_cost) {
@@ -195,8 +194,7 @@ void finish_method_settings(Method_settings &s, const Chart_cost_text &chart_cos
                             const po::variables_map &vm) {
   if (s.sdf_clusters < 2)
     throw Usage_error("--sdf-clusters must be at least 2");
-  s.distance =
-      chart_cost_given(chart_cost, vm, parse_chart_distance(chart_cost.name, false), false);
+  s.distance = chart_cost_given(chart_cost, vm, parse_chart_cost(chart_cost.name, false), false);
 }
 
 po::options_description mesh_output_options(Mesh_output &o, const std::string &formats) {

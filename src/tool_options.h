@@ -85,10 +85,10 @@ void add_chart_cost_options(boost::program_options::options_description &options
                             const std::string &note);
 /// the model named by --chart-cost or --distance, `fallback` when neither is given; throws
 /// `Usage_error` when both are given or the name is none of the table's
-/// (`chart_cost_names()`; `allow_mcgim` as `parse_chart_distance()`'s).
-Chart_distance chart_cost_given(const Chart_cost_text &text,
-                                const boost::program_options::variables_map &vm,
-                                Chart_distance fallback, bool allow_mcgim);
+/// (`chart_cost_names()`; `allow_mcgim` as `parse_chart_cost()`'s).
+std::string chart_cost_given(const Chart_cost_text &text,
+                             const boost::program_options::variables_map &vm,
+                             const std::string &fallback, bool allow_mcgim);
 
 /// The options of chart growth.
 struct Growth_settings {
@@ -99,7 +99,7 @@ struct Growth_settings {
   double patch_share = 0;         ///< --patch-share; set to the library's default
   Chart_cost_text chart_cost_text;
   /// `chart_cost_text`, parsed: `feature` under --literal unless given
-  Chart_distance chart_cost = Chart_distance::crease_concavity;
+  std::string chart_cost = "crease-concavity";
   bool literal = false, use_mean_shift = true;
   std::string seeding = "features"; ///< `paper` under --literal unless given
   bool feature_seeding = true;      ///< `seeding`, parsed

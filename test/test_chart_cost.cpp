@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The models of ChartCost on edges whose costs are worked out by hand.
+// The models of ChartCost on edges whose costs are worked out by hand, and the model for each
+// name (chart_cost_by_name.h).
 #define BOOST_TEST_MODULE chart_cost
 #include <boost/test/unit_test.hpp>
 
@@ -9,8 +10,12 @@
 #include <msseg/Crease_chart_cost.h>
 #include <msseg/Feature_sensitive_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
+#include <msseg/chart_cost_by_name.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -115,4 +120,38 @@ BOOST_AUTO_TEST_CASE(the_models_are_classified_static_or_chart_dependent) {
   BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Crease_and_concavity_chart_cost>::value);
   BOOST_TEST(!msseg::is_chart_dependent_cost<msseg::Automatic_chart_cost>::value);
   BOOST_TEST(msseg::is_chart_dependent_cost<msseg::Mcgim_chart_cost>::value);
+}
+
+// chart_cost_by_name.h: each name gives its own model, and an unknown one the list of names.
+BOOST_AUTO_TEST_CASE(each_chart_cost_name_gives_its_model) {
+  const auto model_of = [](const std::string &name) {
+    return msseg::with_chart_cost_named(name, [](const auto &cost) -> std::string {
+      using Cost = std::decay_t<decltype(cost)>;
+      if constexpr (std::is_same_v<Cost, msseg::Crease_and_concavity_chart_cost>)
+        return "Crease_and_concavity_chart_cost";
+      else if constexpr (std::is_same_v<Cost, msseg::Feature_sensitive_chart_cost>)
+        return "Feature_sensitive_chart_cost";
+      else if constexpr (std::is_same_v<Cost, msseg::Crease_chart_cost>)
+        return "Crease_chart_cost";
+      else if constexpr (std::is_same_v<Cost, msseg::Mcgim_chart_cost>)
+        return "Mcgim_chart_cost";
+      else
+        return "Automatic_chart_cost";
+    });
+  };
+  BOOST_TEST(model_of("crease-concavity") == "Crease_and_concavity_chart_cost");
+  BOOST_TEST(model_of("feature") == "Feature_sensitive_chart_cost");
+  BOOST_TEST(model_of("crease") == "Crease_chart_cost");
+  BOOST_TEST(model_of("mcgim") == "Mcgim_chart_cost");
+  BOOST_TEST(model_of("auto") == "Automatic_chart_cost");
+  BOOST_TEST(msseg::chart_cost_choices() == "crease-concavity, feature, crease, mcgim or auto");
+  std::string message;
+  try {
+    model_of("Feature");
+  } catch (const std::invalid_argument &e) {
+    message = e.what();
+  }
+  BOOST_TEST(message ==
+             "the chart cost must be crease-concavity, feature, crease, mcgim or auto, not "
+             "'Feature'");
 }
