@@ -251,3 +251,18 @@ BOOST_AUTO_TEST_CASE(disconnected_open_and_extreme_chart_counts) {
   BOOST_CHECK_THROW(checks::segment(small, 0, CGAL::parameters::default_values()),
                     std::invalid_argument);
 }
+
+// segment_mesh builds the face data once, for both stages, from its named parameters: the
+// points of `vertex_point_map` must reach both. The mesh's own points are another noise draw
+// (of the same connectivity), so a stage that read them would grow other charts.
+BOOST_AUTO_TEST_CASE(the_vertex_point_map_reaches_both_stages) {
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(noisy_octahedron(0.2));
+  Soup other = subdivided_octahedron(21);
+  add_noise(other, 0.5, 7);
+  const Surface_mesh moved = to_mesh<Surface_mesh>(other);
+  BOOST_TEST_REQUIRE(num_vertices(moved) == num_vertices(mesh));
+  const auto expected = checks::segment(mesh, 10, CGAL::parameters::default_values());
+  BOOST_TEST_REQUIRE((checks::segment(moved, 10, CGAL::parameters::default_values()) != expected));
+  BOOST_TEST(
+      (checks::segment(moved, 10, CGAL::parameters::vertex_point_map(mesh.points())) == expected));
+}
