@@ -69,7 +69,7 @@ int main(int argc, char **argv) {
   msseg::mean_shift_face_normals(mesh, normals);
   const auto np = CGAL::parameters::default_values();
   const in::Face_data data = in::collect_face_data(mesh, np);
-  const in::Face_graph graph = in::build_face_graph(mesh, np);
+  const in::Dual_graph graph = in::build_dual_graph(mesh, np);
   const std::vector<Eigen::Vector3d> normal = in::face_normal_vectors(mesh, normals, np);
   std::vector<double> weight(num_edges(graph));
   in::for_each_arc<CGAL::Sequential_tag>(graph, [&](std::uint32_t u, std::uint32_t v,

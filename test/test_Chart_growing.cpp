@@ -153,7 +153,7 @@ BOOST_AUTO_TEST_CASE(threads_growing_parts_of_the_charts_give_the_labels_of_one_
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto np = CGAL::parameters::default_values();
     const in::Face_data data = in::collect_face_data(mesh, np);
-    const in::Face_graph graph = in::build_face_graph(mesh, np);
+    const in::Dual_graph graph = in::build_dual_graph(mesh, np);
     std::vector<double> weight(num_edges(graph));
     in::for_each_arc<Concurrency>(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
       weight[e] = (data.normal[u] - data.normal[v]).norm() + 1e-5;
@@ -279,7 +279,7 @@ BOOST_AUTO_TEST_CASE(the_radix_heap_pops_in_key_order) {
 }
 
 /// charts grown by hop count from `seeds` over `graph`, ties to the lower chart index.
-std::vector<msseg::internal::Chart_label> hop_charts(const msseg::internal::Face_graph &graph,
+std::vector<msseg::internal::Chart_label> hop_charts(const msseg::internal::Dual_graph &graph,
                                                      const std::vector<std::uint32_t> &seeds) {
   std::vector<msseg::internal::Chart_label> label(num_vertices(graph),
                                                   msseg::internal::unreached_label);
@@ -313,7 +313,7 @@ BOOST_AUTO_TEST_CASE(partial_phase_2_gives_the_depths_of_a_full_measure) {
   for (const Soup &soup : {plane(12), cube(6), noisy_octahedron(0.3)}) {
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto np = CGAL::parameters::default_values();
-    const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+    const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
     const mi::Face_data data = mi::collect_face_data(mesh, np);
     mi::Chart_interiors<Concurrency> partial(graph, data.centroid);
     CGAL::Random random(11);
@@ -346,7 +346,7 @@ BOOST_AUTO_TEST_CASE(removing_charts_gives_the_charts_and_depths_of_a_fresh_star
   for (const Soup &soup : {noisy_octahedron(0.3), cube(6)}) {
     const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto np = CGAL::parameters::default_values();
-    const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+    const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
     const mi::Face_data data = mi::collect_face_data(mesh, np);
     const auto make_growth = [&] {
       return mi::Seeded_growth<msseg::Crease_chart_cost, Concurrency>(

@@ -166,7 +166,7 @@ BOOST_AUTO_TEST_CASE(a_patch_depth_is_its_distance_from_the_other_patches) {
   const int n = 24;
   const Mesh plane = smoothing_shapes::make_plane(n);
   const auto data = msseg::internal::collect_face_data(plane, CGAL::parameters::default_values());
-  const auto graph = msseg::internal::build_face_graph(plane, CGAL::parameters::default_values());
+  const auto graph = msseg::internal::build_dual_graph(plane, CGAL::parameters::default_values());
   for (int width : {2, 6}) {
     const auto depth =
         msseg::internal::patch_depths_and_faces(graph, data, strip_labels(plane, n, width), 2)

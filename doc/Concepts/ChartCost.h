@@ -6,7 +6,7 @@
 \ingroup PkgMSSegConcepts
 \cgalConcept
 
-The cost that Phase 1 of chart growth pays to grow a chart across one edge of the face graph,
+The cost that Phase 1 of chart growth pays to grow a chart across one edge of the dual graph,
 from the face `edge.from_*` into the face `edge.to_*`: the edge weight of its multi-source
 Dijkstra, whose distances decide which seed each face joins. `msseg::grow_charts()` adds the
 named parameter `chart_distance_epsilon` to every cost, so that no edge is free.
@@ -19,7 +19,7 @@ model of `ChartDependentChartCost` instead.
 Optionally, a model has a member function template
 `template <class ForEachEdge> void prepare(ForEachEdge for_each_edge)`, called once per mesh
 before any cost: `for_each_edge(f)` calls `f(const msseg::Chart_cost_edge&)` on every directed
-edge of the face graph, so that the model can fit itself to the mesh
+edge of the dual graph, so that the model can fit itself to the mesh
 (`msseg::Automatic_chart_cost` picks its rule there). `msseg::Chart_growing::cost()` returns the
 prepared copy.
 

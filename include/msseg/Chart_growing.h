@@ -388,7 +388,7 @@ private:
 
   // The mesh, fixed at construction.
   internal::Face_data data_;
-  internal::Face_graph graph_;
+  internal::Dual_graph graph_;
   std::vector<face_descriptor> faces_; // face descriptor by face index
   std::vector<std::uint32_t> component_;
   std::size_t components_ = 1;

@@ -103,7 +103,7 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
     throw std::invalid_argument("minimum patch share must be in (0, 1], got " +
                                 std::to_string(share));
   const Face_data &data = prepared.data;
-  const Face_graph &graph = prepared.graph;
+  const Dual_graph &graph = prepared.graph;
   const double h_n = normal_bandwidth(graph, data, np);
 
   const std::vector<Vector3> normal = face_normal_vectors(g, normals, np);

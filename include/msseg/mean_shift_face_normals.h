@@ -35,7 +35,7 @@ std::size_t mean_shift_face_normals(const FaceGraph &g, const Faces_and_dual_gra
   using Vector_3 = typename Geom_traits::Vector_3;
 
   const Face_data &data = prepared.data;
-  const Face_graph &graph = prepared.graph;
+  const Dual_graph &graph = prepared.graph;
   const double h_g = absolute_geometric_bandwidth(data, np);
   const double h_n = normal_bandwidth(graph, data, np);
   const unsigned int max_iterations =

@@ -5,7 +5,7 @@
 #include <msseg/internal/chart_label.h>
 #include <msseg/internal/concurrency.h>
 #include <msseg/internal/dijkstra_growth.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 
 #include <Eigen/Core>
 
@@ -54,7 +54,7 @@ struct Chart_depth_less {
 /// Charts are measured on several threads under `CGAL::Parallel_tag`.
 template <class ConcurrencyTag> class Chart_interiors {
 public:
-  Chart_interiors(const Face_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
+  Chart_interiors(const Dual_graph &graph, const std::vector<Eigen::Vector3d> &centroid)
       : step_(num_edges(graph)), depth_(num_vertices(graph), unmeasured) {
     for_each_arc<ConcurrencyTag>(graph, [&](std::uint32_t u, std::uint32_t v, std::size_t e) {
       step_[e] = (centroid[u] - centroid[v]).norm();
@@ -63,7 +63,7 @@ public:
 
   /// the most interior face of each chart of `labels`; chart k keeps `seeds[k]` unless a face
   /// is strictly deeper, so a converged seed set stays put.
-  std::vector<std::uint32_t> most_interior_faces(const Face_graph &graph,
+  std::vector<std::uint32_t> most_interior_faces(const Dual_graph &graph,
                                                  const std::vector<Chart_label> &labels,
                                                  const std::vector<std::uint32_t> &seeds) {
     const std::vector<char> changed = changed_charts(labels, seeds.size());
@@ -120,7 +120,7 @@ private:
     return changed;
   }
 
-  static bool on_boundary(const Face_graph &graph, const std::vector<Chart_label> &labels,
+  static bool on_boundary(const Dual_graph &graph, const std::vector<Chart_label> &labels,
                           std::uint32_t f) {
     bool boundary = out_degree(f, graph) < 3;
     for (auto e : make_iterator_range(out_edges(f, graph)))
@@ -136,7 +136,7 @@ private:
     return charts;
   }
 
-  void measure_all(const Face_graph &graph, const std::vector<Chart_label> &labels) {
+  void measure_all(const Dual_graph &graph, const std::vector<Chart_label> &labels) {
     std::vector<std::vector<std::uint32_t>> boundary_of(chart_count(labels));
     for (std::uint32_t f = 0; f < labels.size(); ++f) {
       if (labels[f].chart == no_index)
@@ -149,7 +149,7 @@ private:
     grow_depths_in_parallel(graph, labels, boundary_of);
   }
 
-  void measure_changes(const Face_graph &graph, const std::vector<Chart_label> &labels) {
+  void measure_changes(const Dual_graph &graph, const std::vector<Chart_label> &labels) {
     const std::uint32_t n = std::uint32_t(labels.size());
     std::vector<char> stale(labels.size(), 0);
     std::vector<std::uint32_t> checked; // faces that changed chart, and their neighbours
@@ -194,7 +194,7 @@ private:
   }
 
   // Clears the depth of `f` and of every face whose depth was reached through it.
-  void mark_stale(const Face_graph &graph, std::uint32_t f, std::vector<char> &stale) {
+  void mark_stale(const Dual_graph &graph, std::uint32_t f, std::vector<char> &stale) {
     if (stale[f])
       return;
     std::vector<std::uint32_t> stack(1, f);
@@ -215,13 +215,13 @@ private:
 
   // Charts are disjoint, so they are measured in parallel, each by itself from
   // `sources_of[chart]`: the depths do not depend on the thread count.
-  void grow_depths_in_parallel(const Face_graph &graph, const std::vector<Chart_label> &labels,
+  void grow_depths_in_parallel(const Dual_graph &graph, const std::vector<Chart_label> &labels,
                                const std::vector<std::vector<std::uint32_t>> &sources_of) {
     for_each_index<ConcurrencyTag>(
         sources_of.size(), [&](std::size_t k) { grow_depths(graph, labels, sources_of[k]); });
   }
 
-  void grow_depths(const Face_graph &graph, const std::vector<Chart_label> &labels,
+  void grow_depths(const Dual_graph &graph, const std::vector<Chart_label> &labels,
                    const std::vector<std::uint32_t> &sources) {
     dijkstra_growth<Settling_order::by_value>(
         graph, sources, depth_, Chart_depth_less(),

@@ -7,7 +7,7 @@
 #include <msseg/internal/concurrency.h>
 #include <msseg/internal/concurrent_growth.h>
 #include <msseg/internal/dijkstra_growth.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 
 #include <Eigen/Core>
 
@@ -35,7 +35,7 @@ public:
   /// threads: below it, more threads gained nothing (doc/performance.md).
   static constexpr std::size_t concurrent_growth_minimum = 131072;
 
-  Seeded_growth(const Face_graph &graph, std::vector<Eigen::Vector3d> normals,
+  Seeded_growth(const Dual_graph &graph, std::vector<Eigen::Vector3d> normals,
                 std::vector<Eigen::Vector3d> centroids, Cost cost, double epsilon)
       : normal_(std::move(normals)), centroid_(std::move(centroids)), cost_(std::move(cost)),
         epsilon_(epsilon) {
@@ -52,7 +52,7 @@ public:
   }
 
   /// grows every chart anew from `seeds` (chart k from `seeds[k]`).
-  void grow(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
+  void grow(const Dual_graph &graph, const std::vector<std::uint32_t> &seeds) {
     label_.assign(normal_.size(), unreached_label);
     for (std::size_t k = 0; k < seeds.size(); ++k)
       label_[seeds[k]] = Chart_label{0., std::uint32_t(k)};
@@ -69,7 +69,7 @@ public:
   /// appended since the last growth, the faces of the moved charts are cleared, and a
   /// Dijkstra from the moved and new seeds and from the faces bordering the cleared ones goes
   /// only where it lowers a label. Chart-dependent costs always regrow fully.
-  void update(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
+  void update(const Dual_graph &graph, const std::vector<std::uint32_t> &seeds) {
     if (is_chart_dependent_cost<Cost>::value || grown_seeds_.empty() ||
         seeds.size() < grown_seeds_.size()) {
       grow(graph, seeds);
@@ -107,7 +107,7 @@ public:
   /// and `seeds` are the kept seeds. The kept labels stay the smallest (distance, chart) over
   /// the seeds that remain, so only the removed charts' faces are cleared and grown into from
   /// the faces beside them. Chart-dependent costs regrow fully.
-  void remove_charts(const Face_graph &graph, const std::vector<std::uint32_t> &new_index,
+  void remove_charts(const Dual_graph &graph, const std::vector<std::uint32_t> &new_index,
                      const std::vector<std::uint32_t> &seeds) {
     if (is_chart_dependent_cost<Cost>::value || grown_seeds_.size() != new_index.size()) {
       grow(graph, seeds);
@@ -146,7 +146,7 @@ private:
   // One Dijkstra from `sources`; or, with enough faces to grow and several threads, one per
   // part of the charts on each thread, which gives the same labels (`grow_parts_concurrently()`).
   // `cleared_of[k]` is how many faces of chart k were cleared for it to grow back.
-  void relax(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+  void relax(const Dual_graph &graph, const std::vector<std::uint32_t> &sources,
              const std::vector<std::size_t> &cleared_of) {
     // More parts than threads would run one after the other, each undoing the last.
     const std::size_t threads = number_of_threads<ConcurrencyTag>();
@@ -163,7 +163,7 @@ private:
   }
 
   // A face joins its chart's state once it is settled; costs are read at relaxation.
-  void grow_chart_dependent(const Face_graph &graph, const std::vector<std::uint32_t> &seeds) {
+  void grow_chart_dependent(const Dual_graph &graph, const std::vector<std::uint32_t> &seeds) {
     if constexpr (is_chart_dependent_cost<Cost>::value) {
       std::vector<typename Cost::Chart_state> chart(seeds.size(), cost_.empty_chart());
       dijkstra_growth<Settling_order::by_value_then_face>(
@@ -180,7 +180,7 @@ private:
   // The reached faces beside the cleared ones still unreached: their charts grow back into
   // the cleared faces. (Faces unreached before were in components without a seed, and border
   // none that are reached.)
-  void append_faces_beside(const Face_graph &graph, const std::vector<std::uint32_t> &cleared,
+  void append_faces_beside(const Dual_graph &graph, const std::vector<std::uint32_t> &cleared,
                            std::vector<std::uint32_t> &sources) const {
     for (std::uint32_t f : cleared) {
       if (label_[f].chart != no_index)

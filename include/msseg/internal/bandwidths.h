@@ -6,7 +6,7 @@
 #define MSSEG_INTERNAL_BANDWIDTHS_H
 
 #include <msseg/Mean_shift_defaults.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/parameters.h>
 
@@ -41,7 +41,7 @@ double absolute_geometric_bandwidth(const Face_data &data, const NamedParameters
 
 /// the default h_n: the paper's 0.3, widened on noisy meshes. The median normal difference
 /// across edges ignores creases (a minority of edges) and measures the noise.
-inline double default_normal_bandwidth(const Face_graph &graph, const Face_data &data) {
+inline double default_normal_bandwidth(const Dual_graph &graph, const Face_data &data) {
   std::vector<double> differences;
   differences.reserve(num_edges(graph));
   for (auto e : make_iterator_range(edges(graph))) {
@@ -61,7 +61,7 @@ inline double default_normal_bandwidth(const Face_graph &graph, const Face_data 
 
 /// h_n from the named parameters, or its default; throws unless positive and finite.
 template <class NamedParameters>
-double normal_bandwidth(const Face_graph &graph, const Face_data &data, const NamedParameters &np) {
+double normal_bandwidth(const Dual_graph &graph, const Face_data &data, const NamedParameters &np) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const double h_n = choose_parameter(get_parameter(np, internal_np::normal_bandwidth),

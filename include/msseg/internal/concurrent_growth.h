@@ -5,7 +5,7 @@
 #include <msseg/internal/chart_label.h>
 #include <msseg/internal/concurrency.h>
 #include <msseg/internal/dijkstra_growth.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -168,7 +168,7 @@ split_sources_by_chart(const std::vector<std::uint32_t> &sources,
 /// Phase 1 for a static cost, `weight` holding the cost plus epsilon of every edge: grows the
 /// charts of `labels` from `sources`, reading and lowering labels through `store`.
 template <class Store = Exclusive_values>
-void grow_with_weights(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+void grow_with_weights(const Dual_graph &graph, const std::vector<std::uint32_t> &sources,
                        std::vector<Chart_label> &labels, const std::vector<double> &weight,
                        Store store = Store()) {
   dijkstra_growth<Settling_order::by_value>(
@@ -182,7 +182,7 @@ void grow_with_weights(const Face_graph &graph, const std::vector<std::uint32_t>
 /// `grow_with_weights()` for every part of `parts`, each on its own thread under
 /// `CGAL::Parallel_tag`, into the same `labels` (through `Shared_chart_labels`).
 template <class ConcurrencyTag>
-void grow_parts_concurrently(const Face_graph &graph,
+void grow_parts_concurrently(const Dual_graph &graph,
                              const std::vector<std::vector<std::uint32_t>> &parts,
                              std::vector<Chart_label> &labels, const std::vector<double> &weight) {
   constexpr std::size_t block = 16384;

@@ -4,7 +4,7 @@
 
 #include <msseg/internal/Radix_heap.h>
 #include <msseg/internal/chart_label.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 
 #include <boost/graph/properties.hpp>
 
@@ -48,7 +48,7 @@ inline double distance_of(const Chart_label &label) {
   return label.distance;
 }
 
-/// Dijkstra over the face graph from `sources`, whose entries in `values` are set; the one
+/// Dijkstra over the dual graph from `sources`, whose entries in `values` are set; the one
 /// growth engine of Phase 1 (full, partial and on several threads) and Phase 2.
 ///
 /// It goes only where it lowers a value, so on a mesh already labelled it revisits just the
@@ -70,7 +70,7 @@ inline double distance_of(const Chart_label &label) {
 /// (`Exclusive_values`; threads that share the values use `Shared_chart_labels`).
 template <Settling_order order, class Value, class Less, class Extend, class Follow, class Settle,
           class Store = Exclusive_values>
-void dijkstra_growth(const Face_graph &graph, const std::vector<std::uint32_t> &sources,
+void dijkstra_growth(const Dual_graph &graph, const std::vector<std::uint32_t> &sources,
                      std::vector<Value> &values, Less less, Extend extend, Follow follow,
                      Settle settle, Store store = Store()) {
   using Entry = std::pair<Value, std::uint32_t>;

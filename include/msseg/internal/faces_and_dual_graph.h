@@ -2,7 +2,7 @@
 #ifndef MSSEG_INTERNAL_FACES_AND_DUAL_GRAPH_H
 #define MSSEG_INTERNAL_FACES_AND_DUAL_GRAPH_H
 
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 
 namespace msseg {
@@ -12,14 +12,14 @@ namespace internal {
 /// per `segment_mesh()` call and handed from stage to stage.
 struct Faces_and_dual_graph {
   Face_data data;
-  Face_graph graph;
+  Dual_graph graph;
 };
 
 /// collects both; the face data first, as it checks that `g` is a triangle mesh.
 template <class FaceGraph, class NamedParameters>
 Faces_and_dual_graph collect_faces_and_dual_graph(const FaceGraph &g, const NamedParameters &np) {
   // A braced list is evaluated left to right.
-  return Faces_and_dual_graph{collect_face_data(g, np), build_face_graph(g, np)};
+  return Faces_and_dual_graph{collect_face_data(g, np), build_dual_graph(g, np)};
 }
 
 } // namespace internal

@@ -4,7 +4,7 @@
 
 #include <msseg/internal/Index_sets.h>
 #include <msseg/internal/dijkstra_growth.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/renumber_by_lowest_face.h>
 
@@ -46,7 +46,7 @@ struct Patch_depths {
 /// A face beside another patch starts at half the distance to that neighbour's centroid, where
 /// their shared edge lies; a patch with no boundary has infinite depth, reached at its lowest
 /// face.
-inline Patch_depths patch_depths_and_faces(const Face_graph &graph, const Face_data &data,
+inline Patch_depths patch_depths_and_faces(const Dual_graph &graph, const Face_data &data,
                                            const std::vector<std::uint32_t> &patch,
                                            std::size_t count) {
   std::vector<double> distance(data.size(), std::numeric_limits<double>::infinity());
@@ -81,7 +81,7 @@ inline Patch_depths patch_depths_and_faces(const Face_graph &graph, const Face_d
 /// for each patch of `patch` (labels in [0, `count`)), whether its boundary is a crease of the
 /// input: at least `least_share` of the edges between it and other patches join faces whose
 /// *raw* normals differ by at least `threshold` (the mesh border and degenerate faces aside).
-inline std::vector<char> crease_bounded_patches(const Face_graph &graph, const Face_data &data,
+inline std::vector<char> crease_bounded_patches(const Dual_graph &graph, const Face_data &data,
                                                 const std::vector<std::uint32_t> &patch,
                                                 std::size_t count, double threshold,
                                                 double least_share) {
@@ -126,7 +126,7 @@ inline double outward_sign(const Face_data &data) {
 /// splits smooth surfaces where its modes cluster (a sphere, a cylinder), where the input
 /// does not turn; a smooth concave bend is kept, as people cut shapes there (the minima rule).
 /// Relabels `patch` in [0, returned count - 1], numbered by lowest face.
-inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_data &data,
+inline std::size_t join_smooth_boundaries(const Dual_graph &graph, const Face_data &data,
                                           const std::vector<Vector3> &normal,
                                           std::vector<std::uint32_t> &patch, double threshold,
                                           double shortest) {
@@ -161,7 +161,7 @@ inline std::size_t join_smooth_boundaries(const Face_graph &graph, const Face_da
 /// bandwidths `h_n` (the feature threshold) and `h_g` (absolute: boundaries shorter than it are
 /// not joined); `crease_share` of a patch's boundary edges must join raw normals h_n or more
 /// apart for it to be crease-bounded.
-inline Feature_patches find_feature_patches(const Face_graph &graph, const Face_data &data,
+inline Feature_patches find_feature_patches(const Dual_graph &graph, const Face_data &data,
                                             const std::vector<Vector3> &normal, double h_n,
                                             double h_g, double crease_share) {
   Feature_patches out;

@@ -3,7 +3,7 @@
 #define MSSEG_INTERNAL_MERGE_WEAKEST_BOUNDARIES_H
 
 #include <msseg/internal/Index_sets.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/feature_patches.h>
 
@@ -18,10 +18,10 @@
 namespace msseg {
 namespace internal {
 
-/// the share of the face graph's edges whose two faces have raw normals closer than
+/// the share of the dual graph's edges whose two faces have raw normals closer than
 /// `coplanar` (about 0.06 degrees at 1e-3): most of a CAD tessellation's edges (the diagonal of
 /// every facet of a cylinder, every edge inside a planar face), none of a noisy mesh's.
-inline double coplanar_edge_share(const Face_graph &graph, const Face_data &data,
+inline double coplanar_edge_share(const Dual_graph &graph, const Face_data &data,
                                   double coplanar = 1e-3) {
   std::size_t edges_seen = 0, flat = 0;
   const double coplanar2 = coplanar * coplanar;
@@ -42,7 +42,7 @@ inline double coplanar_edge_share(const Face_graph &graph, const Face_data &data
 /// too small to be a face of the part (noise, a strip of faces stage 1 left between two modes)
 /// join a neighbour before any two faces of the part do. A merge adds up the boundaries of the
 /// two patches. Relabels `patch` in [0, returned count - 1], numbered by lowest face.
-inline std::size_t merge_weakest_boundaries(const Face_graph &graph, const Face_data &data,
+inline std::size_t merge_weakest_boundaries(const Dual_graph &graph, const Face_data &data,
                                             const std::vector<Vector3> &normal,
                                             std::vector<std::uint32_t> &patch, std::size_t count,
                                             std::size_t wanted, double least_area,
@@ -61,7 +61,7 @@ inline std::size_t merge_weakest_boundaries(const Face_graph &graph, const Face_
     const std::uint32_t a = patch[u], b = patch[v];
     if (a == b)
       continue;
-    // The shared edge's length, from the centroid distance (a face graph has no edge
+    // The shared edge's length, from the centroid distance (a dual graph has no edge
     // geometry); only ratios along one boundary matter.
     const double length = (data.centroid[u] - data.centroid[v]).norm();
     Boundary &between = beside[a][b];

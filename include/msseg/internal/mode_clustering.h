@@ -4,7 +4,7 @@
 
 #include <msseg/internal/Index_sets.h>
 #include <msseg/internal/concurrency.h>
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 #include <msseg/internal/mean_shift_engine.h>
 #include <msseg/internal/renumber_by_lowest_face.h>
@@ -84,7 +84,7 @@ std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
 /// degenerate faces, whose mode is `~0`) take the mode and filtered normal of an adjacent kept
 /// face, growing inwards from the kept regions one layer at a time. The largest
 /// region of each connected component is always kept. Returns the number of faces changed.
-inline std::size_t prune_small_regions(const Face_graph &graph, const Face_data &data,
+inline std::size_t prune_small_regions(const Dual_graph &graph, const Face_data &data,
                                        std::vector<std::uint32_t> &mode,
                                        std::vector<Vector3> &normal, double min_area) {
   const std::uint32_t none = ~std::uint32_t(0);

@@ -2,7 +2,7 @@
 #ifndef MSSEG_INTERNAL_RECOVER_NARROW_FEATURES_H
 #define MSSEG_INTERNAL_RECOVER_NARROW_FEATURES_H
 
-#include <msseg/internal/face_adjacency.h>
+#include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
 
 #include <algorithm>
@@ -19,7 +19,7 @@ namespace internal {
 /// Sweeps, each on the normals of the last, until nothing changes or `sweeps` are done; returns
 /// the faces changed. Then, with `restore_raw` (a clean mesh), a face still 2 h_n or more from
 /// its raw normal takes its raw normal.
-inline std::size_t recover_narrow_features(const Face_graph &graph, const Face_data &data,
+inline std::size_t recover_narrow_features(const Dual_graph &graph, const Face_data &data,
                                            std::vector<Vector3> &normal, double h_n,
                                            unsigned sweeps, bool restore_raw) {
   std::vector<char> changed(data.size(), 0);

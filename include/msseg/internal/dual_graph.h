@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef MSSEG_INTERNAL_FACE_ADJACENCY_H
-#define MSSEG_INTERNAL_FACE_ADJACENCY_H
+#ifndef MSSEG_INTERNAL_DUAL_GRAPH_H
+#define MSSEG_INTERNAL_DUAL_GRAPH_H
 
 #include <msseg/internal/concurrency.h>
 
@@ -21,12 +21,12 @@ namespace internal {
 
 /// The dual graph of a mesh (faces joined across interior edges) as a Boost CSR graph, built
 /// once. Rows are sorted by face index, so every FaceGraph model gives the same traversal order.
-using Face_graph =
+using Dual_graph =
     boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
                                        boost::no_property, std::uint32_t, std::uint32_t>;
 
 template <class FaceGraph, class NamedParameters>
-Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
+Dual_graph build_dual_graph(const FaceGraph &g, const NamedParameters &np) {
   auto fim = CGAL::get_initialized_face_index_map(g, np);
   const std::size_t n = num_faces(g);
   // Faces visited in index order, each row sorted: the arcs come out sorted, with no sort of
@@ -48,14 +48,14 @@ Face_graph build_face_graph(const FaceGraph &g, const NamedParameters &np) {
     for (std::uint32_t j : row)
       arcs.emplace_back(i, j);
   }
-  return Face_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(n));
+  return Dual_graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), std::uint32_t(n));
 }
 
 /// calls `visit(u, v, edge_index)` on every arc u -> v of `graph`, with the faces shared out
 /// among the threads under `CGAL::Parallel_tag`: `visit` must then be safe to call
 /// concurrently (writing per-arc results by index is).
 template <class ConcurrencyTag, class Visit>
-void for_each_arc(const Face_graph &graph, Visit visit) {
+void for_each_arc(const Dual_graph &graph, Visit visit) {
   for_each_block<ConcurrencyTag>(
       num_vertices(graph), 4096, [&](std::size_t first, std::size_t last) {
         for (std::uint32_t u = std::uint32_t(first); u != last; ++u)
@@ -86,7 +86,7 @@ std::vector<std::uint32_t> find_in_face_order(std::uint32_t n, Find find) {
 /// labels the edge-connected components of the faces for which `same(i, j)` holds across
 /// each edge; returns the number of components. Labels follow the lowest face index.
 template <class Same>
-std::size_t label_components(const Face_graph &graph, std::vector<std::uint32_t> &label,
+std::size_t label_components(const Dual_graph &graph, std::vector<std::uint32_t> &label,
                              Same same) {
   const std::size_t n = num_vertices(graph);
   const std::uint32_t none = ~std::uint32_t(0);
