@@ -435,7 +435,7 @@ BOOST_AUTO_TEST_CASE(the_weakest_boundaries_merge_first_and_small_noisy_patches_
   const Soup soup = cube(4);
   const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
   const auto np = CGAL::parameters::default_values();
-  const mi::Face_graph graph = mi::build_face_graph(mesh, np);
+  const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
   const mi::Face_data data = mi::collect_face_data(mesh, np);
   const std::size_t faces = data.size();
   BOOST_REQUIRE_EQUAL(faces, 6u * 32u);
