@@ -227,7 +227,8 @@ BOOST_AUTO_TEST_CASE(a_narrow_face_between_creases_is_a_chart) {
     automatic_charts(shapes::to_mesh<shapes::Surface_mesh>(slab), 50, stats,
                      CGAL::parameters::default_values());
     BOOST_TEST(stats.charts == 6u, "noise " << noise);
-    BOOST_TEST(stats.chart_count.narrow_crease_patches == 4u, "noise " << noise);
+    // On the clean slab every patch of the area counts, however narrow: none needs the rule.
+    BOOST_TEST(stats.chart_count.narrow_crease_patches == (noise > 0 ? 4u : 0u), "noise " << noise);
   }
 }
 
@@ -237,10 +238,14 @@ BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
   BOOST_TEST(automatic_count(make_sphere(10)) == 1u);
   BOOST_TEST(automatic_count(smoothing_shapes::make_plane(16)) == 1u);
   // A cube of 4 x 4 cells a face: its faces are 0.5 deep, below h_g (3 mean edges, 0.85), so
-  // no face's window fits in a patch, but creases bound each all along, and each is more than
-  // a mean edge (0.28) deep: six.
+  // no face's window fits in a patch; on a clean mesh that does not matter, every patch of the
+  // area counts: six. With feature seeding off, the depths decide: creases bound each face all
+  // along, and each is more than a mean edge (0.28) deep, so the crease rule counts all six.
   msseg::Segmentation_statistics coarse;
   automatic_charts(smoothing_shapes::make_cube(4), 50, coarse, CGAL::parameters::default_values());
+  BOOST_TEST(coarse.charts == 6u);
+  BOOST_TEST(coarse.chart_count.narrow_crease_patches == 0u);
+  automatic_charts(smoothing_shapes::make_cube(4), 50, coarse, mp::feature_seeding(false));
   BOOST_TEST(coarse.charts == 6u);
   BOOST_TEST(coarse.chart_count.narrow_crease_patches == 6u);
   // At 2 x 2 cells (stage 1's window then covers the cube, so its exact normals are given) no
@@ -267,6 +272,44 @@ BOOST_AUTO_TEST_CASE(a_clean_cube_has_six_charts_a_sphere_and_a_plane_one) {
   BOOST_TEST(c.feature_threshold == stats.normal_bandwidth);
   BOOST_TEST(c.smallest_counted_share == 1. / 6, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(c.largest_uncounted_share == 0.);
+}
+
+BOOST_AUTO_TEST_CASE(a_clean_CAD_export_has_its_faces_however_its_quads_are_split) {
+  // A stepped shaft as a CAD system exports it: 32 slivers around, one row per face of the
+  // profile (bottom disc, cylinder, chamfer, step, cylinder, top disc). h_g (3 mean edges, about
+  // 2 units) spans most of the part, and stage 1 leaves one mode; the input's creases, exact on
+  // a clean mesh, give the 6 faces back, as the charts, with either diagonal in every quad.
+  const std::vector<shapes::Profile_point> profile = {{0, 0},   {1, 0},     {1, 1.9}, {0.9, 2},
+                                                      {0.6, 2}, {0.6, 3.5}, {0, 3.5}};
+  shapes::Soup shaft = shapes::revolved_profile(profile, 32, 10.);
+  shapes::Soup flipped = shaft; // each quad (a, b, c) + (a, c, d) split as (a, b, d) + (b, c, d)
+  for (std::size_t t = 0; t + 1 < flipped.triangles.size(); ++t) {
+    auto &one = flipped.triangles[t], &two = flipped.triangles[t + 1];
+    if (flipped.true_face[t] == flipped.true_face[t + 1] && one[0] == two[0] && one[2] == two[1]) {
+      const std::size_t a = one[0], b = one[1], c = one[2], d = two[2];
+      one = {a, b, d};
+      two = {b, c, d};
+      ++t;
+    }
+  }
+  BOOST_REQUIRE(flipped.triangles != shaft.triangles);
+  for (const shapes::Soup *soup : {&shaft, &flipped}) {
+    msseg::Segmentation_statistics stats;
+    const std::vector<std::size_t> chart =
+        automatic_charts(shapes::to_mesh<shapes::Surface_mesh>(*soup), 50, stats,
+                         CGAL::parameters::default_values());
+    BOOST_TEST(stats.charts == 6u);
+    std::map<int, std::set<std::size_t>> charts_of_face;
+    std::map<std::size_t, std::set<int>> faces_of_chart;
+    for (std::size_t f = 0; f < chart.size(); ++f) {
+      charts_of_face[soup->true_face[f]].insert(chart[f]);
+      faces_of_chart[chart[f]].insert(soup->true_face[f]);
+    }
+    for (const auto &[face, charts] : charts_of_face)
+      BOOST_TEST(charts.size() == 1u, "face " << face);
+    for (const auto &[c, faces] : faces_of_chart)
+      BOOST_TEST(faces.size() == 1u, "chart " << c);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_smooth_concave_waist_keeps_two_lobes_apart) {

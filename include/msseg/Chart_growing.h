@@ -2,6 +2,7 @@
 #ifndef MSSEG_CHART_GROWING_H
 #define MSSEG_CHART_GROWING_H
 
+#include <msseg/Chart_growing_defaults.h>
 #include <msseg/Crease_and_concavity_chart_cost.h>
 #include <msseg/internal/Chart_interiors.h>
 #include <msseg/internal/Seeded_growth.h>
@@ -30,28 +31,6 @@
 #include <vector>
 
 namespace msseg {
-
-/// \ingroup PkgMSSegSegmentation
-/// Defaults of stage 2.
-struct Chart_growing_defaults {
-  static constexpr double chart_distance_epsilon = 1e-5; ///< the paper's epsilon
-  /// the limit on the iterations once all seeds are placed.
-  static constexpr std::size_t maximum_growth_iterations = 100;
-  /// charts below this share of the mean chart area cannot grow.
-  static constexpr double minimum_chart_share = 0.1;
-  /// feature seeding: stage 1's regions are flood-filled across filtered-normal jumps below
-  /// this fraction of h_n (a jump of h_n or more is a feature; half of it is not noise).
-  static constexpr double region_jump_in_h_n = 0.5;
-  /// feature seeding: the sweeps of `internal::recover_narrow_features()`.
-  static constexpr unsigned narrow_feature_sweeps = 10;
-  /// feature seeding, on noisy meshes: a region with fewer faces than this and less area than
-  /// a disc of radius h_g is too small to be a face of the part, and merges first.
-  static constexpr double least_region_faces = 20;
-  /// feature seeding: a mesh with this share of coplanar edges or more is clean (a CAD
-  /// tessellation), where a region of two triangles is a face of the part and a raw normal
-  /// can be trusted; below it, the mesh counts as noisy in proportion.
-  static constexpr double clean_coplanar_share = 0.2;
-};
 
 /// \ingroup PkgMSSegSegmentation
 /// Lloyd-style iterated region growing of charts (Yamauchi et al. 2005, section 3, after
@@ -348,8 +327,7 @@ private:
     if (feature_seeding_) {
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
-      noise_ = 1. - std::min(1., internal::coplanar_edge_share(graph_, data_) /
-                                     Chart_growing_defaults::clean_coplanar_share);
+      noise_ = internal::noise_level(graph_, data_);
       internal::recover_narrow_features(graph_, data_, normal, h_n,
                                         Chart_growing_defaults::narrow_feature_sweeps, noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;

@@ -2,8 +2,11 @@
 #ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 #define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 
+#include <msseg/Chart_growing_defaults.h>
 #include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/feature_patches.h>
+#include <msseg/internal/merge_weakest_boundaries.h>
+#include <msseg/internal/recover_narrow_features.h>
 #include <msseg/mean_shift_face_normals.h>
 #include <msseg/parameters.h>
 #include <msseg/segmentation_statistics.h>
@@ -106,7 +109,17 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
   const Dual_graph &graph = prepared.graph;
   const double h_n = normal_bandwidth(graph, data, np);
 
-  const std::vector<Vector3> normal = face_normal_vectors(g, normals, np);
+  std::vector<Vector3> normal = face_normal_vectors(g, normals, np);
+  // On a clean mesh (a CAD tessellation) stage 2's feature seeding trusts the raw normals
+  // where stage 1 contradicts them (`recover_narrow_features()`), so the count reads the
+  // patches it will seed: on a coarse one, stage 1's window covers most of the part and its
+  // pruning leaves a mode or two, while the input's creases are exact.
+  const bool literal = choose_parameter(get_parameter(np, internal_np::literal), false);
+  const bool clean = choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal) &&
+                     noise_level(graph, data) == 0;
+  if (clean)
+    recover_narrow_features(graph, data, normal, h_n, Chart_growing_defaults::narrow_feature_sweeps,
+                            true);
   Chart_count_estimate estimate;
   estimate.maximum = maximum;
   estimate.feature_threshold = h_n;
@@ -116,18 +129,20 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
                                                        Chart_count_defaults::crease_boundary_share);
   estimate.jumps = patches.jumps;
   estimate.patches = patches.count;
-  // A chart needs a face whose stage-1 window, the ball of radius h_g about its centroid, lies
-  // in its patch; and stage 2 takes the seed of a chart below `share` of the mean chart area,
-  // which is at least that of `maximum` charts. On a mesh too coarse for any window to fit
-  // in a patch, the depths say nothing, and the areas alone decide.
-  // A narrower patch still counts when its boundary is a crease of the input nearly all
-  // along (a gear's tooth land, a bevel between creases): the input itself, not stage 1's
-  // window, bounds it. A few edges (its corners, a noisy face) may cross the crease at a
-  // slant. Under one mean edge deep it is a row or two of faces, which noise alone makes.
+  // On a noisy mesh, a chart needs a face whose stage-1 window, the ball of radius h_g about
+  // its centroid, lies in its patch; and stage 2 takes the seed of a chart below `share` of the
+  // mean chart area, which is at least that of `maximum` charts. On a mesh too coarse for any
+  // window to fit in a patch, the depths say nothing, and the areas alone decide. A narrower patch
+  // still counts when its boundary is a crease of the input nearly all along (a gear's tooth land,
+  // a bevel between creases): the input itself, not stage 1's window, bounds it. A few edges (its
+  // corners, a noisy face) may cross the crease at a slant. Under one mean edge deep it is a row or
+  // two of faces, which noise alone makes. On a clean mesh no noise makes patches, and every patch
+  // of the area counts, however narrow (a chamfer, a hole's wall of slivers).
   const double total = std::accumulate(patches.area.begin(), patches.area.end(), 0.);
   estimate.counted_patches = count_patches_with_interior(
       patches.area, patches.depth, patches.crease_bounded,
-      Least_patch_depth{h_g, data.mean_edge_length}, share * total / double(maximum), estimate);
+      clean ? Least_patch_depth{} : Least_patch_depth{h_g, data.mean_edge_length},
+      share * total / double(maximum), estimate);
   if (estimate.counted_patches == 0)
     estimate.counted_patches = count_significant_patches(patches.area, share, estimate);
   estimate.number_of_charts = std::min(estimate.counted_patches, maximum);
@@ -156,8 +171,14 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
 /// hold `minimum_patch_share` times the mean chart area of `maximum` charts, below which stage 2
 /// takes a chart's seed away whatever the count. On a mesh so coarse that no patch has such a face,
 /// the count is instead the largest k such that the k largest patches each hold
-/// `minimum_patch_share` times the mean chart area of k charts. The count is at least 1 and at most
-/// `maximum`. `doc/manual.md` gives the reasons and the measurements.
+/// `minimum_patch_share` times the mean chart area of k charts. On a clean mesh (a CAD
+/// tessellation: `Chart_growing_defaults::clean_coplanar_share` of its edges or more join
+/// coplanar faces), unless `feature_seeding` is false, the count reads the normals that stage 2's
+/// feature seeding seeds from: a face whose filtered normal stage 1 moved 2 h_n or more from its
+/// raw normal takes the raw one back (`literal` or `feature_seeding(false)` keep stage 1's), and
+/// every patch of the least area counts, however narrow, since no noise makes patches there.
+/// The count is at least 1 and at most `maximum`. `doc/manual.md` gives the reasons and the
+/// measurements.
 ///
 /// \tparam FaceGraph a model of `FaceListGraph`, triangles only
 /// \tparam FaceNormalMap a model of `ReadablePropertyMap` from faces to unit `Vector_3`
@@ -187,6 +208,18 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
 ///       this far from the other patches (`msseg::parameters`)}
 ///     \cgalParamType{`double`, positive and finite}
 ///     \cgalParamDefault{3 times the mean edge length}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_seeding}
+///     \cgalParamDescription{whether stage 2 seeds from the feature patches, so that on a clean
+///       mesh the count reads the normals it seeds from (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true` (`false` with `literal`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{literal}
+///     \cgalParamDescription{the paper to the letter: stage 1's normals as they are
+///       (`msseg::parameters`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices (`CGAL::parameters`)}

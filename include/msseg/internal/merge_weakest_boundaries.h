@@ -2,6 +2,7 @@
 #ifndef MSSEG_INTERNAL_MERGE_WEAKEST_BOUNDARIES_H
 #define MSSEG_INTERNAL_MERGE_WEAKEST_BOUNDARIES_H
 
+#include <msseg/Chart_growing_defaults.h>
 #include <msseg/internal/Index_sets.h>
 #include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
@@ -33,6 +34,14 @@ inline double coplanar_edge_share(const Dual_graph &graph, const Face_data &data
     flat += (data.normal[u] - data.normal[v]).squaredNorm() < coplanar2;
   }
   return edges_seen ? double(flat) / double(edges_seen) : 0.;
+}
+
+/// how noisy the mesh is, in [0, 1]: 0 (clean, a CAD tessellation whose raw normals can be
+/// trusted) with `Chart_growing_defaults::clean_coplanar_share` coplanar edges or more, rising
+/// to 1 as that share falls to none.
+inline double noise_level(const Dual_graph &graph, const Face_data &data) {
+  return 1. - std::min(1., coplanar_edge_share(graph, data) /
+                               Chart_growing_defaults::clean_coplanar_share);
 }
 
 /// merges adjacent patches of `patch` (labels in [0, `count`)) until `wanted` remain (or no two
