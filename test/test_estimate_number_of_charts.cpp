@@ -189,7 +189,8 @@ BOOST_AUTO_TEST_CASE(a_strip_narrower_than_the_window_is_no_chart) {
   // 0.3) that turns concavely across the boundary, so steps 1 and 2 keep two patches. With h_g
   // three cells, a strip two cells wide has no face whose window lies inside it: one chart,
   // though it holds 8 % of the area (the share rule alone would count it). Six cells wide it
-  // has: two charts.
+  // has: two charts. The plane is clean, where the count would give the strip its raw normal
+  // back: feature_seeding(false) keeps the normals given.
   const int n = 24;
   const Mesh plane = smoothing_shapes::make_plane(n);
   for (int width : {2, 6}) {
@@ -200,7 +201,7 @@ BOOST_AUTO_TEST_CASE(a_strip_narrower_than_the_window_is_no_chart) {
                          : smoothing_shapes::Vector(0, 0, 1));
     const auto e = msseg::estimate_number_of_charts(
         plane, boost::make_iterator_property_map(normal.begin(), get(CGAL::face_index, plane)), 50,
-        mp::normal_bandwidth(0.3, mp::geometric_bandwidth(3. / n)));
+        mp::normal_bandwidth(0.3, mp::geometric_bandwidth(3. / n, mp::feature_seeding(false))));
     BOOST_TEST(e.patches == 2u, "width " << width);
     BOOST_TEST(e.number_of_charts == (width == 2 ? 1u : 2u), "width " << width);
   }
@@ -411,6 +412,9 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused) {
       msseg::segment_mesh(cube, 5, chart_map,
                           mp::automatic_number_of_charts(true, mp::minimum_patch_share(2.))),
       std::invalid_argument);
-  // One constant normal field is one patch, whatever the shape.
-  BOOST_TEST(msseg::estimate_number_of_charts(cube, normals, 10).number_of_charts == 1u);
+  // One constant normal field is one patch, whatever the shape, as long as the count keeps the
+  // normals given; on this clean cube feature seeding gives five faces their raw normals back.
+  BOOST_TEST(msseg::estimate_number_of_charts(cube, normals, 10, mp::feature_seeding(false))
+                 .number_of_charts == 1u);
+  BOOST_TEST(msseg::estimate_number_of_charts(cube, normals, 10).number_of_charts == 6u);
 }

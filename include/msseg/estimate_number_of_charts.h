@@ -2,7 +2,6 @@
 #ifndef MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 #define MSSEG_ESTIMATE_NUMBER_OF_CHARTS_H
 
-#include <msseg/Chart_growing_defaults.h>
 #include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/feature_patches.h>
 #include <msseg/internal/merge_weakest_boundaries.h>
@@ -111,15 +110,18 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
 
   std::vector<Vector3> normal = face_normal_vectors(g, normals, np);
   // On a clean mesh (a CAD tessellation) stage 2's feature seeding trusts the raw normals
-  // where stage 1 contradicts them (`recover_narrow_features()`), so the count reads the
-  // patches it will seed: on a coarse one, stage 1's window covers most of the part and its
-  // pruning leaves a mode or two, while the input's creases are exact.
+  // where stage 1 contradicts them, and so does the count: on a coarse one, stage 1's window
+  // covers most of the part and its pruning leaves a mode or two, while the input's creases are
+  // exact. Not its sweeps over neighbours (`recover_narrow_features()`): on a clean smooth
+  // surface they cut stage 1's bands into more patches, which stage 2 merges to N_c but the
+  // count would keep.
   const bool literal = choose_parameter(get_parameter(np, internal_np::literal), false);
   const bool clean = choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal) &&
                      noise_level(graph, data) == 0;
-  if (clean)
-    recover_narrow_features(graph, data, normal, h_n, Chart_growing_defaults::narrow_feature_sweeps,
-                            true);
+  if (clean) {
+    std::vector<char> restored(data.size(), 0);
+    restore_contradicted_raw_normals(data, normal, h_n, restored);
+  }
   Chart_count_estimate estimate;
   estimate.maximum = maximum;
   estimate.feature_threshold = h_n;

@@ -12,13 +12,28 @@
 namespace msseg {
 namespace internal {
 
+/// gives back its raw normal to every face of a clean mesh whose filtered normal `normal` is
+/// 2 h_n or more from it, and marks it in `changed`: stage 1 gave it a mode its own geometry
+/// contradicts (a small region pruned into its surroundings: a hole's wall in a CAD export, or
+/// on a coarse one every face but the largest's). On a noisy mesh noise tilts faces that far,
+/// and raw normals there made charts of noise spots.
+inline void restore_contradicted_raw_normals(const Face_data &data, std::vector<Vector3> &normal,
+                                             double h_n, std::vector<char> &changed) {
+  const double restore = 2 * h_n;
+  for (std::uint32_t f = 0; f < data.size(); ++f)
+    if (!data.degenerate[f] && (data.normal[f] - normal[f]).norm() >= restore) {
+      normal[f] = data.normal[f];
+      changed[f] = 1;
+    }
+}
+
 /// gives every face whose filtered normal lies outside the normal window of its own raw normal
 /// (`|raw - filtered| >= h_n`) the filtered normal of the neighbour that lies closest to its raw
 /// normal, where that one is closer: mean shift pulls the faces of a feature narrower than its
 /// window into the larger mode beside it, but their raw normals still point the feature's way.
 /// Sweeps, each on the normals of the last, until nothing changes or `sweeps` are done; returns
-/// the faces changed. Then, with `restore_raw` (a clean mesh), a face still 2 h_n or more from
-/// its raw normal takes its raw normal.
+/// the faces changed. Then, with `restore_raw` (a clean mesh),
+/// `restore_contradicted_raw_normals()`.
 inline std::size_t recover_narrow_features(const Dual_graph &graph, const Face_data &data,
                                            std::vector<Vector3> &normal, double h_n,
                                            unsigned sweeps, bool restore_raw) {
@@ -52,16 +67,8 @@ inline std::size_t recover_narrow_features(const Dual_graph &graph, const Face_d
     if (moved == 0)
       break;
   }
-  // On a clean mesh, a face still 2 h_n or more from its raw normal, with no neighbour
-  // closer, was given a mode its own geometry contradicts (a small region that stage 1 pruned
-  // into its surroundings: a hole's wall in a CAD export): it keeps its raw normal. On a noisy
-  // mesh noise tilts faces that far, and raw normals there made charts of noise spots.
-  const double restore = 2 * h_n;
-  for (std::uint32_t f = 0; restore_raw && f < data.size(); ++f)
-    if (!data.degenerate[f] && (data.normal[f] - normal[f]).norm() >= restore) {
-      normal[f] = data.normal[f];
-      changed[f] = 1;
-    }
+  if (restore_raw)
+    restore_contradicted_raw_normals(data, normal, h_n, changed);
   return std::size_t(std::count(changed.begin(), changed.end(), 1));
 }
 
