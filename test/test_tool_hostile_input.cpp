@@ -426,9 +426,15 @@ BOOST_AUTO_TEST_CASE(automatic_chart_count) {
   BOOST_TEST(json["parameters"]["max_charts"].get<double>() == 50);
   BOOST_TEST(json["chart_count"]["chosen"].get<double>() == 8);
   BOOST_TEST(json["chart_count"]["patches"].get<double>() == 8);
-  // A face's inradius, 0.41, is under h_g (3 mean edges, 0.71): each face counts as a patch
-  // that creases bound all along.
+  // A face's inradius, 0.41, is under h_g (3 mean edges, 0.71), but the octahedron is clean
+  // (its faces' inner edges join coplanar triangles): every patch of the area counts, none
+  // through the rule for narrow patches that creases bound. With `--seeding paper` the depths
+  // decide, and each face counts as such a patch.
+  BOOST_TEST(json["chart_count"]["narrow_crease_patches"].get<double>() == 0);
+  json = expect_success(box, octa, "--charts auto --seeding paper", 288, "auto, paper seeding");
+  BOOST_TEST(json["charts"].get<double>() == 8);
   BOOST_TEST(json["chart_count"]["narrow_crease_patches"].get<double>() == 8);
+  json = expect_success(box, octa, "--charts auto", 288, "auto");
   BOOST_TEST(json["chart_count"]["smallest_counted_share"].get<double>() == 0.125,
              boost::test_tools::tolerance(1e-9));
   BOOST_TEST(json["chart_count"]["feature_threshold"].get<double>() == 0.3);
