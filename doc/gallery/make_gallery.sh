@@ -194,7 +194,7 @@ h_n = 0.2, 0.5, 1.0.
 
 | ![](auto_count_fandisk.png) | ![](auto_count_mannequin.png) |
 |---|---|
-| fandisk.off: 15 charts, its patches between 20-degree creases (narrow bands between creases included) | mannequin-devil.off: 11 charts, the creased small parts (third eye, lid, tongue, teeth); head, neck and ears meet at no feature and stay one |
+| fandisk.off: 19 charts, every patch between its creases (narrow bands and the smallest faces included: it is clean) | mannequin-devil.off: 11 charts, the creased small parts (third eye, lid, tongue, teeth); head, neck and ears meet at no feature and stay one |
 
 See \`doc/manual.md\`, "The number of charts, found automatically".
 
