@@ -2,11 +2,13 @@
 //
 // Hostile and messy input for read_triangle_mesh_with_repair: every file is written to a
 // temporary folder and the exact outcome (error text, repair counts, face map) is checked.
+// msseg's PLY parser is held to CGAL's `read_PLY`, called as the reference on files built here.
 #define BOOST_TEST_MODULE read_triangle_mesh_with_repair
 #include <boost/test/unit_test.hpp>
 
 #include <msseg/io/read_triangle_mesh_with_repair.h>
 
+#include <CGAL/IO/PLY.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -14,6 +16,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -257,6 +262,13 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_ply_errors) {
               "the data ends inside face 0");
   CHECK_ERROR("range.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
               "face 0 has vertex index 5, out of range");
+  // the header takes lines 1 to 9: the messages count the data's lines from 10
+  CHECK_ERROR("word.ply", header + "0 0 0\n1 abc 0\n0 1 0\n3 0 1 2\n",
+              "vertex 1 y: 'abc' is not a number, line 11");
+  CHECK_ERROR("index.ply", header + "0 0 0\n1 0 0\n0 1 0\n\n\n3 0 1 2.5\n",
+              "face 0 vertex_indices: '2.5' is not a int, line 15");
+  CHECK_ERROR("length.ply", header + "0 0 0\n1 0 0\n0 1 0\n256 0 1 2\n",
+              "face 0 vertex_indices length: '256' is not a uchar, line 13");
   CHECK_ERROR("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n",
               "'property' before any 'element'");
   CHECK_ERROR("no_x.ply",
@@ -545,4 +557,295 @@ BOOST_AUTO_TEST_CASE(read_triangle_mesh_with_repair_obj_face_read_like_cgal) {
                                           "f 1/1/1 3//2 2\nf 1 2 4\nf 2 3 4\nf -4  4/2 3\r\n");
   BOOST_CHECK_EQUAL(num_faces(full.mesh), 4u);
   BOOST_CHECK(full.report.empty());
+}
+
+namespace {
+
+enum class Ply_format { ascii, little_endian, big_endian };
+
+/// PLY data as a test writes it: each value in the format and the declared type. ASCII
+/// floating-point values get 17 digits, so that a float property reads back only through
+/// `strtof` as CGAL reads it.
+struct Ply_data {
+  Ply_format format;
+  std::string bytes;
+
+  void value(const std::string &type, double v) {
+    if (format == Ply_format::ascii) {
+      char text[40];
+      if (msseg::io::internal::ply_is_float(type))
+        std::snprintf(text, sizeof text, "%.17g ", v);
+      else
+        std::snprintf(text, sizeof text, "%lld ", static_cast<long long>(v));
+      bytes += text;
+      return;
+    }
+    const std::size_t size = msseg::io::internal::ply_type_size(type);
+    unsigned char raw[8] = {0};
+    if (size == 4 && msseg::io::internal::ply_is_float(type)) {
+      const float f = static_cast<float>(v);
+      std::memcpy(raw, &f, 4);
+    } else if (size == 8) {
+      std::memcpy(raw, &v, 8);
+    } else {
+      const std::uint64_t u = static_cast<std::uint64_t>(static_cast<long long>(v));
+      for (std::size_t b = 0; b < size; ++b)
+        raw[b] = static_cast<unsigned char>(u >> (8 * b)); // least significant first
+    }
+    if (format == Ply_format::big_endian)
+      std::reverse(raw, raw + size);
+    bytes.append(reinterpret_cast<const char *>(raw), size);
+  }
+  void end_item() {
+    if (format == Ply_format::ascii)
+      bytes += '\n';
+  }
+};
+
+std::string ply_format_line(Ply_format format) {
+  return format == Ply_format::ascii           ? "format ascii 1.0\n"
+         : format == Ply_format::little_endian ? "format binary_little_endian 1.0\n"
+                                               : "format binary_big_endian 1.0\n";
+}
+
+struct Soup {
+  bool ok = false;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+};
+
+Soup msseg_soup(const std::string &bytes) {
+  Soup soup;
+  soup.ok = msseg::io::internal::parse_PLY_bytes(bytes, soup.points, soup.polygons);
+  return soup;
+}
+
+/// the reference: CGAL 5.5's reader, on bytes the check accepts.
+Soup cgal_soup(const std::string &bytes) {
+  msseg::io::internal::check_PLY_bytes(bytes);
+  Soup soup;
+  std::istringstream in(bytes, std::ios::in | std::ios::binary);
+  soup.ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons, CGAL::parameters::verbose(false));
+  return soup;
+}
+
+/// whether two reads are the same: both failed (what a failed read leaves is not used), or
+/// both read the same soup, every coordinate bit for bit.
+bool same_soup(const Soup &a, const Soup &b) {
+  if (!a.ok || !b.ok)
+    return a.ok == b.ok;
+  if (a.polygons != b.polygons || a.points.size() != b.points.size())
+    return false;
+  for (std::size_t v = 0; v < a.points.size(); ++v)
+    for (int c = 0; c < 3; ++c) {
+      const double x = a.points[v][c], y = b.points[v][c];
+      if (std::memcmp(&x, &y, sizeof x) != 0)
+        return false;
+    }
+  return true;
+}
+
+/// a box [0, 0.1] x [0, 1/3] x [0, 2/3] (values a float does not hold), its six faces as
+/// quads, plus a pentagon over the bottom face; the corners' order is the usual bit order.
+const std::vector<std::vector<std::size_t>> box_polygons = {
+    {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},   {2, 6, 7, 3},
+    {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 3, 2, 0}};
+
+double box_coordinate(std::size_t v, int c) {
+  const double size[3] = {0.1, 1.0 / 3, 2.0 / 3};
+  return (v >> c) & 1 ? size[c] : 0.0;
+}
+
+/// where the test puts the vertex properties other than x, y, z, and an element other than
+/// vertices and faces.
+enum class Extra { none, before, after };
+
+/// a PLY file of the box in `format` with coordinates of `coordinate` type, face lists of
+/// `length` and `index` types, normals and colours `extra_vertex` x y z, and an `edge` element
+/// (with a list) `extra_element` the faces; `face_name` and `list_name` name the face element
+/// and its list.
+std::string box_ply(Ply_format format, const std::string &coordinate, const std::string &length,
+                    const std::string &index, Extra extra_vertex, Extra extra_element,
+                    const std::string &face_name = "face",
+                    const std::string &list_name = "vertex_indices") {
+  std::string header = "ply\n" + ply_format_line(format) + "comment built by the test\n";
+  const std::string extras = "property float nx\nproperty double ny\nproperty short nz\n"
+                             "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  header += "element vertex 8\n";
+  if (extra_vertex == Extra::before)
+    header += extras;
+  header += "property " + coordinate + " x\nproperty " + coordinate + " y\nproperty " + coordinate +
+            " z\n";
+  if (extra_vertex == Extra::after)
+    header += extras;
+  const std::string edges = "element edge 2\nproperty int vertex1\nproperty list uchar uint "
+                            "path\nproperty double weight\n";
+  if (extra_element == Extra::before)
+    header += edges;
+  header += "element " + face_name + " " + std::to_string(box_polygons.size()) +
+            "\nproperty list " + length + " " + index + " " + list_name + "\nproperty uchar red\n";
+  if (extra_element == Extra::after)
+    header += edges;
+  header += "end_header\n";
+  Ply_data data{format, header};
+  const auto write_extras = [&](std::size_t v) {
+    for (const char *type : {"float", "double", "short", "uchar", "uchar", "uchar"})
+      data.value(type, type[0] == 'u' ? 200.0 : -0.25 * static_cast<double>(v));
+  };
+  for (std::size_t v = 0; v < 8; ++v) {
+    if (extra_vertex == Extra::before)
+      write_extras(v);
+    for (int c = 0; c < 3; ++c)
+      data.value(coordinate, box_coordinate(v, c));
+    if (extra_vertex == Extra::after)
+      write_extras(v);
+    data.end_item();
+  }
+  const auto write_edges = [&] {
+    for (std::size_t e = 0; e < 2; ++e) {
+      data.value("int", -7);
+      data.value("uchar", 3);
+      for (std::size_t j = 0; j < 3; ++j)
+        data.value("uint", 4000000000.0);
+      data.value("double", 1e300);
+      data.end_item();
+    }
+  };
+  if (extra_element == Extra::before)
+    write_edges();
+  for (const std::vector<std::size_t> &polygon : box_polygons) {
+    data.value(length, static_cast<double>(polygon.size()));
+    for (std::size_t corner : polygon)
+      data.value(index, static_cast<double>(corner));
+    data.value("uchar", 17);
+    data.end_item();
+  }
+  if (extra_element == Extra::after)
+    write_edges();
+  return data.bytes;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(parse_PLY_bytes_reads_what_CGAL_reads) {
+  // every layout of the box: both soups equal, and equal to the box itself
+  const std::vector<std::pair<std::string, std::string>> lists = {
+      {"uchar", "int"}, {"uchar", "uint"}, {"int", "int"}, {"int", "uint32"}, {"ushort", "int32"}};
+  std::size_t files = 0;
+  for (Ply_format format : {Ply_format::ascii, Ply_format::little_endian, Ply_format::big_endian})
+    for (const std::string coordinate : {"float", "double"})
+      for (const auto &list : lists)
+        for (Extra extra_vertex : {Extra::none, Extra::before, Extra::after})
+          for (Extra extra_element : {Extra::none, Extra::before, Extra::after}) {
+            const std::string bytes =
+                box_ply(format, coordinate, list.first, list.second, extra_vertex, extra_element);
+            const Soup ours = msseg_soup(bytes), cgal = cgal_soup(bytes);
+            BOOST_TEST_INFO("format " << int(format) << ", " << coordinate << ", list "
+                                      << list.first << " " << list.second << ", extras "
+                                      << int(extra_vertex) << " " << int(extra_element));
+            BOOST_CHECK(same_soup(ours, cgal));
+            BOOST_REQUIRE(ours.ok);
+            BOOST_CHECK(ours.polygons == box_polygons);
+            BOOST_REQUIRE_EQUAL(ours.points.size(), 8u);
+            bool box = true;
+            for (std::size_t v = 0; v < 8; ++v)
+              for (int c = 0; c < 3; ++c) {
+                const double exact = box_coordinate(v, c);
+                box =
+                    box && ours.points[v][c] ==
+                               (coordinate == "float" ? static_cast<double>(float(exact)) : exact);
+              }
+            BOOST_CHECK(box);
+            ++files;
+          }
+  BOOST_CHECK_EQUAL(files, 3u * 2 * 5 * 3 * 3);
+
+  // the whole read: the box's six quads make 12 triangles; the pentagon (the bottom quad's
+  // corners, then vertex 0 again) adds none, its triangles repeating the bottom's or degenerate
+  for (Ply_format format : {Ply_format::ascii, Ply_format::little_endian, Ply_format::big_endian}) {
+    const Loaded l =
+        load("box.ply", box_ply(format, "double", "uchar", "int", Extra::after, Extra::before));
+    BOOST_CHECK_EQUAL(num_vertices(l.mesh), 8u);
+    BOOST_CHECK_EQUAL(num_faces(l.mesh), 12u);
+    BOOST_CHECK_EQUAL(l.map.size(), box_polygons.size());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(parse_PLY_bytes_takes_what_CGAL_takes) {
+  using msseg::io::internal::parse_PLY_bytes;
+  const auto both = [](const std::string &bytes) {
+    const Soup ours = msseg_soup(bytes), cgal = cgal_soup(bytes);
+    BOOST_TEST_INFO("ok " << ours.ok << " " << cgal.ok << ", points " << ours.points.size() << " "
+                          << cgal.points.size() << ", polygons " << ours.polygons.size() << " "
+                          << cgal.polygons.size());
+    BOOST_CHECK(same_soup(ours, cgal));
+    return ours;
+  };
+  for (Ply_format format : {Ply_format::ascii, Ply_format::little_endian, Ply_format::big_endian}) {
+    BOOST_TEST_INFO("format " << int(format));
+    // the other names CGAL knows: faces, vertex_index
+    BOOST_CHECK(both(box_ply(format, "float", "uchar", "int", Extra::none, Extra::none, "faces",
+                             "vertex_index"))
+                    .polygons == box_polygons);
+    // a face list of another index type is not read: CGAL fails, even on a mesh otherwise fine
+    BOOST_CHECK(!both(box_ply(format, "float", "uchar", "short", Extra::none, Extra::none)).ok);
+    BOOST_CHECK(
+        !both(box_ply(format, "float", "uchar", "int", Extra::none, Extra::none, "face", "corners"))
+             .ok);
+    // the same list under another element's name is another element, ignored
+    const Soup tiles =
+        both(box_ply(format, "float", "uchar", "int", Extra::none, Extra::none, "tile"));
+    BOOST_CHECK(tiles.ok && tiles.polygons.empty() && tiles.points.size() == 8);
+  }
+  const std::string vertex = "element vertex 3\nproperty double x\nproperty double y\n"
+                             "property double z\n";
+  const std::string ascii = "ply\nformat ascii 1.0\n";
+  // an int index of -1 is sign extended, as CGAL's std::size_t(int32) does: out of range
+  const std::string negative = ascii + vertex +
+                               "element face 1\nproperty list uchar int vertex_indices\n"
+                               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n";
+  BOOST_CHECK(both(negative).polygons ==
+              std::vector<std::vector<std::size_t>>({{0, 1, static_cast<std::size_t>(-1)}}));
+  CHECK_ERROR("negative.ply", negative, "face 0 has vertex index -1, out of range (3 vertices)");
+  // a float beyond float's range fails CGAL's operator>> (a double would read it)
+  const std::string big_float = ascii +
+                                "element vertex 1\nproperty float x\nproperty float y\n"
+                                "property double z\nelement face 0\nproperty list uchar int "
+                                "vertex_indices\nend_header\n0 1e39 1e39\n";
+  BOOST_CHECK(!both(big_float).ok);
+  CHECK_ERROR("big_float.ply", big_float, "not a valid PLY file (CGAL's reader failed)");
+  // a float below its range reads as 0; "+1" is a number; a second x is not the coordinate
+  const Soup small =
+      both(ascii + "element vertex 1\nproperty float x\nproperty float y\n"
+                   "property double z\nproperty float x\nend_header\n1e-50 +1 1e-50 7\n");
+  BOOST_CHECK(small.ok && small.points == std::vector<Point>({Point(0, 1, 1e-50)}));
+  // two vertex elements append their points; the first word of line 1 must be "ply"
+  const Soup twice = both(ascii + vertex + vertex +
+                          "end_header\n0 0 0\n1 0 0\n0 1 0\n"
+                          "2 0 0\n3 0 0\n4 0 0\n");
+  BOOST_CHECK(twice.ok && twice.points.size() == 6 && twice.points[5] == Point(4, 0, 0));
+  BOOST_CHECK(!both("plyx\nformat ascii 1.0\n" + vertex + "end_header\n0 0 0\n1 0 0\n0 1 0\n").ok);
+  // the bytes after the last element are not read
+  BOOST_CHECK(both(negative + "trailing words\n").ok);
+}
+
+BOOST_AUTO_TEST_CASE(parse_PLY_bytes_hostile_binary) {
+  // the walk's messages in both byte orders: a truncated vertex, a list beyond the file
+  for (Ply_format format : {Ply_format::little_endian, Ply_format::big_endian}) {
+    BOOST_TEST_INFO("format " << int(format));
+    const std::string box = box_ply(format, "double", "uchar", "int", Extra::none, Extra::none);
+    const std::size_t data = box.find("end_header\n") + 11;
+    CHECK_ERROR("truncated.ply", box.substr(0, data + 2 * 24 + 20),
+                "the data ends inside vertex 2 (truncated file?)");
+    std::string huge = box.substr(0, data + 8 * 24);
+    Ply_data length{format, ""};
+    length.value("uchar", 200);
+    huge += length.bytes;
+    CHECK_ERROR("huge_list.ply", huge,
+                "face 0 has a list of length 200, beyond the end of the file");
+    // a huge count reserves nothing before the data runs out
+    std::string lying = box;
+    lying.replace(lying.find("element vertex 8"), 16, "element vertex 999999999999");
+    CHECK_ERROR("lying.ply", lying, "the data ends inside vertex");
+  }
 }

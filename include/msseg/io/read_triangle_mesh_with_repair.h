@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The msseg authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Loading real, messy meshes: pick the reader from the format, read a polygon soup from the
-// bytes in memory (OFF and plain OBJ with msseg's checking parsers, PLY checked then read by
-// CGAL, STL and other OBJ by CGAL) and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
+// bytes in memory (OFF, plain OBJ and PLY with msseg's checking parsers, STL and other OBJ by
+// CGAL) and hand it to `polygon_soup_to_triangle_mesh_with_repair()`.
 // doc/robustness.md lists every repair, every error and every documented result.
 #ifndef MSSEG_IO_READ_TRIANGLE_MESH_WITH_REPAIR_H
 #define MSSEG_IO_READ_TRIANGLE_MESH_WITH_REPAIR_H
@@ -13,12 +13,14 @@
 #include <msseg/io/internal/explain_reader_failure.h>
 #include <msseg/io/internal/parse_OBJ_text.h>
 #include <msseg/io/internal/parse_OFF_text.h>
+#include <msseg/io/internal/parse_PLY_bytes.h>
 #include <msseg/io/polygon_soup_to_triangle_mesh_with_repair.h>
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -34,6 +36,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -97,8 +100,9 @@ inline void prepare_bytes(std::string &bytes, const std::string &type, const std
 }
 
 /// reads the polygon soup of `bytes`, in the format `type` ("off", "obj", "ply" or "stl"):
-/// OFF with msseg's checking parser, plain OBJ with msseg's parser, the rest with the
-/// per-format readers `CGAL::IO::read_polygon_soup()` dispatches to, on checked bytes.
+/// OFF and PLY with msseg's checking parsers, plain OBJ with msseg's parser, the rest with the
+/// per-format readers `CGAL::IO::read_polygon_soup()` dispatches to. PLY goes to CGAL's
+/// reader, on checked bytes, only for a point type whose kernel reads coordinates as floats.
 /// `upper` is the format's name in the messages.
 template <class Point>
 void read_checked_polygon_soup(const std::string &bytes, const std::string &type,
@@ -109,9 +113,15 @@ void read_checked_polygon_soup(const std::string &bytes, const std::string &type
     if (type == "off") {
       ok = parse_OFF_text(bytes, points, polygons);
     } else if (type == "ply") {
-      check_PLY_bytes(bytes);
-      std::istringstream data(bytes, std::ios::in | std::ios::binary);
-      ok = CGAL::IO::read_PLY(data, points, polygons, CGAL::parameters::verbose(false));
+      // CGAL reads coordinates as doubles, as msseg's parser does, unless the kernel's are floats
+      typedef typename CGAL::Kernel_traits<Point>::Kernel::FT FT;
+      if constexpr (std::is_same_v<typename CGAL::IO::Convert_FT<FT>::type, double>) {
+        ok = parse_PLY_bytes(bytes, points, polygons);
+      } else {
+        check_PLY_bytes(bytes);
+        std::istringstream data(bytes, std::ios::in | std::ios::binary);
+        ok = CGAL::IO::read_PLY(data, points, polygons, CGAL::parameters::verbose(false));
+      }
     } else if (type == "obj") {
       ok = parse_plain_OBJ_text(bytes, points, polygons);
       if (!ok) { // not plain: CGAL's reader, quirks and all
@@ -205,9 +215,9 @@ read_triangle_mesh_with_repair(std::istream &in, const std::string &format, Poly
 /// `faces(mesh)` order, of the mesh face that carries the label of the k-th face of the file.
 ///
 /// OFF is parsed and checked in one pass (counts against the file size, every line), plain
-/// OBJ is parsed as CGAL's reader would read it, and PLY bytes are checked (counts, every list
-/// length) before CGAL's reader sees them; colours, normals and texture coordinates are
-/// ignored; binary, homogeneous and n-dimensional OFF are refused.
+/// OBJ is parsed as CGAL's reader would read it, and PLY is parsed and checked (counts, every
+/// list length) in one pass into what CGAL's reader would read; colours, normals and texture
+/// coordinates are ignored; binary, homogeneous and n-dimensional OFF are refused.
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph` whose faces iterate in insertion order
 ///         from empty (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`); it is cleared first.

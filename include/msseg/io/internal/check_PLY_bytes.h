@@ -4,7 +4,8 @@
 // trusts the file: a huge count or list length reaches `resize()`, a `property` line before
 // any `element` calls `back()` on an empty vector, and a coordinate declared as an integer
 // dereferences a null pointer. The header is parsed first, then the ASCII or binary data is
-// walked so that every list length is bounded by what remains of the file.
+// walked so that every list length is bounded by what remains of the file. The walks hand the
+// values they check on, so that `parse_PLY_bytes()` reads the file in the same pass.
 #ifndef MSSEG_IO_INTERNAL_CHECK_PLY_BYTES_H
 #define MSSEG_IO_INTERNAL_CHECK_PLY_BYTES_H
 
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace msseg::io {
@@ -148,105 +150,175 @@ inline Ply_header read_PLY_header(const std::string &bytes) {
   return header;
 }
 
-/// checks the ASCII word `word` just read at `data` as a value of the PLY type `type`;
-/// returns its value. `what` names it in the messages.
-inline double check_PLY_ascii_value(const std::string &word, const std::string &type,
-                                    const std::string &what, const Text_cursor &data) {
+/// a property's type, resolved once per element so that the data walks compare no strings.
+struct Ply_value_type {
+  std::size_t size = 0; ///< bytes in binary
+  bool is_float = false;
+  bool is_signed = false;
+  double min = 0, max = 0; ///< an integer type's range
+
+  explicit Ply_value_type(const std::string &type)
+      : size(ply_type_size(type)), is_float(ply_is_float(type)), is_signed(ply_is_signed(type)) {
+    max = is_signed ? std::pow(2.0, 8 * size - 1) - 1 : std::pow(2.0, 8 * size) - 1;
+    min = is_signed ? -max - 1 : 0;
+  }
+};
+
+/// how the data walks see one property: its type, and for a list the type of its length.
+struct Ply_property_layout {
+  Ply_value_type value; ///< a scalar's type, or a list's item type
+  Ply_value_type length;
+  bool is_list = false;
+
+  explicit Ply_property_layout(const Ply_property &p)
+      : value(p.type), length(p.size_type.empty() ? p.type : p.size_type),
+        is_list(!p.size_type.empty()) {}
+};
+
+inline std::vector<Ply_property_layout> ply_layouts(const Ply_element &element) {
+  return std::vector<Ply_property_layout>(element.properties.begin(), element.properties.end());
+}
+
+/// what the data walks hand on of the values they check, to a reader that keeps some of
+/// them; this one keeps none (the check alone). `k` is the property's index in its element,
+/// `word` an ASCII value as written, `value` its number, `at` a binary value's bytes.
+struct Ply_values_ignored {
+  void begin_element(std::size_t /*element*/) {}
+  void ascii_scalar(std::size_t /*k*/, std::string_view /*word*/, double /*value*/) {}
+  void ascii_list(std::size_t /*k*/, std::size_t /*length*/) {}
+  void ascii_list_item(std::size_t /*k*/, std::string_view /*word*/, double /*value*/) {}
+  void binary_scalar(std::size_t /*k*/, const char * /*at*/) {}
+  void binary_list(std::size_t /*k*/, const char * /*at*/, std::size_t /*length*/) {}
+  void end_item() {}
+};
+
+/// checks the ASCII word `word` as a value of the type `type`; returns its value. `what()`
+/// names it and `where()` its line in the messages (built only for them).
+template <class What, class Where>
+double check_PLY_ascii_value(std::string_view word, const std::string &type,
+                             const Ply_value_type &layout, const What &what, const Where &where) {
   double value = 0;
   const Number_kind kind = classify_number(word, value);
-  if (ply_is_float(type)) {
+  if (layout.is_float) {
     if (kind == Number_kind::nan)
-      fail_file("PLY", what + " is NaN");
+      fail_file("PLY", what() + " is NaN");
     if (kind == Number_kind::infinite)
-      fail_file("PLY", what + " is infinite");
+      fail_file("PLY", what() + " is infinite");
     if (kind != Number_kind::number)
-      fail_file("PLY", what + ": '" + word.substr(0, 30) + "' is not a number, " + data.where());
+      fail_file("PLY",
+                what() + ": '" + std::string(word.substr(0, 30)) + "' is not a number, " + where());
     return value;
   }
   // integers must be plain digits within the type's range (CGAL reads them with >>)
   const bool digits =
-      word.find_first_not_of("0123456789", word[0] == '-' ? 1 : 0) == std::string::npos &&
+      word.find_first_not_of("0123456789", word[0] == '-' ? 1 : 0) == std::string_view::npos &&
       word.size() < 12 && word != "-";
-  const double size = static_cast<double>(ply_type_size(type));
-  const double max =
-      ply_is_signed(type) ? std::pow(2.0, 8 * size - 1) - 1 : std::pow(2.0, 8 * size) - 1;
-  const double min = ply_is_signed(type) ? -max - 1 : 0;
-  if (!digits || kind != Number_kind::number || value < min || value > max)
-    fail_file("PLY",
-              what + ": '" + word.substr(0, 30) + "' is not a " + type + ", " + data.where());
+  if (!digits || kind != Number_kind::number || value < layout.min || value > layout.max)
+    fail_file("PLY", what() + ": '" + std::string(word.substr(0, 30)) + "' is not a " + type +
+                         ", " + where());
   return value;
 }
 
-/// the next word of ASCII PLY data at `data`, which must not be at the end.
-inline std::string next_PLY_word(Text_cursor &data, const std::string &what) {
-  std::string word = data.next_word();
-  if (word.empty())
-    fail_file("PLY", "the data ends inside " + what + " (truncated file?)");
-  return word;
-}
-
-/// walks the ASCII data of `bytes` declared by `header`, checking every value.
-inline void check_PLY_ascii_data(const std::string &bytes, const Ply_header &header) {
-  Text_cursor data(bytes);
-  data.pos = header.data_begin;
-  data.line = header.data_line;
-  for (const Ply_element &element : header.elements)
-    for (std::size_t i = 0; i < element.count; ++i)
-      for (const Ply_property &p : element.properties) {
-        const std::string what =
-            element.name.substr(0, 30) + " " + std::to_string(i) + " " + p.name.substr(0, 30);
-        if (p.size_type.empty()) {
-          check_PLY_ascii_value(next_PLY_word(data, what), p.type, what, data);
+/// walks the ASCII data of `bytes` declared by `header`, checking every value and handing it
+/// to `values`. Messages name the line, counted only for them.
+template <class Values>
+void walk_PLY_ascii_data(const std::string &bytes, const Ply_header &header, Values &values) {
+  const std::string_view text(bytes);
+  std::size_t pos = header.data_begin;
+  const auto where = [&] {
+    return "line " + std::to_string(header.data_line + static_cast<std::size_t>(std::count(
+                                                           text.begin() + header.data_begin,
+                                                           text.begin() + pos, '\n')));
+  };
+  for (std::size_t e = 0; e < header.elements.size(); ++e) {
+    const Ply_element &element = header.elements[e];
+    const std::vector<Ply_property_layout> layouts = ply_layouts(element);
+    values.begin_element(e);
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (std::size_t k = 0; k < layouts.size(); ++k) {
+        const Ply_property &p = element.properties[k];
+        const auto what = [&] {
+          return element.name.substr(0, 30) + " " + std::to_string(i) + " " + p.name.substr(0, 30);
+        };
+        const auto next_word = [&] {
+          const std::string_view word = next_word_in(text, pos);
+          if (word.empty())
+            fail_file("PLY", "the data ends inside " + what() + " (truncated file?)");
+          return word;
+        };
+        if (!layouts[k].is_list) {
+          const std::string_view word = next_word();
+          values.ascii_scalar(k, word,
+                              check_PLY_ascii_value(word, p.type, layouts[k].value, what, where));
           continue;
         }
-        const double length =
-            check_PLY_ascii_value(next_PLY_word(data, what), p.size_type, what + " length", data);
-        if (length < 0 || length > static_cast<double>(bytes.size() - data.pos))
-          fail_file("PLY", what + " has length " + std::to_string(static_cast<long long>(length)) +
+        const double length = check_PLY_ascii_value(
+            next_word(), p.size_type, layouts[k].length, [&] { return what() + " length"; }, where);
+        if (length < 0 || length > static_cast<double>(bytes.size() - pos))
+          fail_file("PLY", what() + " has length " +
+                               std::to_string(static_cast<long long>(length)) +
                                ", beyond the end of the file");
-        for (std::size_t j = 0; j < static_cast<std::size_t>(length); ++j)
-          check_PLY_ascii_value(next_PLY_word(data, what), p.type, what, data);
+        values.ascii_list(k, static_cast<std::size_t>(length));
+        for (std::size_t j = 0; j < static_cast<std::size_t>(length); ++j) {
+          const std::string_view word = next_word();
+          values.ascii_list_item(
+              k, word, check_PLY_ascii_value(word, p.type, layouts[k].value, what, where));
+        }
       }
+      values.end_item();
+    }
+  }
 }
 
-/// the integer of PLY type `type` stored at `bytes[pos]`, in the file's byte order.
-inline long long read_PLY_integer(const std::string &bytes, std::size_t pos,
-                                  const std::string &type, bool big_endian) {
-  const std::size_t size = ply_type_size(type);
+/// the integer of `size` bytes stored at `at`, signed or not, in the file's byte order.
+inline long long read_PLY_integer(const char *at, std::size_t size, bool is_signed,
+                                  bool big_endian) {
   unsigned char raw[8] = {0};
-  std::memcpy(raw, bytes.data() + pos, size);
+  std::memcpy(raw, at, size);
   if (big_endian)
     std::reverse(raw, raw + size);
   std::uint64_t u = 0;
   for (std::size_t b = 0; b < size; ++b)
     u |= static_cast<std::uint64_t>(raw[b]) << (8 * b);
-  if (ply_is_signed(type) && (u >> (8 * size - 1)) != 0)
+  if (is_signed && (u >> (8 * size - 1)) != 0)
     return static_cast<long long>(u) - static_cast<long long>(std::uint64_t(1) << (8 * size));
   return static_cast<long long>(u);
 }
 
-/// walks the binary data of `bytes` declared by `header`: every value and list within the file.
-inline void check_PLY_binary_data(const std::string &bytes, const Ply_header &header) {
+/// walks the binary data of `bytes` declared by `header`, checking that every value and list
+/// lies within the file and handing it to `values`.
+template <class Values>
+void walk_PLY_binary_data(const std::string &bytes, const Ply_header &header, Values &values) {
   std::size_t pos = header.data_begin;
-  for (const Ply_element &element : header.elements)
-    for (std::size_t i = 0; i < element.count; ++i)
-      for (const Ply_property &p : element.properties) {
-        const std::string what = element.name.substr(0, 30) + " " + std::to_string(i);
-        const std::size_t head = ply_type_size(p.size_type.empty() ? p.type : p.size_type);
+  for (std::size_t e = 0; e < header.elements.size(); ++e) {
+    const Ply_element &element = header.elements[e];
+    const std::vector<Ply_property_layout> layouts = ply_layouts(element);
+    values.begin_element(e);
+    for (std::size_t i = 0; i < element.count; ++i) {
+      const auto what = [&] { return element.name.substr(0, 30) + " " + std::to_string(i); };
+      for (std::size_t k = 0; k < layouts.size(); ++k) {
+        const Ply_property_layout &layout = layouts[k];
+        const std::size_t head = layout.is_list ? layout.length.size : layout.value.size;
         if (bytes.size() - pos < head)
-          fail_file("PLY", "the data ends inside " + what + " (truncated file?)");
-        if (p.size_type.empty()) {
+          fail_file("PLY", "the data ends inside " + what() + " (truncated file?)");
+        if (!layout.is_list) {
+          values.binary_scalar(k, bytes.data() + pos);
           pos += head;
           continue;
         }
-        const long long length = read_PLY_integer(bytes, pos, p.size_type, header.big_endian);
+        const long long length =
+            read_PLY_integer(bytes.data() + pos, head, layout.length.is_signed, header.big_endian);
         pos += head;
         if (length < 0 ||
-            static_cast<unsigned long long>(length) > (bytes.size() - pos) / ply_type_size(p.type))
-          fail_file("PLY", what + " has a list of length " + std::to_string(length) +
+            static_cast<unsigned long long>(length) > (bytes.size() - pos) / layout.value.size)
+          fail_file("PLY", what() + " has a list of length " + std::to_string(length) +
                                ", beyond the end of the file");
-        pos += static_cast<std::size_t>(length) * ply_type_size(p.type);
+        values.binary_list(k, bytes.data() + pos, static_cast<std::size_t>(length));
+        pos += static_cast<std::size_t>(length) * layout.value.size;
       }
+      values.end_item();
+    }
+  }
 }
 
 /// checks a PLY file's header and walks its data, so that CGAL's reader meets no undefined
@@ -254,10 +326,11 @@ inline void check_PLY_binary_data(const std::string &bytes, const Ply_header &he
 /// \throws msseg::io::Input_error naming the problem.
 inline void check_PLY_bytes(const std::string &bytes) {
   const Ply_header header = read_PLY_header(bytes);
+  Ply_values_ignored ignored;
   if (header.ascii)
-    check_PLY_ascii_data(bytes, header);
+    walk_PLY_ascii_data(bytes, header, ignored);
   else
-    check_PLY_binary_data(bytes, header);
+    walk_PLY_binary_data(bytes, header, ignored);
 }
 
 } // namespace internal
