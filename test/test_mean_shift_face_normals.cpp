@@ -4,6 +4,8 @@
 
 #include "shapes.h"
 
+#include <msseg/internal/grid_cells.h>
+#include <msseg/internal/mode_clustering.h>
 #include <msseg/internal/window_groups.h>
 #include <msseg/mean_shift_face_normals.h>
 
@@ -19,6 +21,7 @@
 #include <numeric>
 
 using namespace shapes;
+namespace tt = boost::test_tools;
 
 namespace {
 
@@ -347,6 +350,112 @@ BOOST_AUTO_TEST_CASE(window_groups_split_the_faces_into_grid_cells) {
     BOOST_TEST(seen[f] == (data.degenerate[f] ? 0 : 1));
   // Each of the octahedron's 8 faces is several cells wide, so it spans several groups.
   BOOST_TEST(groups.size() > 8u);
+}
+
+BOOST_AUTO_TEST_CASE(grid_cells_visit_every_touching_cell_once) {
+  // Points on the integer lattice 0..4 cubed plus half-steps, in cells of side 1: the cells
+  // touching the centre cell (2, 2, 2) are the 27 of the 3 x 3 x 3 block around it.
+  std::vector<msseg::internal::Vector3> point;
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z)
+        point.emplace_back(x + 0.5, y + 0.5, z + 0.5);
+  const msseg::internal::Grid_cells cells(
+      point, 1., [](std::size_t) { return false; }, CGAL::Sequential_tag());
+  BOOST_TEST(cells.size() == 125u);
+  const auto cell_of = [&](std::uint32_t i) {
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      for (std::uint32_t j : cells.points(c))
+        if (j == i)
+          return c;
+    return cells.size();
+  };
+  const std::size_t centre = cell_of(2 * 25 + 2 * 5 + 2), corner = cell_of(0);
+  std::vector<std::size_t> around, at_corner;
+  cells.for_each_neighbour(centre, [&](std::size_t d) { around.push_back(d); });
+  cells.for_each_neighbour(corner, [&](std::size_t d) { at_corner.push_back(d); });
+  BOOST_TEST(around.size() == 27u);
+  BOOST_TEST(std::is_sorted(around.begin(), around.end()));
+  BOOST_TEST((std::adjacent_find(around.begin(), around.end()) == around.end()));
+  for (std::size_t d : around) {
+    const msseg::internal::Vector3 &p = point[*cells.points(d).begin()];
+    BOOST_TEST((p - point[2 * 25 + 2 * 5 + 2]).cwiseAbs().maxCoeff() <= 1. + 1e-12);
+  }
+  BOOST_TEST(at_corner.size() == 8u); // no cell beyond the grid's first one
+}
+
+BOOST_AUTO_TEST_CASE(modes_are_the_components_of_every_link) {
+  // Against the definition, pair by pair: clumps of converged points, chains that cross
+  // cells, normals that split a clump, and points exactly one tolerance apart (not linked).
+  CGAL::Random random(7);
+  std::vector<msseg::internal::Feature> modes;
+  for (int clump = 0; clump < 40; ++clump) {
+    const msseg::internal::Vector3 centre(random.get_double(0, 4), random.get_double(0, 4),
+                                          random.get_double(0, 1));
+    const msseg::internal::Vector3 normal =
+        msseg::internal::Vector3(random.get_double(-1, 1), random.get_double(-1, 1), 1)
+            .normalized();
+    const int size = random.get_int(1, 30);
+    for (int k = 0; k < size; ++k) {
+      const msseg::internal::Vector3 p =
+          centre + 0.3 * msseg::internal::Vector3(random.get_double(-1, 1),
+                                                  random.get_double(-1, 1),
+                                                  random.get_double(-1, 1));
+      const double flip = random.get_double() < 0.2 ? -1 : 1; // a normal far from the clump's
+      modes.push_back({p, flip * normal});
+    }
+  }
+  // Two chains along x, steps of 0.09, with opposite normals side by side: every cell they
+  // cross holds two sets, and each chain is one mode.
+  for (int k = 0; k < 30; ++k)
+    for (double side : {1., -1.})
+      modes.push_back({msseg::internal::Vector3(5 + 0.09 * k, side > 0 ? 0 : 0.01, 0),
+                       msseg::internal::Vector3(0, 0, side)});
+  modes.push_back({msseg::internal::Vector3(8, 0, 0), msseg::internal::Vector3(0, 0, 1)});
+  modes.push_back({msseg::internal::Vector3(8.125, 0, 0), msseg::internal::Vector3(0, 0, 1)});
+  std::vector<bool> degenerate(modes.size(), false);
+  degenerate[3] = true;
+  const double h_g = 0.25, h_n = 0.6, tolerance = 0.5; // links below 0.125 and 0.3
+  const std::size_t n = modes.size();
+  std::vector<std::uint32_t> reference(n, ~std::uint32_t(0));
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) { // flood fill of the link graph, by lowest point
+    if (degenerate[i] || reference[i] != ~std::uint32_t(0))
+      continue;
+    std::vector<std::size_t> stack{i};
+    reference[i] = next;
+    while (!stack.empty()) {
+      const std::size_t a = stack.back();
+      stack.pop_back();
+      for (std::size_t b = 0; b < n; ++b)
+        if (!degenerate[b] && reference[b] == ~std::uint32_t(0) &&
+            (modes[a].p - modes[b].p).squaredNorm() < 0.125 * 0.125 &&
+            (modes[a].q - modes[b].q).squaredNorm() < 0.3 * 0.3) {
+          reference[b] = next;
+          stack.push_back(b);
+        }
+    }
+    ++next;
+  }
+  const std::vector<std::uint32_t> id =
+      msseg::internal::cluster_modes<CGAL::Sequential_tag>(modes, degenerate, h_g, h_n, tolerance);
+  BOOST_TEST(id == reference, tt::per_element());
+  BOOST_TEST(reference[n - 1] != reference[n - 2]);  // exactly 0.125 apart: not linked
+  BOOST_TEST(reference[n - 4] == reference[n - 62]); // each chain is one mode
+  BOOST_TEST(reference[n - 3] == reference[n - 61]);
+  BOOST_TEST(reference[n - 3] != reference[n - 4]);
+  // A zero tolerance links nothing.
+  const std::vector<std::uint32_t> alone =
+      msseg::internal::cluster_modes<CGAL::Sequential_tag>(modes, degenerate, h_g, h_n, 0.);
+  BOOST_TEST(*std::max_element(alone.begin() + 4, alone.end()) == n - 2);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::vector<std::uint32_t> parts;
+  tbb::task_arena(8).execute([&] {
+    parts =
+        msseg::internal::cluster_modes<CGAL::Parallel_tag>(modes, degenerate, h_g, h_n, tolerance);
+  });
+  BOOST_TEST(parts == reference, tt::per_element());
+#endif
 }
 
 BOOST_AUTO_TEST_CASE(modes_do_not_depend_on_how_many_parts_link_them) {

@@ -6,6 +6,7 @@
 #include <msseg/internal/concurrency.h>
 #include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/grid_cells.h>
 #include <msseg/internal/mean_shift_engine.h>
 #include <msseg/internal/renumber_by_lowest_face.h>
 
@@ -22,56 +23,102 @@ namespace internal {
 /// links them, each step closer than `tolerance * h_g` in position and `tolerance * h_n` in
 /// normal. Chaining is what makes a plane one mode: the density over its centroids is flat,
 /// so their modes spread along it. Returns the mode id of every face, numbered by lowest face.
+///
+/// The linked pairs are found in a grid of cells of side `tolerance * h_g` (or more), among
+/// the points of touching cells, with the distance test of a k-d tree's `Fuzzy_sphere` written
+/// out: a query per point found the same links at several times the cost
+/// (doc/performance.md, "Stage 1: mode clustering without a tree").
 template <class ConcurrencyTag>
 std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
                                          const std::vector<bool> &degenerate, double h_g,
                                          double h_n, double tolerance) {
   const std::size_t n = modes.size();
-  Face_data positions; // reuse the engine's k-d tree over the converged positions
-  positions.centroid.reserve(n);
-  positions.normal.reserve(n);
-  for (const Feature &m : modes) {
-    positions.centroid.push_back(m.p);
-    positions.normal.push_back(m.q);
-  }
-  positions.degenerate = degenerate;
   const double link_g = tolerance * h_g, link_n = tolerance * h_n;
-  const Mean_shift_engine index(positions, link_g, link_n, true);
-  // Each part links the points it queries in sets of its own; the modes are the connected
+  const double squared_link_g = link_g * link_g, squared_link_n = link_n * link_n;
+  std::vector<Vector3> position(n);
+  for (std::size_t i = 0; i < n; ++i)
+    position[i] = modes[i].p;
+  // A zero tolerance links nothing: every point keeps a mode of its own.
+  const bool links = link_g > 0 && link_n > 0;
+  const Grid_cells cells(
+      position, link_g, [&](std::size_t i) { return !links || bool(degenerate[i]); },
+      ConcurrencyTag());
+  // The points are copied in cell order and linked by their place there, so that the points of
+  // touching cells are read from a few runs of memory.
+  const std::vector<std::uint32_t> &order = cells.sorted_points();
+  const std::size_t m = order.size();
+  std::vector<Vector3> p(m), q(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    p[k] = modes[order[k]].p;
+    q[k] = modes[order[k]].q;
+  }
+  const auto linked = [&](std::size_t k, std::size_t l) {
+    double d = (p[k].x() - p[l].x()) * (p[k].x() - p[l].x());
+    d += (p[k].y() - p[l].y()) * (p[k].y() - p[l].y());
+    d += (p[k].z() - p[l].z()) * (p[k].z() - p[l].z());
+    return d < squared_link_g && (q[k] - q[l]).squaredNorm() < squared_link_n;
+  };
+  // Each part links the points of its cells in sets of its own; the modes are the connected
   // components of all the links together, which merging the parts' sets gives whatever the
   // split. Parts, not threads, own the sets, so that memory stays bounded on many cores;
-  // blocks of points are dealt to the parts in turn, as dense modes come in runs of faces.
-  constexpr std::uint32_t block = 1024;
+  // blocks of cells are dealt to the parts in turn, as dense modes come in runs of cells.
+  constexpr std::size_t block = 256;
   const std::size_t parts = std::min<std::size_t>(arena_concurrency<ConcurrencyTag>(), 8);
   std::vector<Index_sets> part_sets(parts, Index_sets(0));
   for_each_index<ConcurrencyTag>(parts, [&](std::size_t part) {
-    part_sets[part] = Index_sets(n);
+    part_sets[part] = Index_sets(m);
     auto local = part_sets[part].sets();
-    std::vector<std::uint32_t> near;
-    for (std::size_t first = part * block; first < n; first += parts * block)
-      for (std::uint32_t i = std::uint32_t(first); i < std::min<std::size_t>(first + block, n);
-           ++i) {
-        if (degenerate[i])
-          continue;
-        index.neighbours(modes[i].p, near);
-        for (std::uint32_t j : near)
-          if (j > i && (modes[i].q - modes[j].q).squaredNorm() < link_n * link_n)
-            local.union_set(i, j);
-      }
+    // First the pairs within each cell; a cell whose points all end in one set is whole.
+    std::vector<char> whole(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      for (std::size_t k = cells.first(c); k < cells.first(c + 1); ++k)
+        for (std::size_t l = k + 1; l < cells.first(c + 1); ++l)
+          if (linked(k, l))
+            local.union_set(k, l);
+      const std::size_t root = local.find_set(cells.first(c));
+      whole[c] = true;
+      for (std::size_t k = cells.first(c) + 1; k < cells.first(c + 1) && whole[c]; ++k)
+        whole[c] = local.find_set(k) == root;
+    }
+    // Then the pairs across touching cells. Two whole cells need one link: once their sets
+    // are one, every pair across them is linked through it.
+    for (std::size_t first = part * block; first < cells.size(); first += parts * block)
+      for (std::size_t c = first; c < std::min(first + block, cells.size()); ++c)
+        cells.for_each_neighbour(c, [&](std::size_t d) {
+          if (d <= c)
+            return;
+          const bool both_whole = whole[c] && whole[d];
+          if (both_whole && local.find_set(cells.first(c)) == local.find_set(cells.first(d)))
+            return;
+          for (std::size_t k = cells.first(c); k < cells.first(c + 1); ++k)
+            for (std::size_t l = cells.first(d); l < cells.first(d + 1); ++l)
+              if (linked(k, l)) {
+                local.union_set(k, l);
+                if (both_whole)
+                  return;
+              }
+        });
   });
   // The other parts' links are merged into the first part's sets.
   auto sets = part_sets[0].sets();
   for (std::size_t part = 1; part < parts; ++part) {
     auto local = part_sets[part].sets();
-    for (std::uint32_t i = 0; i < n; ++i)
-      sets.union_set(i, local.find_set(i));
+    for (std::uint32_t k = 0; k < m; ++k)
+      sets.union_set(k, local.find_set(k));
   }
-  std::vector<std::uint32_t> id(n, ~std::uint32_t(0)), root_id(n, ~std::uint32_t(0));
+  std::vector<std::uint32_t> place(n, ~std::uint32_t(0));
+  for (std::size_t k = 0; k < m; ++k)
+    place[order[k]] = std::uint32_t(k);
+  std::vector<std::uint32_t> id(n, ~std::uint32_t(0)), root_id(m, ~std::uint32_t(0));
   std::uint32_t next = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (degenerate[i])
       continue;
-    const std::uint32_t r = sets.find_set(i);
+    if (place[i] == ~std::uint32_t(0)) { // not linked at all
+      id[i] = next++;
+      continue;
+    }
+    const std::uint32_t r = sets.find_set(place[i]);
     if (root_id[r] == ~std::uint32_t(0))
       root_id[r] = next++;
     id[i] = root_id[r];
