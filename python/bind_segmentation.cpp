@@ -176,6 +176,7 @@ struct Segment_request {
   unsigned int seed = 0;
   bool use_mean_shift = true, feature_seeding = true;
   std::size_t max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
+  double settled_share = msseg::Chart_growing_defaults::settled_area_share;
   long long threads = 0;
 };
 
@@ -202,7 +203,9 @@ py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
                     request.use_mean_shift,
                     mp::maximum_growth_iterations(
                         request.max_iterations,
-                        mp::statistics(&stats, CGAL::parameters::random_seed(request.seed)))))));
+                        mp::settled_area_share(request.settled_share,
+                                               mp::statistics(&stats, CGAL::parameters::random_seed(
+                                                                          request.seed))))))));
     with_mean_shift_parameters(request.mean_shift, np, [&](const auto &params) {
       run_with_chart_cost(request.chart_cost, params, [&](const auto &all) {
         return msseg::segment_mesh(loaded.mesh, request.charts, chart_map, all);
@@ -219,21 +222,21 @@ py::array_t<std::int32_t> segment(const Segment_request &request, Soup soup,
       "charts"_a = request.charts, "distance"_a = request.chart_cost,
       "mean_shift"_a = request.use_mean_shift, "literal"_a = request.mean_shift.literal,
       "seeding"_a = request.feature_seeding ? "features" : "paper", "seed"_a = request.seed,
-      "threads"_a = request.threads, "max_iterations"_a = request.max_iterations);
+      "threads"_a = request.threads, "max_iterations"_a = request.max_iterations,
+      "settled_share"_a = request.settled_share);
   fill_statistics(statistics, d);
   return result;
 }
 
-py::array_t<std::int32_t> segment_mesh(const py::object &V, const py::object &F, long long charts,
-                                       std::optional<double> hg, std::optional<double> hn,
-                                       const std::optional<std::string> &chart_cost,
-                                       long long random_seed, bool literal, bool use_mean_shift,
-                                       long long maximum_growth_iterations,
-                                       long long number_of_iterations, double convergence_tolerance,
-                                       double mode_merge_tolerance, bool automatic_number_of_charts,
-                                       double minimum_patch_share,
-                                       const std::optional<std::string> &seeding, long long threads,
-                                       const std::optional<py::dict> &statistics) {
+py::array_t<std::int32_t>
+segment_mesh(const py::object &V, const py::object &F, long long charts, std::optional<double> hg,
+             std::optional<double> hn, const std::optional<std::string> &chart_cost,
+             long long random_seed, bool literal, bool use_mean_shift,
+             long long maximum_growth_iterations, std::optional<double> settled_area_share,
+             long long number_of_iterations, double convergence_tolerance,
+             double mode_merge_tolerance, bool automatic_number_of_charts,
+             double minimum_patch_share, const std::optional<std::string> &seeding,
+             long long threads, const std::optional<py::dict> &statistics) {
   Segment_request request;
   request.charts = std::size_t(checked_integer(charts, 1, 1LL << 40, "charts"));
   request.automatic = automatic_number_of_charts;
@@ -253,6 +256,12 @@ py::array_t<std::int32_t> segment_mesh(const py::object &V, const py::object &F,
   request.use_mean_shift = use_mean_shift;
   request.max_iterations = std::size_t(
       checked_integer(maximum_growth_iterations, 0, 1LL << 40, "maximum_growth_iterations"));
+  // As the tool's --settled-share: 0 under literal unless given.
+  request.settled_share =
+      settled_area_share.value_or(literal ? 0. : msseg::Chart_growing_defaults::settled_area_share);
+  if (!(request.settled_share >= 0 && request.settled_share <= 1))
+    throw py::value_error("settled_area_share must be in [0, 1], got " +
+                          std::to_string(request.settled_share));
   request.threads = checked_integer(threads, 0, max_threads, "threads");
   return segment(request, soup_from_arrays(V, F), statistics);
 }
@@ -352,6 +361,7 @@ void bind_segmentation(py::module_ &m) {
         py::arg("random_seed") = 0, py::arg("literal") = false, py::arg("use_mean_shift") = true,
         py::arg("maximum_growth_iterations") =
             msseg::Chart_growing_defaults::maximum_growth_iterations,
+        py::arg("settled_area_share") = py::none(),
         py::arg("number_of_iterations") = msseg::Mean_shift_defaults::number_of_iterations,
         py::arg("convergence_tolerance") = msseg::Mean_shift_defaults::convergence_tolerance,
         py::arg("mode_merge_tolerance") = msseg::Mean_shift_defaults::mode_merge_tolerance,

@@ -126,6 +126,7 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
   parameters["seed"] = o.growth.seed;
   parameters["threads"] = o.run.threads;
   parameters["max_iterations"] = o.growth.max_iterations;
+  parameters["settled_share"] = o.growth.settled_share;
   if (o.growth.automatic_charts) {
     parameters["max_charts"] = o.growth.max_charts;
     parameters["patch_share"] = o.growth.patch_share;

@@ -89,6 +89,7 @@ void check_bandwidths(const Bandwidths &b) {
 
 po::options_description growth_options(Growth_settings &g) {
   g.max_iterations = msseg::Chart_growing_defaults::maximum_growth_iterations;
+  g.settled_share = msseg::Chart_growing_defaults::settled_area_share;
   g.max_charts = msseg::Chart_count_defaults::maximum_number_of_charts;
   g.patch_share = msseg::Chart_count_defaults::minimum_patch_share;
   po::options_description options;
@@ -111,7 +112,10 @@ po::options_description growth_options(Growth_settings &g) {
       ("seed", po::value(&g.seed)->default_value(g.seed),
        "random seed for the first chart seed (with --seeding paper)")
       ("max-iterations", po::value(&g.max_iterations)->default_value(g.max_iterations),
-       "limit on Lloyd iterations once all seeds are placed");
+       "limit on Lloyd iterations once all seeds are placed")
+      ("settled-share", po::value(&g.settled_share)->default_value(g.settled_share),
+       "stop the Lloyd iterations once one moves less than this share of the area to another "
+       "chart (0: until the seeds stop moving or repeat; 0 under --literal)");
   // clang-format on
   add_chart_cost_options(options, g.chart_cost_text, "the edge cost of chart growth",
                          "; feature is the default under --literal");
@@ -153,6 +157,10 @@ void finish_growth_settings(Growth_settings &g, const po::variables_map &vm) {
   parse_chart_count(g, vm);
   if (g.literal && vm["seeding"].defaulted())
     g.seeding = "paper";
+  if (g.literal && vm["settled-share"].defaulted())
+    g.settled_share = 0;
+  if (!(g.settled_share >= 0 && g.settled_share <= 1))
+    throw Usage_error("--settled-share must be a number in [0, 1]");
   if (g.seeding != "features" && g.seeding != "paper")
     throw Usage_error("--seeding must be features or paper, not '" + g.seeding + "'");
   g.feature_seeding = g.seeding == "features";
@@ -371,8 +379,10 @@ std::size_t segment_with_options(const Segmentation_options &o, const Mesh &mesh
                               g.use_mean_shift,
                               mp::maximum_growth_iterations(
                                   g.max_iterations,
-                                  mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
-                                                             .callback(callback))))))));
+                                  mp::settled_area_share(
+                                      g.settled_share,
+                                      mp::statistics(&stats, CGAL::parameters::random_seed(g.seed)
+                                                                 .callback(callback)))))))));
   try { // only the bandwidths given are passed, so that the library's defaults apply otherwise
     const std::size_t count = with_bandwidths(o.bandwidths, np, [&](const auto &params) {
       return run_with_chart_cost(g.chart_cost, params, [&](const auto &all) {

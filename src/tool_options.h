@@ -105,6 +105,7 @@ struct Growth_settings {
   bool feature_seeding = true;      ///< `seeding`, parsed
   unsigned int seed = 0;
   std::size_t max_iterations = 0; ///< set to the library's default by `growth_options`
+  double settled_share = 0;       ///< the library's default, 0 under --literal unless given
 };
 boost::program_options::options_description growth_options(Growth_settings &g);
 /// checks `g` after parsing (the flags are read from `vm`); throws `Usage_error`.

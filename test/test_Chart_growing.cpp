@@ -497,3 +497,39 @@ BOOST_AUTO_TEST_CASE(a_non_positive_epsilon_is_refused) {
   growth.run(5);
   BOOST_TEST(growth.number_of_charts() == 5u);
 }
+
+BOOST_AUTO_TEST_CASE(the_iterations_stop_once_one_moves_less_than_the_settled_share) {
+  // On a sphere nothing pins the seeds, so the paper's seeding wanders for many iterations
+  // once all 12 seeds are placed. The first iteration that can be compared with the one
+  // before (same seeds counted, Phase 1 of both) moves less than all of the area, so a
+  // settled share of 1 stops exactly there, two iterations after the last seed was placed.
+  Soup soup = subdivided_octahedron(14);
+  for (Point &p : soup.points)
+    p = CGAL::ORIGIN + (p - CGAL::ORIGIN) / std::sqrt((p - CGAL::ORIGIN).squared_length());
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+  CGAL::Polygon_mesh_processing::compute_face_normals(mesh, normals);
+  const auto run = [&](double share, std::size_t &placed) {
+    Growth growth(mesh, normals, mp::feature_seeding(false, mp::settled_area_share(share)));
+    placed = 0;
+    const msseg::Stop_reason reason = growth.run(12, [&](const Growth &g) {
+      if (placed == 0 && g.number_of_charts() == 12)
+        placed = g.iterations();
+      return true;
+    });
+    return std::make_pair(reason, growth.iterations());
+  };
+  std::size_t placed_all = 0, placed_off = 0;
+  const auto off = run(0., placed_off);
+  const auto all = run(1., placed_all);
+  BOOST_TEST((off.first != msseg::Stop_reason::settled));
+  BOOST_TEST(off.second > placed_off + 2); // so that stopping early can show
+  BOOST_TEST((all.first == msseg::Stop_reason::settled));
+  BOOST_TEST(placed_all == placed_off);
+  BOOST_TEST(all.second == placed_all + 2);
+  // literal: no settled stop unless asked for.
+  Growth literal(mesh, normals, mp::literal(true));
+  BOOST_TEST((literal.run(12) != msseg::Stop_reason::settled));
+  for (double share : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
+    BOOST_CHECK_THROW(Growth(mesh, normals, mp::settled_area_share(share)), std::invalid_argument);
+}

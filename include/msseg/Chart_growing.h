@@ -40,7 +40,8 @@ namespace msseg {
 /// Dijkstra over the face adjacency graph with the edge costs of `Cost`, a model of
 /// `ChartCost`; then, while there are fewer seeds than charts wanted, the farthest face becomes
 /// a new seed; then Phase 2, every seed moves to the most interior face of its chart.
-/// `run()` repeats it until the seeds stop moving, a seed set repeats (a cycle) or the
+/// `run()` repeats it until the seeds stop moving, a seed set repeats (a cycle), an iteration
+/// moves less than `settled_area_share` of the area to another chart (settled), or the
 /// iteration limit is hit. `doc/manual.md` gives the choices made where the paper is silent
 /// (feature seeding, regrowth before Phase 2, seed repair), each off under `literal`.
 ///
@@ -67,7 +68,8 @@ public:
   /// \pre `g` keeps its faces while this object is used (`seeds()` and `write_charts()`
   ///      return them)
   /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, a normal is not
-  ///         finite, or `chart_distance_epsilon` is not a positive number
+  ///         finite, `chart_distance_epsilon` is not a positive number or
+  ///         `settled_area_share` is not in [0, 1]
   template <class FaceNormalMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Chart_growing(const FaceGraph &g, const FaceNormalMap &normals,
                 const NamedParameters &np = CGAL::parameters::default_values())
@@ -93,6 +95,11 @@ public:
     random_seed_ = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     max_iterations_ = choose_parameter(get_parameter(np, internal_np::maximum_growth_iterations),
                                        Chart_growing_defaults::maximum_growth_iterations);
+    settled_share_ = choose_parameter(get_parameter(np, internal_np::settled_area_share),
+                                      literal_ ? 0. : Chart_growing_defaults::settled_area_share);
+    if (!(settled_share_ >= 0 && settled_share_ <= 1))
+      throw std::invalid_argument("the settled area share must be a number in [0, 1]");
+    total_area_ = std::accumulate(data_.area.begin(), data_.area.end(), 0.);
     components_ = internal::label_components(graph_, component_,
                                              [](std::uint32_t, std::uint32_t) { return true; });
   }
@@ -112,6 +119,7 @@ public:
                                                         total / double(target_);
     banned_.assign(data_.size(), false);
     history_.clear();
+    previous_chart_.clear();
     iterations_ = settled_iterations_ = removed_seeds_ = 0;
     reached_target_ = false;
     stop_ = Stop_reason::running;
@@ -231,8 +239,10 @@ public:
       return false;
     ++iterations_;
     regrow();
+    const bool settled = charts_settled();
     // At most N_c repairs in all, so that a mesh full of tiny noisy features cannot keep
     // trading seeds until the iteration limit.
+    const std::size_t removed_before = removed_seeds_;
     if (!literal_ && seeds_.size() == target_ && removed_seeds_ < target_)
       remove_seeds_that_cannot_grow();
     const bool seeding = seeds_.size() < target_;
@@ -246,6 +256,9 @@ public:
     const bool moved = recenter_seeds();
     reached_target_ = reached_target_ || seeds_.size() == target_;
     stop_ = stop_reason_after(seeding, moved);
+    if (stop_ == Stop_reason::running && settled && seeds_.size() == target_ && !seeding &&
+        removed_seeds_ == removed_before)
+      stop_ = Stop_reason::settled;
     if (stop_ != Stop_reason::running)
       finish();
     return stop_ == Stop_reason::running;
@@ -357,6 +370,27 @@ private:
                : Stop_reason::running;
   }
 
+  // Whether the charts just grown moved less than the settled share of the area from those
+  // of the iteration before, with the same seeds counted (chart k is seed k's in both); keeps
+  // these charts for the next call.
+  bool charts_settled() {
+    if (!(settled_share_ > 0))
+      return false;
+    const std::vector<internal::Chart_label> &label = growth_.labels();
+    const bool comparable = previous_chart_.size() == label.size() &&
+                            previous_seed_count_ == seeds_.size() && seeds_.size() == target_;
+    double moved_area = 0;
+    if (comparable)
+      for (std::size_t f = 0; f < label.size(); ++f)
+        if (label[f].chart != previous_chart_[f])
+          moved_area += data_.area[f];
+    previous_chart_.resize(label.size());
+    for (std::size_t f = 0; f < label.size(); ++f)
+      previous_chart_[f] = label[f].chart;
+    previous_seed_count_ = seeds_.size();
+    return comparable && moved_area < settled_share_ * total_area_;
+  }
+
   bool component_would_lose_all(std::size_t k, const std::vector<bool> &drop) const {
     for (std::size_t j = 0; j < seeds_.size(); ++j)
       if (j != k && !drop[j] && component_[seeds_[j]] == component_[seeds_[k]])
@@ -382,6 +416,7 @@ private:
   double user_minimum_area_ = -1; // negative: a share of the mean chart area
   unsigned int random_seed_ = 0;
   std::size_t max_iterations_ = 100;
+  double settled_share_ = 0, total_area_ = 0;
   // Phase 1 and Phase 2 state, each regrowing or measuring only what changed.
   internal::Seeded_growth<Cost, ConcurrencyTag> growth_;
   internal::Chart_interiors<ConcurrencyTag> interiors_;
@@ -395,6 +430,8 @@ private:
   std::vector<std::uint32_t> seeds_;
   std::vector<bool> banned_;
   std::set<std::vector<std::uint32_t>> history_;
+  std::vector<std::uint32_t> previous_chart_; // the charts of the last Phase 1, for `settled`
+  std::size_t previous_seed_count_ = 0;
   std::size_t iterations_ = 0, settled_iterations_ = 0, removed_seeds_ = 0;
   Stop_reason stop_ = Stop_reason::not_run;
   bool reached_target_ = false;

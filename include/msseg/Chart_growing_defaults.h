@@ -12,6 +12,9 @@ struct Chart_growing_defaults {
   static constexpr double chart_distance_epsilon = 1e-5; ///< the paper's epsilon
   /// the limit on the iterations once all seeds are placed.
   static constexpr std::size_t maximum_growth_iterations = 100;
+  /// the iterations stop once one moves less than this share of the area to another chart
+  /// (0 under `literal`).
+  static constexpr double settled_area_share = 0.01;
   /// charts below this share of the mean chart area cannot grow.
   static constexpr double minimum_chart_share = 0.1;
   /// feature seeding: stage 1's regions are flood-filled across filtered-normal jumps below

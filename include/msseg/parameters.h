@@ -27,6 +27,7 @@ enum chart_cost_t { chart_cost };
 enum chart_distance_epsilon_t { chart_distance_epsilon };
 enum use_mean_shift_t { use_mean_shift };
 enum maximum_growth_iterations_t { maximum_growth_iterations };
+enum settled_area_share_t { settled_area_share };
 enum statistics_t { statistics };
 enum number_of_fitting_iterations_t { number_of_fitting_iterations };
 enum face_mode_map_t { face_mode_map };
@@ -88,6 +89,9 @@ MSSEG_ADD_NAMED_PARAMETER(chart_distance_epsilon)
 MSSEG_ADD_NAMED_PARAMETER(use_mean_shift)
 /// the limit on the Lloyd iterations once all seeds are placed: `grow_charts()`.
 MSSEG_ADD_NAMED_PARAMETER(maximum_growth_iterations)
+/// the share of the area below which an iteration's moves end the Lloyd iterations:
+/// `grow_charts()`.
+MSSEG_ADD_NAMED_PARAMETER(settled_area_share)
 /// a `msseg::Segmentation_statistics*` to fill: `mean_shift_face_normals()`, `grow_charts()`,
 /// `segment_mesh()`, `smooth_mesh_with_mean_shift()`.
 MSSEG_ADD_NAMED_PARAMETER(statistics)

@@ -112,6 +112,14 @@ namespace msseg {
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{`100`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{settled_area_share}
+///     \cgalParamDescription{stage 2's iterations stop (settled) once all seeds are placed and one
+///       iteration's Phase 1 moved less than this share of the area to another chart than the
+///       iteration before; `0` iterates until the seeds stop moving or repeat
+///       (`msseg::parameters`)}
+///     \cgalParamType{`double` in [0, 1]}
+///     \cgalParamDefault{`0.01`; `0` under `literal`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{statistics}
 ///     \cgalParamDescription{filled with what both stages did; the stage 1 part is zero
 ///       without mean shift (`msseg::parameters`)}

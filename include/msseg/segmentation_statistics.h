@@ -15,11 +15,12 @@ enum class Stop_reason {
   running,        ///< initialised, and the iterations go on
   converged,      ///< the seeds stopped moving
   cycle,          ///< a set of seeds came back
+  settled,        ///< an iteration moved less than the settled share of the area to another chart
   iteration_limit ///< the iteration limit, or a callback, stopped them
 };
 
 /// \ingroup PkgMSSegSegmentation
-/// returns the name of `r` as `msseg segment` reports it: "converged", "cycle", "limit",
+/// returns the name of `r` as `msseg segment` reports it: "converged", "cycle", "settled", "limit",
 /// "running" or "not run".
 inline const char *to_string(Stop_reason r) {
   switch (r) {
@@ -31,6 +32,8 @@ inline const char *to_string(Stop_reason r) {
     return "converged";
   case Stop_reason::cycle:
     return "cycle";
+  case Stop_reason::settled:
+    return "settled";
   case Stop_reason::iteration_limit:
     return "limit";
   }

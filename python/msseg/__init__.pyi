@@ -23,6 +23,7 @@ def segment_mesh(
     literal: bool = False,
     use_mean_shift: bool = True,
     maximum_growth_iterations: int = 100,
+    settled_area_share: Optional[float] = None,
     number_of_iterations: int = 50,
     convergence_tolerance: float = 1e-3,
     mode_merge_tolerance: float = 0.5,
