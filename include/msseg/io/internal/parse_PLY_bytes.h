@@ -2,8 +2,8 @@
 //
 // Reading PLY from memory in the pass that checks it (`check_PLY_bytes.h`), into the polygon
 // soup CGAL 5.5's `read_PLY(std::istream&, points, polygons)` gives for the same bytes. That
-// reader took 1.2 s of a 9.6 s run on a million faces, reading the bytes a second time through
-// an `istringstream` and a virtual call per value. What it takes, from its source:
+// reader read the bytes a second time, through an `istringstream` and a virtual call per value
+// (doc/performance.md, "PLY in one pass"). What it takes, from its source:
 // - points: `x`, `y`, `z` (the first property of each name; float or double, which the header
 //   check demands) of every item of every element named `vertex` or `vertices`, appended;
 // - polygons: for every element named `face` or `faces`, the list `vertex_indices`, else
