@@ -360,9 +360,11 @@ BOOST_AUTO_TEST_CASE(grid_cells_visit_every_touching_cell_once) {
     for (int y = 0; y < 5; ++y)
       for (int z = 0; z < 5; ++z)
         point.emplace_back(x + 0.5, y + 0.5, z + 0.5);
+  point.emplace_back(1e12, 0.5, 0.5); // a stray point far away: a cell of its own, same side
   const msseg::internal::Grid_cells cells(
       point, 1., [](std::size_t) { return false; }, CGAL::Sequential_tag());
-  BOOST_TEST(cells.size() == 125u);
+  BOOST_TEST(cells.size() == 126u);
+  BOOST_TEST(cells.side() == 1.);
   const auto cell_of = [&](std::uint32_t i) {
     for (std::size_t c = 0; c < cells.size(); ++c)
       for (std::uint32_t j : cells.points(c))
@@ -382,6 +384,9 @@ BOOST_AUTO_TEST_CASE(grid_cells_visit_every_touching_cell_once) {
     BOOST_TEST((p - point[2 * 25 + 2 * 5 + 2]).cwiseAbs().maxCoeff() <= 1. + 1e-12);
   }
   BOOST_TEST(at_corner.size() == 8u); // no cell beyond the grid's first one
+  std::size_t beside_stray = 0;
+  cells.for_each_neighbour(cell_of(125), [&](std::size_t) { ++beside_stray; });
+  BOOST_TEST(beside_stray == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(modes_are_the_components_of_every_link) {
@@ -411,6 +416,7 @@ BOOST_AUTO_TEST_CASE(modes_are_the_components_of_every_link) {
     for (double side : {1., -1.})
       modes.push_back({msseg::internal::Vector3(5 + 0.09 * k, side > 0 ? 0 : 0.01, 0),
                        msseg::internal::Vector3(0, 0, side)});
+  modes.push_back({msseg::internal::Vector3(1e9, 0, 0), msseg::internal::Vector3(0, 0, 1)});
   modes.push_back({msseg::internal::Vector3(8, 0, 0), msseg::internal::Vector3(0, 0, 1)});
   modes.push_back({msseg::internal::Vector3(8.125, 0, 0), msseg::internal::Vector3(0, 0, 1)});
   std::vector<bool> degenerate(modes.size(), false);
@@ -441,9 +447,9 @@ BOOST_AUTO_TEST_CASE(modes_are_the_components_of_every_link) {
       msseg::internal::cluster_modes<CGAL::Sequential_tag>(modes, degenerate, h_g, h_n, tolerance);
   BOOST_TEST(id == reference, tt::per_element());
   BOOST_TEST(reference[n - 1] != reference[n - 2]);  // exactly 0.125 apart: not linked
-  BOOST_TEST(reference[n - 4] == reference[n - 62]); // each chain is one mode
-  BOOST_TEST(reference[n - 3] == reference[n - 61]);
-  BOOST_TEST(reference[n - 3] != reference[n - 4]);
+  BOOST_TEST(reference[n - 5] == reference[n - 63]); // each chain is one mode
+  BOOST_TEST(reference[n - 4] == reference[n - 62]);
+  BOOST_TEST(reference[n - 4] != reference[n - 5]);
   // A zero tolerance links nothing.
   const std::vector<std::uint32_t> alone =
       msseg::internal::cluster_modes<CGAL::Sequential_tag>(modes, degenerate, h_g, h_n, 0.);

@@ -35,9 +35,8 @@ public:
     return cells_.points(g);
   }
 
-  /// groups the faces of `data` by cells of side `cell_side` (enlarged when the mesh would
-  /// need more than 2^21 cells along an axis), sorting on several threads under
-  /// `CGAL::Parallel_tag`.
+  /// groups the faces of `data` by cells of side `cell_side`, sorting on several threads
+  /// under `CGAL::Parallel_tag`.
   template <class ConcurrencyTag>
   Window_groups(const Face_data &data, double cell_side, ConcurrencyTag tag)
       : cells_(
