@@ -69,6 +69,8 @@ std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
     part_sets[part] = Index_sets(m);
     auto local = part_sets[part].sets();
     // First the pairs within each cell; a cell whose points all end in one set is whole.
+    // Every part links them in all cells (a small share of the pairs), so that any cell it
+    // meets below is whole or not in its own sets.
     std::vector<char> whole(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       for (std::size_t k = cells.first(c); k < cells.first(c + 1); ++k)
