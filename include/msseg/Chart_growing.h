@@ -113,10 +113,9 @@ public:
       throw std::invalid_argument("the number of charts must be at least 1");
     target_ = std::min(std::max(number_of_charts, components_), data_.size());
     // Relative to the mean chart, so that coarse meshes and small N_c are treated alike.
-    const double total = std::accumulate(data_.area.begin(), data_.area.end(), 0.);
     minimum_chart_area_ = user_minimum_area_ >= 0 ? user_minimum_area_
                                                   : Chart_growing_defaults::minimum_chart_share *
-                                                        total / double(target_);
+                                                        total_area_ / double(target_);
     banned_.assign(data_.size(), false);
     history_.clear();
     previous_chart_.clear();
