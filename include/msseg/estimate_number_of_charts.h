@@ -118,10 +118,8 @@ estimate_number_of_charts(const FaceGraph &g, const Faces_and_dual_graph &prepar
   const bool literal = choose_parameter(get_parameter(np, internal_np::literal), false);
   const bool clean = choose_parameter(get_parameter(np, internal_np::feature_seeding), !literal) &&
                      noise_level(graph, data) == 0;
-  if (clean) {
-    std::vector<char> restored(data.size(), 0);
-    restore_contradicted_raw_normals(data, normal, h_n, restored);
-  }
+  if (clean)
+    restore_contradicted_raw_normals(data, normal, h_n);
   Chart_count_estimate estimate;
   estimate.maximum = maximum;
   estimate.feature_threshold = h_n;

@@ -13,17 +13,19 @@ namespace msseg {
 namespace internal {
 
 /// gives back its raw normal to every face of a clean mesh whose filtered normal `normal` is
-/// 2 h_n or more from it, and marks it in `changed`: stage 1 gave it a mode its own geometry
-/// contradicts (a small region pruned into its surroundings: a hole's wall in a CAD export, or
-/// on a coarse one every face but the largest's). On a noisy mesh noise tilts faces that far,
-/// and raw normals there made charts of noise spots.
-inline void restore_contradicted_raw_normals(const Face_data &data, std::vector<Vector3> &normal,
-                                             double h_n, std::vector<char> &changed) {
+/// 2 h_n or more from it, and calls `restored(f)` for each: stage 1 gave it a mode its own
+/// geometry contradicts (a small region pruned into its surroundings: a hole's wall in a CAD
+/// export, or on a coarse one every face but the largest's). On a noisy mesh noise tilts faces
+/// that far, and raw normals there made charts of noise spots.
+template <class Restored = void (*)(std::uint32_t)>
+void restore_contradicted_raw_normals(
+    const Face_data &data, std::vector<Vector3> &normal, double h_n,
+    Restored restored = [](std::uint32_t) {}) {
   const double restore = 2 * h_n;
   for (std::uint32_t f = 0; f < data.size(); ++f)
     if (!data.degenerate[f] && (data.normal[f] - normal[f]).norm() >= restore) {
       normal[f] = data.normal[f];
-      changed[f] = 1;
+      restored(f);
     }
 }
 
@@ -68,7 +70,7 @@ inline std::size_t recover_narrow_features(const Dual_graph &graph, const Face_d
       break;
   }
   if (restore_raw)
-    restore_contradicted_raw_normals(data, normal, h_n, changed);
+    restore_contradicted_raw_normals(data, normal, h_n, [&](std::uint32_t f) { changed[f] = 1; });
   return std::size_t(std::count(changed.begin(), changed.end(), 1));
 }
 
