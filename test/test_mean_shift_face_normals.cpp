@@ -362,7 +362,8 @@ BOOST_AUTO_TEST_CASE(grid_cells_visit_every_touching_cell_once) {
         point.emplace_back(x + 0.5, y + 0.5, z + 0.5);
   point.emplace_back(1e12, 0.5, 0.5); // a stray point far away: a cell of its own, same side
   const msseg::internal::Grid_cells cells(
-      point, 1., [](std::size_t) { return false; }, CGAL::Sequential_tag());
+      point.size(), [&](std::size_t i) -> const msseg::internal::Vector3 & { return point[i]; }, 1.,
+      [](std::size_t) { return false; }, CGAL::Sequential_tag());
   BOOST_TEST(cells.size() == 126u);
   BOOST_TEST(cells.side() == 1.);
   const auto cell_of = [&](std::uint32_t i) {

@@ -26,21 +26,21 @@ class Grid_cells {
 public:
   using Cell = std::array<std::int64_t, 3>;
 
-  /// sorts the points `point[i]` for which `skip(i)` is false into cells of side `cell_side`;
-  /// sorts on several threads under `CGAL::Parallel_tag`.
-  template <class ConcurrencyTag, class Skip>
-  Grid_cells(const std::vector<Vector3> &point, double cell_side, Skip skip, ConcurrencyTag)
+  /// sorts the points `point_of(i)`, i in [0, n), for which `skip(i)` is false into cells of
+  /// side `cell_side`; sorts on several threads under `CGAL::Parallel_tag`.
+  template <class ConcurrencyTag, class PointOf, class Skip>
+  Grid_cells(std::size_t n, PointOf point_of, double cell_side, Skip skip, ConcurrencyTag)
       : side_(cell_side) {
     Eigen::AlignedBox3d box;
-    for (std::size_t i = 0; i < point.size(); ++i)
+    for (std::size_t i = 0; i < n; ++i)
       if (!skip(i))
-        box.extend(point[i]);
+        box.extend(point_of(i));
     lo_ = box.isEmpty() ? Vector3::Zero() : box.min();
     std::vector<std::pair<Cell, std::uint32_t>> keyed;
-    keyed.reserve(point.size());
-    for (std::uint32_t i = 0; i < point.size(); ++i)
+    keyed.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i)
       if (!skip(i))
-        keyed.emplace_back(cell_of(point[i]), i);
+        keyed.emplace_back(cell_of(point_of(i)), i);
     // The pairs are distinct, so any sort gives this one order.
     internal::sort<ConcurrencyTag>(keyed.begin(), keyed.end());
     points_.reserve(keyed.size());

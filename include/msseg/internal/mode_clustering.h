@@ -35,14 +35,17 @@ std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
   const std::size_t n = modes.size();
   const double link_g = tolerance * h_g, link_n = tolerance * h_n;
   const double squared_link_g = link_g * link_g, squared_link_n = link_n * link_n;
-  std::vector<Vector3> position(n);
-  for (std::size_t i = 0; i < n; ++i)
-    position[i] = modes[i].p;
-  // A zero tolerance links nothing: every point keeps a mode of its own.
-  const bool links = link_g > 0 && link_n > 0;
+  std::vector<std::uint32_t> id(n, ~std::uint32_t(0));
+  std::uint32_t next = 0;
+  if (!(link_g > 0 && link_n > 0)) { // a zero tolerance links nothing: a mode per point
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (!degenerate[i])
+        id[i] = next++;
+    return id;
+  }
   const Grid_cells cells(
-      position, link_g, [&](std::size_t i) { return !links || bool(degenerate[i]); },
-      ConcurrencyTag());
+      n, [&](std::size_t i) -> const Vector3 & { return modes[i].p; }, link_g,
+      [&](std::size_t i) { return bool(degenerate[i]); }, ConcurrencyTag());
   // The points are copied in cell order and linked by their place there, so that the points of
   // touching cells are read from a few runs of memory.
   const std::vector<std::uint32_t> &order = cells.sorted_points();
@@ -111,15 +114,10 @@ std::vector<std::uint32_t> cluster_modes(const std::vector<Feature> &modes,
   std::vector<std::uint32_t> place(n, ~std::uint32_t(0));
   for (std::size_t k = 0; k < m; ++k)
     place[order[k]] = std::uint32_t(k);
-  std::vector<std::uint32_t> id(n, ~std::uint32_t(0)), root_id(m, ~std::uint32_t(0));
-  std::uint32_t next = 0;
+  std::vector<std::uint32_t> root_id(m, ~std::uint32_t(0));
   for (std::uint32_t i = 0; i < n; ++i) {
     if (degenerate[i])
       continue;
-    if (place[i] == ~std::uint32_t(0)) { // not linked at all
-      id[i] = next++;
-      continue;
-    }
     const std::uint32_t r = sets.find_set(place[i]);
     if (root_id[r] == ~std::uint32_t(0))
       root_id[r] = next++;

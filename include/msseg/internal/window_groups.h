@@ -40,8 +40,8 @@ public:
   template <class ConcurrencyTag>
   Window_groups(const Face_data &data, double cell_side, ConcurrencyTag tag)
       : cells_(
-            data.centroid, cell_side, [&](std::size_t i) { return bool(data.degenerate[i]); },
-            tag) {
+            data.size(), [&](std::size_t i) -> const Vector3 & { return data.centroid[i]; },
+            cell_side, [&](std::size_t i) { return bool(data.degenerate[i]); }, tag) {
     groups_.resize(cells_.size());
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       Eigen::AlignedBox3d group_box;
