@@ -20,6 +20,8 @@
 #include <msseg/io/internal/check_PLY_bytes.h>
 #include <msseg/io/internal/text_cursor.h>
 
+#include <boost/endian/conversion.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -46,14 +48,6 @@ inline bool read_PLY_ascii_float(std::string_view word, float &value) {
   return std::isfinite(value);
 }
 
-/// whether this machine stores numbers most significant byte first.
-inline bool host_is_big_endian() {
-  const std::uint16_t one = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &one, 1);
-  return first == 0;
-}
-
 /// the value of type `T` stored at `at`, whose bytes are in the reverse of this machine's
 /// order when `swap`.
 template <class T> T load_PLY_binary(const char *at, bool swap) {
@@ -72,7 +66,7 @@ public:
   Ply_soup_values(const Ply_header &header, std::size_t data_bytes, std::vector<Point> &points,
                   std::vector<std::vector<std::size_t>> &polygons)
       : header_(header), data_bytes_(data_bytes), points_(points), polygons_(polygons),
-        swap_(header.big_endian != host_is_big_endian()) {}
+        swap_(header.big_endian != (boost::endian::order::native == boost::endian::order::big)) {}
 
   /// false where CGAL's reader fails on what the check accepts.
   bool ok() const { return ok_; }
