@@ -9,6 +9,7 @@
 #include <msseg/Crease_chart_cost.h>
 #include <msseg/Mcgim_chart_cost.h>
 #include <msseg/internal/concurrent_growth.h>
+#include <msseg/internal/raw_normal_roughness.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Random.h>
@@ -481,6 +482,83 @@ BOOST_AUTO_TEST_CASE(the_weakest_boundaries_merge_first_and_small_noisy_patches_
   patch = sides_and_spot;
   BOOST_TEST(mi::merge_weakest_boundaries(graph, data, normal, patch, 7, 6, 0., 32., 1.) == 6u);
   BOOST_TEST(same_partition_by_lowest_face(patch, soup.true_face));
+}
+
+BOOST_AUTO_TEST_CASE(a_fillet_merges_before_a_crease_of_the_same_turn_where_raw_turns_are_trusted) {
+  // An L-shaped prism of 8 planar sides, with its raw normals as filtered normals: every
+  // boundary is a 90-degree turn, a filtered jump of sqrt(2). The raw normals of one row of
+  // faces along one edge then turn half-way, as a fillet's would, while the filtered normals
+  // still jump at once (stage 1's picture of a fillet narrower than its window).
+  namespace mi = msseg::internal;
+  const Soup soup = l_block(2);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  const auto np = CGAL::parameters::default_values();
+  const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
+  mi::Face_data data = mi::collect_face_data(mesh, np);
+  const std::vector<mi::Vector3> filtered = data.normal;
+  const std::vector<std::uint32_t> sides(soup.true_face.begin(), soup.true_face.end());
+  BOOST_REQUIRE_EQUAL(*std::max_element(sides.begin(), sides.end()), 7u);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> adjacent;
+  for (auto e : make_iterator_range(edges(graph)))
+    if (sides[source(e, graph)] < sides[target(e, graph)])
+      adjacent.emplace(sides[source(e, graph)], sides[target(e, graph)]);
+  BOOST_REQUIRE_EQUAL(adjacent.size(), 18u);
+  // Not the first pair in index order, so that no tie-break could merge it first.
+  const auto fillet = *adjacent.rbegin();
+  const auto first_face_of = [&](std::uint32_t side) {
+    return std::size_t(std::find(sides.begin(), sides.end(), side) - sides.begin());
+  };
+  const mi::Vector3 half_way =
+      (filtered[first_face_of(fillet.first)] + filtered[first_face_of(fillet.second)]).normalized();
+  std::uint32_t across_u = 0, across_v = 0;
+  for (auto e : make_iterator_range(edges(graph))) {
+    const std::uint32_t u = source(e, graph), v = target(e, graph);
+    if (sides[u] == fillet.first && sides[v] == fillet.second) {
+      data.normal[u] = half_way;
+      across_u = u;
+      across_v = v;
+    }
+  }
+  // The raw jump is 2 sin(22.5 degrees) = 0.765 against the filtered sqrt(2).
+  const double crease = std::sqrt(2.), raw = 2 * std::sin(CGAL_PI / 8);
+  BOOST_TEST(mi::boundary_jump(data, filtered, across_u, across_v, 0.5) ==
+                 crease * std::sqrt(raw / crease),
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(mi::boundary_jump(data, filtered, across_u, across_v, 0.) == crease,
+             boost::test_tools::tolerance(1e-12));
+  // Merged to 7 with the exponent of a noisy mesh: the fillet goes first (1.04 against sqrt(2)
+  // for every other boundary), and no other pair of sides merges.
+  std::vector<std::uint32_t> patch = sides;
+  BOOST_TEST(mi::merge_weakest_boundaries(graph, data, filtered, patch, 8, 7, 0., 0., 1., 0.5) ==
+             7u);
+  for (const auto &[a, b] : adjacent)
+    BOOST_TEST((patch[first_face_of(a)] == patch[first_face_of(b)]) ==
+               (std::make_pair(a, b) == fillet));
+}
+
+BOOST_AUTO_TEST_CASE(raw_normals_are_rough_under_vertex_noise_and_smooth_on_clean_shapes) {
+  // On a plane or inside a cube's side every face's normal is its neighbours' mean: roughness 0.
+  // A wall triangle of a cylinder of 48 facets has one neighbour in the next facet, turned by
+  // 2 pi / 48, and two in its own: its normal is about a third of that turn from their mean,
+  // below the noisy range however coarse the facets. Vertex noise of 0.4 mean edges tilts faces
+  // by tenths of a radian each; of 0.02, by hundredths.
+  namespace mi = msseg::internal;
+  const auto roughness_of = [](const Soup &soup) {
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto np = CGAL::parameters::default_values();
+    return mi::raw_normal_roughness(mi::build_dual_graph(mesh, np),
+                                    mi::collect_face_data(mesh, np));
+  };
+  BOOST_TEST(roughness_of(plane(12)) == 0., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(roughness_of(cube(6)) == 0., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(roughness_of(capped_cylinder(48, 24, 4)) < 2 * CGAL_PI / 48 / 2);
+  BOOST_TEST(mi::rough_share(roughness_of(capped_cylinder(48, 24, 4))) == 0.);
+  Soup noisy = plane(24), slightly = plane(24);
+  add_noise(noisy, 0.4, 7);
+  add_noise(slightly, 0.02, 7);
+  BOOST_TEST(mi::rough_share(roughness_of(noisy)) == 1.);
+  BOOST_TEST(mi::rough_share(roughness_of(slightly)) == 0.);
+  BOOST_TEST(mi::rough_share(0.125) == 0.5, boost::test_tools::tolerance(1e-12));
 }
 
 BOOST_AUTO_TEST_CASE(a_non_positive_epsilon_is_refused) {

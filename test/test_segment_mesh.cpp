@@ -122,6 +122,40 @@ BOOST_AUTO_TEST_CASE(no_chart_is_a_noise_spot) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_fillet_joins_the_faces_it_blends_and_the_crease_beside_it_cuts) {
+  // A shaft whose shoulder ring (0.38 wide) meets the narrow cylinder (radius 0.55) through a
+  // concave fillet of radius 0.07 (four rows turning 22.5 degrees each). The fillet is tangent
+  // to both, so ring, fillet and cylinder are one face of the part, bounded by creases: four
+  // faces in all. Stage 1's window (three mean edges) is wider than the fillet and draws it as
+  // one jump as sharp as the ring's outer crease; only there do the raw normals jump at once.
+  // At a noise of 0.4 mean edges each face must keep a chart that is mostly it (intersection
+  // over union above one half). Weighing the fillet's boundary by its filtered jump alone lost
+  // the top cap on noise seed 9 (0.23): the ring joined the wide cylinder instead.
+  std::vector<Profile_point> profile = {{0, 0}, {1, 0}, {1, 1.6}, {0.62, 1.6}};
+  const double radius = 0.07, narrow = 0.55;
+  for (int k = 1; k <= 4; ++k) {
+    const double angle = CGAL_PI * (1.5 - 0.5 * k / 4);
+    profile.push_back(
+        {narrow + radius + radius * std::cos(angle), 1.6 + radius + radius * std::sin(angle)});
+  }
+  profile.push_back({narrow, 2.8});
+  profile.push_back({0, 2.8});
+  for (unsigned seed = 7; seed <= 12; ++seed) {
+    Soup soup = revolved_profile(profile, 80, 0.07);
+    // Segments: 0 bottom cap, 1 wide cylinder, 2 ring, 3-6 fillet, 7 narrow cylinder, 8 top.
+    for (int &face : soup.true_face)
+      face = face >= 2 && face <= 7 ? 2 : face == 8 ? 3 : face;
+    add_noise(soup, 0.4, seed);
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto chart = checks::segment(mesh, 4, CGAL::parameters::default_values());
+    const std::vector<double> overlap =
+        checks::best_overlap_per_true_face(mesh, chart, soup.true_face);
+    for (std::size_t face = 0; face < overlap.size(); ++face)
+      BOOST_TEST(overlap[face] > 0.5,
+                 "noise seed " << seed << ", face " << face << ": " << overlap[face]);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_capped_cylinder_gives_its_side_and_two_caps) {
   // The side turns by 2 pi, so under eq. 3 half the way round costs about pi, more than the
   // 90-degree rims (sqrt 2): eq. 3 cuts the side and cannot give the three faces. The default

@@ -217,9 +217,11 @@ Part 01 of \`bench/quality\`'s turned family (test split, noise 0.4 of the mean 
 seeding (\`--seeding paper\`, the default before issue 27): the largest shaft section shares a
 chart with a step, along a ragged boundary, while the end rings get several. Right: the
 default, feature seeding (\`doc/manual.md\`, stage 2, step 1): one chart per section and step.
-Matched area 0.811 and 0.876, crossed creases 0.208 and 0.113
+Matched area 0.814 and 0.859, crossed creases 0.205 and 0.115
 (\`bench_quality --families turned --split test --parts 2 --part-noise-seeds 1 --methods
-default,paper-seeding --per-case\`).
+default,paper-seeding --per-case\`). This is one of the test cases that the fillet rule of
+2026-12-22 (\`doc/benchmarks.md\`, "Fillets against creases") lowered: the default gave 0.876
+before it, while the test split's mean rose.
 EOF
 
 ls -l "$gallery"/*.png >&2

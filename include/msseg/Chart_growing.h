@@ -10,6 +10,7 @@
 #include <msseg/internal/faces_and_dual_graph.h>
 #include <msseg/internal/feature_patches.h>
 #include <msseg/internal/merge_weakest_boundaries.h>
+#include <msseg/internal/raw_normal_roughness.h>
 #include <msseg/internal/recover_narrow_features.h>
 #include <msseg/internal/renumber_by_lowest_face.h>
 #include <msseg/parameters.h>
@@ -140,7 +141,8 @@ public:
     feature_region_ = regions_;
     const std::size_t count = internal::merge_weakest_boundaries(
         graph_, data_, region_normal_, feature_region_, region_count_, target_,
-        CGAL_PI * h_g_ * h_g_, Chart_growing_defaults::least_region_faces, noise_);
+        CGAL_PI * h_g_ * h_g_, Chart_growing_defaults::least_region_faces, noise_,
+        raw_turn_exponent_);
     internal::Patch_depths depths =
         internal::patch_depths_and_faces(graph_, data_, feature_region_, count);
     for (std::uint32_t face : depths.deepest_face)
@@ -340,6 +342,11 @@ private:
       h_g_ = internal::absolute_geometric_bandwidth(data_, np);
       const double h_n = internal::normal_bandwidth(graph_, data_, np);
       noise_ = internal::noise_level(graph_, data_);
+      // Raw turns tell a fillet from a crease on noisy meshes only: on a clean one the
+      // tessellation's facets turn as sharply (CAD exports lost), and a clean natural shape's
+      // parts meet at gradual bends that people cut at (PSB lost).
+      raw_turn_exponent_ = Chart_growing_defaults::raw_turn_trust * noise_ *
+                           internal::rough_share(internal::raw_normal_roughness(graph_, data_));
       internal::recover_narrow_features(graph_, data_, normal, h_n,
                                         Chart_growing_defaults::narrow_feature_sweeps, noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
@@ -408,7 +415,7 @@ private:
   // Feature seeding: stage 1's regions, on the normals after narrow-feature recovery, and how
   // noisy the mesh is (0: clean); `feature_region_` holds them merged to the charts wanted.
   bool feature_seeding_ = false;
-  double h_g_ = 0, noise_ = 1;
+  double h_g_ = 0, noise_ = 1, raw_turn_exponent_ = 0;
   std::vector<std::uint32_t> regions_, feature_region_;
   std::size_t region_count_ = 0;
   std::vector<internal::Vector3> region_normal_;

@@ -29,6 +29,16 @@ struct Chart_growing_defaults {
   /// tessellation), where a region of two triangles is a face of the part and a raw normal
   /// can be trusted; below it, the mesh counts as noisy in proportion.
   static constexpr double clean_coplanar_share = 0.2;
+  /// feature seeding, on noisy meshes: how far a boundary's jump follows the raw normals where
+  /// they turn less (`internal::boundary_jump()`): the exponent of their ratio, on a mesh that
+  /// is noisy in full. 1/2: noise tilts the raw normals too, so they are trusted halfway.
+  static constexpr double raw_turn_trust = 0.5;
+  /// feature seeding: the median raw-normal roughness (`internal::raw_normal_roughness()`)
+  /// from which a mesh counts as noisy, and from which it counts in full. Vertex noise of 0.2
+  /// mean edges gives 0.14 to 0.2 on the benchmark's turned and prismatic parts; PSB's clean
+  /// natural shapes mostly stay below 0.1 (`doc/benchmarks.md`, "Fillets against creases").
+  static constexpr double rough_normals_from = 0.1;
+  static constexpr double rough_normals_full = 0.15; ///< see `rough_normals_from`
 };
 
 } // namespace msseg

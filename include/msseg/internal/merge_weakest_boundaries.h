@@ -9,6 +9,7 @@
 #include <msseg/internal/feature_patches.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -44,18 +45,35 @@ inline double noise_level(const Dual_graph &graph, const Face_data &data) {
                                Chart_growing_defaults::clean_coplanar_share);
 }
 
+/// the jump across the dual edge (u, v) that a boundary between two patches weighs: that of the
+/// filtered normals `normal`, scaled by (raw / filtered)^`raw_turn_exponent` where the raw
+/// normals turn less. Stage 1 draws a fillet or a round narrower than its window (rows of faces
+/// turning a little each) as one jump as sharp as a crease; only a crease's two raw normals
+/// jump as far, so a fillet merges before a crease of the same turn. The exponent is 0 on
+/// clean meshes and on smooth ones (`Chart_growing`), where it does nothing.
+inline double boundary_jump(const Face_data &data, const std::vector<Vector3> &normal,
+                            std::uint32_t u, std::uint32_t v, double raw_turn_exponent) {
+  const double filtered = (normal[u] - normal[v]).norm();
+  if (raw_turn_exponent <= 0 || data.degenerate[u] || data.degenerate[v])
+    return filtered;
+  const double raw = (data.normal[u] - data.normal[v]).norm();
+  return raw < filtered ? filtered * std::pow(raw / filtered, raw_turn_exponent) : filtered;
+}
+
 /// merges adjacent patches of `patch` (labels in [0, `count`)) until `wanted` remain (or no two
 /// adjacent ones are left), the weakest boundary first: the strength of the boundary between
-/// two patches is the mean, over its length, of the jump of the filtered normals `normal`
-/// across it, times min(1, a / `least_area`) for a the smaller patch's area, so that patches
-/// too small to be a face of the part (noise, a strip of faces stage 1 left between two modes)
-/// join a neighbour before any two faces of the part do. A merge adds up the boundaries of the
+/// two patches is the mean, over its length, of the jump across it (`boundary_jump()`: that of
+/// the filtered normals `normal`, weakened at fillets by `raw_turn_exponent`), times
+/// min(1, a / `least_area`) for a the smaller patch's area, so that patches too small to be a
+/// face of the part (noise, a strip of faces stage 1 left between two modes) join a neighbour
+/// before any two faces of the part do. A merge adds up the boundaries of the
 /// two patches. Relabels `patch` in [0, returned count - 1], numbered by lowest face.
 inline std::size_t merge_weakest_boundaries(const Dual_graph &graph, const Face_data &data,
                                             const std::vector<Vector3> &normal,
                                             std::vector<std::uint32_t> &patch, std::size_t count,
                                             std::size_t wanted, double least_area,
-                                            double least_faces, double noise) {
+                                            double least_faces, double noise,
+                                            double raw_turn_exponent = 0) {
   struct Boundary {
     double length = 0, jump = 0; // sum of edge lengths, and of jump x length
   };
@@ -75,7 +93,7 @@ inline std::size_t merge_weakest_boundaries(const Dual_graph &graph, const Face_
     const double length = (data.centroid[u] - data.centroid[v]).norm();
     Boundary &between = beside[a][b];
     between.length += length;
-    between.jump += length * (normal[u] - normal[v]).norm();
+    between.jump += length * boundary_jump(data, normal, u, v, raw_turn_exponent);
   }
   // A patch counts in full once it has the area or the faces of a face of the part.
   // Only as far as the mesh is noisy (`noise` in [0, 1]): on a clean mesh a patch of two
