@@ -130,7 +130,8 @@ BOOST_AUTO_TEST_CASE(a_fillet_joins_the_faces_it_blends_and_the_crease_beside_it
   // one jump as sharp as the ring's outer crease; only there do the raw normals jump at once.
   // At a noise of 0.4 mean edges each face must keep a chart that is mostly it (intersection
   // over union above one half). Weighing the fillet's boundary by its filtered jump alone lost
-  // the top cap on noise seed 9 (0.23): the ring joined the wide cylinder instead.
+  // the top cap on noise seed 9 (best overlap 0.23, with 0.82 for the wide cylinder and 0.55
+  // for the ring, fillet and narrow cylinder).
   std::vector<Profile_point> profile = {{0, 0}, {1, 0}, {1, 1.6}, {0.62, 1.6}};
   const double radius = 0.07, narrow = 0.55;
   for (int k = 1; k <= 4; ++k) {
