@@ -426,6 +426,17 @@ bool same_partition_by_lowest_face(const std::vector<std::uint32_t> &patch,
   return true;
 }
 
+/// the mesh of a soup, with the dual graph and face data that stage 2 builds from it.
+struct Graph_and_data {
+  explicit Graph_and_data(const Soup &soup)
+      : mesh(to_mesh<Surface_mesh>(soup)),
+        graph(msseg::internal::build_dual_graph(mesh, CGAL::parameters::default_values())),
+        data(msseg::internal::collect_face_data(mesh, CGAL::parameters::default_values())) {}
+  Surface_mesh mesh;
+  msseg::internal::Dual_graph graph;
+  msseg::internal::Face_data data;
+};
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(the_weakest_boundaries_merge_first_and_small_noisy_patches_before_faces) {
@@ -434,10 +445,9 @@ BOOST_AUTO_TEST_CASE(the_weakest_boundaries_merge_first_and_small_noisy_patches_
   // normal is flipped a jump of 2.
   namespace mi = msseg::internal;
   const Soup soup = cube(4);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  const auto np = CGAL::parameters::default_values();
-  const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
-  const mi::Face_data data = mi::collect_face_data(mesh, np);
+  const Graph_and_data cube_graph(soup);
+  const mi::Dual_graph &graph = cube_graph.graph;
+  const mi::Face_data &data = cube_graph.data;
   const std::size_t faces = data.size();
   BOOST_REQUIRE_EQUAL(faces, 6u * 32u);
   // Each side in two halves (its first 16 triangles, then the rest): the 6 jumpless boundaries
@@ -491,10 +501,9 @@ BOOST_AUTO_TEST_CASE(a_fillet_merges_before_a_crease_of_the_same_turn_where_raw_
   // still jump at once (stage 1's picture of a fillet narrower than its window).
   namespace mi = msseg::internal;
   const Soup soup = l_block(2);
-  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-  const auto np = CGAL::parameters::default_values();
-  const mi::Dual_graph graph = mi::build_dual_graph(mesh, np);
-  mi::Face_data data = mi::collect_face_data(mesh, np);
+  Graph_and_data block(soup);
+  const mi::Dual_graph &graph = block.graph;
+  mi::Face_data &data = block.data;
   const std::vector<mi::Vector3> filtered = data.normal;
   const std::vector<std::uint32_t> sides(soup.true_face.begin(), soup.true_face.end());
   BOOST_REQUIRE_EQUAL(*std::max_element(sides.begin(), sides.end()), 7u);
@@ -544,10 +553,8 @@ BOOST_AUTO_TEST_CASE(raw_normals_are_rough_under_vertex_noise_and_smooth_on_clea
   // by tenths of a radian each; of 0.02, by hundredths.
   namespace mi = msseg::internal;
   const auto roughness_of = [](const Soup &soup) {
-    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
-    const auto np = CGAL::parameters::default_values();
-    return mi::raw_normal_roughness(mi::build_dual_graph(mesh, np),
-                                    mi::collect_face_data(mesh, np));
+    const Graph_and_data shape(soup);
+    return mi::raw_normal_roughness(shape.graph, shape.data);
   };
   BOOST_TEST(roughness_of(plane(12)) == 0., boost::test_tools::tolerance(1e-12));
   BOOST_TEST(roughness_of(cube(6)) == 0., boost::test_tools::tolerance(1e-12));
