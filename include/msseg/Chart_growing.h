@@ -344,9 +344,12 @@ private:
       noise_ = internal::noise_level(graph_, data_);
       // Raw turns tell a fillet from a crease on noisy meshes only: on a clean one the
       // tessellation's facets turn as sharply (CAD exports lost), and a clean natural shape's
-      // parts meet at gradual bends that people cut at (PSB lost).
-      raw_turn_exponent_ = Chart_growing_defaults::raw_turn_trust * noise_ *
-                           internal::rough_share(internal::raw_normal_roughness(graph_, data_));
+      // parts meet at gradual bends that people cut at (PSB lost). No roughness pass where the
+      // noise level already makes the exponent 0.
+      raw_turn_exponent_ =
+          noise_ > 0 ? Chart_growing_defaults::raw_turn_trust * noise_ *
+                           internal::rough_share(internal::raw_normal_roughness(graph_, data_))
+                     : 0.;
       internal::recover_narrow_features(graph_, data_, normal, h_n,
                                         Chart_growing_defaults::narrow_feature_sweeps, noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
