@@ -8,6 +8,7 @@
 #include <msseg/Mean_shift_defaults.h>
 #include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/median.h>
 #include <msseg/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -51,12 +52,10 @@ inline double default_normal_bandwidth(const Dual_graph &graph, const Face_data 
   }
   if (differences.empty())
     return Mean_shift_defaults::normal_bandwidth;
-  auto middle = differences.begin() + differences.size() / 2;
-  std::nth_element(differences.begin(), middle, differences.end());
   // Capped: on coarse meshes most edges are creases and the median measures them, not noise.
   return std::min(Mean_shift_defaults::maximum_default_normal_bandwidth,
                   std::max(Mean_shift_defaults::normal_bandwidth,
-                           Mean_shift_defaults::normal_noise_factor * *middle));
+                           Mean_shift_defaults::normal_noise_factor * upper_median(differences)));
 }
 
 /// h_n from the named parameters, or its default; throws unless positive and finite.

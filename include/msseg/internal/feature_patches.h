@@ -6,6 +6,7 @@
 #include <msseg/internal/dijkstra_growth.h>
 #include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/median.h>
 #include <msseg/internal/renumber_by_lowest_face.h>
 
 #include <algorithm>
@@ -149,9 +150,7 @@ inline std::size_t join_smooth_boundaries(const Dual_graph &graph, const Face_da
   auto sets = index_sets.sets();
   for (auto &[pair, between] : boundary) {
     std::vector<double> &turn = between.turn;
-    auto middle = turn.begin() + turn.size() / 2;
-    std::nth_element(turn.begin(), middle, turn.end());
-    if (double(turn.size()) >= shortest && *middle < threshold && between.bend >= 0)
+    if (double(turn.size()) >= shortest && upper_median(turn) < threshold && between.bend >= 0)
       sets.union_set(pair.first, pair.second);
   }
   return renumber_by_lowest_face(patch, classes, [&](std::uint32_t x) { return sets.find_set(x); });

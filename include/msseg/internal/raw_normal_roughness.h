@@ -5,9 +5,9 @@
 #include <msseg/Chart_growing_defaults.h>
 #include <msseg/internal/dual_graph.h>
 #include <msseg/internal/face_data.h>
+#include <msseg/internal/median.h>
 
 #include <algorithm>
-#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -33,11 +33,7 @@ inline double raw_normal_roughness(const Dual_graph &graph, const Face_data &dat
     if (length > 0)
       roughness.push_back((data.normal[f] - sum / length).norm());
   }
-  if (roughness.empty())
-    return 0.;
-  const auto middle = roughness.begin() + std::ptrdiff_t(roughness.size() / 2);
-  std::nth_element(roughness.begin(), middle, roughness.end());
-  return *middle;
+  return roughness.empty() ? 0. : upper_median(roughness);
 }
 
 /// how far a mesh of this `raw_normal_roughness()` is noisy, in [0, 1]: 0 up to
