@@ -24,7 +24,7 @@ namespace internal {
 /// normal. Chaining is what makes a plane one mode: the density over its centroids is flat,
 /// so their modes spread along it. Returns the mode id of every face, numbered by lowest face.
 ///
-/// The linked pairs are found in a grid of cells of side `tolerance * h_g` (or more), among
+/// The linked pairs are found in a grid of cells of side `tolerance * h_g`, among
 /// the points of touching cells, with the distance test of a k-d tree's `Fuzzy_sphere` written
 /// out: a query per point found the same links at several times the cost
 /// (doc/performance.md, "Stage 1: mode clustering without a tree").
