@@ -10,6 +10,7 @@
 #include "thread_limit.h"
 #include "tool_options.h"
 
+#include <msseg/Chart_growing_defaults.h>
 #include <msseg/segment_mesh.h>
 
 #include <CGAL/Real_timer.h>
@@ -134,23 +135,36 @@ nlohmann::ordered_json statistics_json(const Segment_options &o, const Loaded_me
   return js;
 }
 
-/// why the run made other than the charts asked for, or "": the library lowers N_c to the
-/// number of faces, raises it to the number of connected components, and stops short when no
-/// face is left that may take a seed.
+/// why the run made other than the charts asked for (or counted, with `--charts auto`), or "":
+/// the library lowers N_c to the number of faces, raises it to the number of connected
+/// components, stops short when no face is left that may take a seed, and merges the charts
+/// too small to be a face of a noisy part into their neighbours.
 std::string chart_count_note(const Segment_options &o, const Loaded_mesh &loaded, std::size_t count,
                              const msseg::Segmentation_statistics &stats) {
-  const std::size_t asked = o.growth.charts;
-  if (o.growth.automatic_charts || count == asked)
+  const std::size_t asked =
+      o.growth.automatic_charts ? stats.chart_count.number_of_charts : o.growth.charts;
+  if (count == asked)
     return "";
-  const std::string head =
-      std::to_string(count) + " charts, not the " + std::to_string(asked) + " asked: ";
+  const std::string head = std::to_string(count) + " charts, not the " + std::to_string(asked) +
+                           (o.growth.automatic_charts ? " counted: " : " asked: ");
   if (count > asked)
     return head + "the mesh has " + std::to_string(count) +
            " connected components, and each gets a chart of its own";
   if (count == num_faces(loaded.mesh))
     return head + "the mesh has only " + std::to_string(count) + " faces, one chart each";
-  return head + "no face was left that may take a seed (" + std::to_string(stats.removed_seeds) +
-         " seeds whose charts could not grow were removed, and their faces may not take one)";
+  std::string why;
+  const bool one = stats.removed_noise_charts == 1;
+  if (stats.removed_noise_charts > 0)
+    why = std::to_string(stats.removed_noise_charts) + (one ? " chart" : " charts") +
+          " too small to be a face of this noisy mesh (under " +
+          std::to_string(int(msseg::Chart_growing_defaults::least_region_faces)) +
+          " faces and less area than a disc of radius h_g) " +
+          (one ? "was merged into its" : "were merged into their") + " neighbours";
+  if (count + stats.removed_noise_charts < asked)
+    why += std::string(why.empty() ? "" : "; ") + "no face was left that may take a seed (" +
+           std::to_string(stats.removed_seeds) +
+           " seeds whose charts could not grow were removed, and their faces may not take one)";
+  return head + why;
 }
 
 int segment_command(const Arguments &args) {

@@ -618,3 +618,83 @@ BOOST_AUTO_TEST_CASE(the_iterations_stop_once_one_moves_less_than_the_settled_sh
   for (double share : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
     BOOST_CHECK_THROW(Growth(mesh, normals, mp::settled_area_share(share)), std::invalid_argument);
 }
+
+namespace {
+
+/// The charts of a 2-chart run over a 24 x 24 plane (1,152 faces), with vertex noise of
+/// `noise` mean edges (0: none) and given normals +z, but for the `island_faces` faces nearest
+/// the centre: (0.6, 0, 0.8). At h_n 0.8 that tilt, 0.63 from +z, is a feature (a jump of
+/// half h_n or more bounds a region) that the raw normals mostly do not contradict (under h_n
+/// from them), so the island is a region of its own.
+struct Island_run {
+  std::vector<std::size_t> chart;
+  std::vector<std::size_t> island;
+  std::size_t charts = 0, removed_noise_charts = 0;
+};
+
+Island_run grow_plane_with_island(std::size_t island_faces, double noise) {
+  Soup soup = plane(24);
+  if (noise > 0)
+    add_noise(soup, noise, 7);
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (auto f : faces(mesh))
+    by_distance.emplace_back(CGAL::squared_distance(centroid(mesh, f), Point(0.5, 0.5, 0.)),
+                             std::size_t(f));
+  std::sort(by_distance.begin(), by_distance.end());
+  Island_run run;
+  auto normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+  for (auto f : faces(mesh))
+    put(normals, f, Vector(0, 0, 1));
+  for (std::size_t k = 0; k < island_faces; ++k) {
+    run.island.push_back(by_distance[k].second);
+    put(normals, Surface_mesh::Face_index(by_distance[k].second), Vector(0.6, 0, 0.8));
+  }
+  Growth growth(mesh, normals, mp::normal_bandwidth(0.8));
+  growth.run(2);
+  run.chart = charts_of(growth, mesh);
+  run.charts = growth.number_of_charts();
+  run.removed_noise_charts = growth.removed_noise_charts();
+  return run;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_chart_too_small_for_a_face_of_a_noisy_part_joins_its_neighbours) {
+  // Feature seeding gives the island its own seed, the only one of its region, which seed
+  // repair never removes. The mean edge is about 1/24 and h_g 3 of them, so a disc of radius
+  // h_g holds about 57 faces of the grid; a tenth of the mean chart is 58.
+  // Vertex noise of 0.3 mean edges: no raw edge coplanar (noise level 1) and a raw-normal
+  // roughness of 0.2 (share 1). 6 faces, under 20 and less area than the disc: noise, merged
+  // into the plane, and counted.
+  const Island_run spot = grow_plane_with_island(6, 0.3);
+  BOOST_TEST(spot.charts == 1u);
+  BOOST_TEST(spot.removed_noise_charts == 1u);
+  BOOST_TEST(std::count(spot.chart.begin(), spot.chart.end(), 0u) == long(spot.chart.size()));
+  // 30 faces: a face of the part, which keeps its chart, inside the island (a few of its faces
+  // whose raw normals noise tilted away lose the island's normal) and of 20 faces or more.
+  const Island_run face = grow_plane_with_island(30, 0.3);
+  BOOST_TEST(face.charts == 2u);
+  BOOST_TEST(face.removed_noise_charts == 0u);
+  const std::size_t island_chart = face.chart[face.island[0]];
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < face.chart.size(); ++f) {
+    const bool in_island = std::count(face.island.begin(), face.island.end(), f) > 0;
+    if (face.chart[f] == island_chart) {
+      BOOST_TEST(in_island, "face " << f);
+      ++kept;
+    }
+  }
+  BOOST_TEST(kept >= 20u);
+  // No coplanar edge but smooth raw normals (noise of 0.05 mean edges, roughness 0.03): a
+  // clean natural shape's case, where a small chart is a fine feature. The 6 faces stay, as
+  // on the plane without noise, where every raw edge is coplanar (noise level 0).
+  for (double noise : {0.05, 0.}) {
+    const Island_run clean = grow_plane_with_island(6, noise);
+    BOOST_TEST(clean.charts == 2u, "noise " << noise);
+    BOOST_TEST(clean.removed_noise_charts == 0u, "noise " << noise);
+    BOOST_TEST(std::count(clean.chart.begin(), clean.chart.end(), clean.chart[clean.island[0]]) ==
+                   6,
+               "noise " << noise);
+  }
+}

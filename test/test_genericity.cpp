@@ -272,6 +272,7 @@ BOOST_AUTO_TEST_CASE(sequential_and_parallel_tags_give_the_same_charts) {
   const auto mesh = build_mesh<Surface_mesh<Epick>>(soup);
   const std::vector<std::size_t> parallel = charts_of<CGAL::Parallel_tag>(mesh, false);
   BOOST_TEST((charts_of<CGAL::Sequential_tag>(mesh, false) == parallel));
-  BOOST_TEST(count_charts(parallel) == 9u);
+  // 9 asked of 8 faces: the ninth chart is too small to be a face of the part, and merges away.
+  BOOST_TEST(count_charts(parallel) == 8u);
 }
 #endif

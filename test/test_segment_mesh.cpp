@@ -157,6 +157,35 @@ BOOST_AUTO_TEST_CASE(a_fillet_joins_the_faces_it_blends_and_the_crease_beside_it
   }
 }
 
+BOOST_AUTO_TEST_CASE(charts_asked_beyond_the_faces_of_a_noisy_part_are_never_noise_spots) {
+  // The shaft of the fillet test without its fillet, five faces bounded by creases, asked for
+  // 16 charts at a noise of 0.4 mean edges: the extra seeds land on noise spots that seed
+  // repair cannot always clear. A chart under 20 faces here is noise, on any count: it has
+  // less area than a disc of radius h_g (3 mean edges, about 65 faces) and than a tenth of
+  // the mean chart (about 70). Each is merged into its neighbours and counted, so the charts
+  // and the noise charts removed add up to those asked.
+  const std::vector<Profile_point> profile = {{0, 0},      {1, 0},      {1, 1.6},
+                                              {0.55, 1.6}, {0.55, 2.8}, {0, 2.8}};
+  std::size_t removed_in_all = 0;
+  for (unsigned seed = 7; seed <= 12; ++seed) {
+    Soup soup = revolved_profile(profile, 80, 0.07);
+    add_noise(soup, 0.4, seed);
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    msseg::Segmentation_statistics stats;
+    std::size_t count = 0;
+    const auto chart = checks::segment(mesh, 16, mp::statistics(&stats), &count);
+    std::map<std::size_t, std::size_t> faces_of;
+    for (std::size_t c : chart)
+      ++faces_of[c];
+    BOOST_TEST(faces_of.size() == count);
+    for (const auto &[c, n] : faces_of)
+      BOOST_TEST(n >= 20u, "noise seed " << seed << ": chart " << c << " has " << n << " faces");
+    BOOST_TEST(count + stats.removed_noise_charts == 16u, "noise seed " << seed);
+    removed_in_all += stats.removed_noise_charts;
+  }
+  BOOST_TEST(removed_in_all > 0u); // the case still makes noise charts to remove
+}
+
 BOOST_AUTO_TEST_CASE(a_capped_cylinder_gives_its_side_and_two_caps) {
   // The side turns by 2 pi, so under eq. 3 half the way round costs about pi, more than the
   // 90-degree rims (sqrt 2): eq. 3 cuts the side and cannot give the three faces. The default

@@ -180,6 +180,7 @@ bool same_statistics(const msseg::Segmentation_statistics &a,
   return a.modes == b.modes && a.degenerate_faces == b.degenerate_faces &&
          a.pruned_faces == b.pruned_faces && a.charts == b.charts && a.iterations == b.iterations &&
          a.stop_reason == b.stop_reason && a.removed_seeds == b.removed_seeds &&
+         a.removed_noise_charts == b.removed_noise_charts &&
          a.geometric_bandwidth == b.geometric_bandwidth && a.normal_bandwidth == b.normal_bandwidth;
 }
 
@@ -372,8 +373,10 @@ BOOST_AUTO_TEST_CASE(sphere_and_flat_disc_terminate_within_the_limit) {
             what << ": " << count << " charts, " << stats.iterations << " iterations ("
                  << msseg::to_string(stats.stop_reason) << "), " << stats.removed_seeds
                  << " removed seeds";
-            // Seeds removed near the limit are replaced when the iterations stop.
-            BOOST_TEST(count == n, what.str());
+            // Seeds removed near the limit are replaced when the iterations stop; only the
+            // charts merged away as noise are missing.
+            BOOST_TEST(count + stats.removed_noise_charts == n, what.str());
+            BOOST_TEST(stats.charts == count, what.str());
             BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count), what.str());
             check_termination(stats, n, limit, what.str());
             ++stops[std::string(s.name) + " " + msseg::to_string(stats.stop_reason)];
@@ -394,7 +397,7 @@ BOOST_AUTO_TEST_CASE(statistics_lists_name_every_member) {
       listed_fields(stats, [](const auto &s, auto visit) { msseg::for_each_field(s, visit); });
   check_members_listed(all, sizeof stats, alignof(msseg::Segmentation_statistics),
                        "Segmentation_statistics");
-  BOOST_TEST(all.size() == 15u);
+  BOOST_TEST(all.size() == 16u);
   const std::vector<Listed_field> stage_1 = listed_fields(
       stats, [](const auto &s, auto visit) { msseg::for_each_mean_shift_field(s, visit); });
   const std::vector<Listed_field> stage_2 = listed_fields(

@@ -104,8 +104,11 @@ void segment_file(const std::string &path, Summary &summary) {
   std::vector<std::size_t> chart;
   BOOST_REQUIRE_NO_THROW(chart = run(mesh, stats, count));
   BOOST_TEST(count <= target, name << ": " << count << " charts, expected " << target);
-  // Seeds removed near the iteration limit are replaced when the iterations stop.
-  BOOST_TEST(count == target, name << ": " << count << " charts, expected " << target);
+  // Seeds removed near the iteration limit are replaced when the iterations stop; only the
+  // charts merged away as noise are missing.
+  BOOST_TEST(count + stats.removed_noise_charts == target,
+             name << ": " << count << " charts and " << stats.removed_noise_charts
+                  << " merged as noise, expected " << target);
   BOOST_TEST(std::all_of(chart.begin(), chart.end(), [&](std::size_t l) { return l < count; }),
              name);
   BOOST_TEST(checks::charts_are_contiguous_and_connected(mesh, chart, count), name);

@@ -303,6 +303,32 @@ BOOST_AUTO_TEST_CASE(fewer_charts_than_asked_say_why) {
              json.dump());
 }
 
+BOOST_AUTO_TEST_CASE(noise_charts_merged_away_are_said) {
+  // A noisy shaft (five faces) asked for 16 charts: some seeds end on noise spots, whose charts
+  // are merged into their neighbours (test_segment_mesh), and the run says how many.
+  Sandbox box;
+  const std::vector<shapes::Profile_point> profile = {{0, 0},      {1, 0},      {1, 1.6},
+                                                      {0.55, 1.6}, {0.55, 2.8}, {0, 2.8}};
+  shapes::Soup soup = shapes::revolved_profile(profile, 80, 0.07);
+  shapes::add_noise(soup, 0.4, 7);
+  const std::string shaft =
+      box.write("shaft.off", tool_test::off_text(soup.points, soup.triangles));
+  const nlohmann::json json =
+      expect_success(box, shaft, "--charts 16", soup.triangles.size(), "noisy shaft");
+  const int charts = json["charts"].get<int>(), merged = json["removed_noise_charts"].get<int>();
+  BOOST_REQUIRE(merged > 0); // else the case no longer shows the note
+  BOOST_TEST(charts + merged == 16);
+  const std::string merged_charts = std::to_string(merged) + (merged == 1 ? " chart" : " charts");
+  const std::string into = merged == 1 ? "was merged into its" : "were merged into their";
+  const std::string note = std::to_string(charts) + " charts, not the 16 asked: " + merged_charts +
+                           " too small to be a face of this noisy mesh (under 20 faces and less "
+                           "area than a disc of radius h_g) " +
+                           into + " neighbours";
+  BOOST_TEST(json["note"].get<std::string>() == note, json.dump());
+  const Run run = box.segment(quote(shaft) + " -o " + quote(box.out("s.ply")) + " --charts 16");
+  BOOST_TEST(run.err.find("msseg segment: note: " + note + "\n") != std::string::npos, run.err);
+}
+
 BOOST_AUTO_TEST_CASE(tiny_coordinates_give_the_labels_of_the_unscaled_mesh) {
   // Scaling by a power of two is exact, and every step of the segmentation is relative to the
   // mesh's size: 2^-300 (about 5e-91) must give the labels of the unscaled mesh, bit for bit.

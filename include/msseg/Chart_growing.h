@@ -44,7 +44,8 @@ namespace msseg {
 /// `run()` repeats it until the seeds stop moving, a seed set repeats (a cycle), an iteration
 /// moves less than `settled_area_share` of the area to another chart (settled), or the
 /// iteration limit is hit. `doc/manual.md` gives the choices made where the paper is silent
-/// (feature seeding, regrowth before Phase 2, seed repair), each off under `literal`.
+/// (feature seeding, regrowth before Phase 2, seed repair, noise charts), each off under
+/// `literal`.
 ///
 /// Feature seeding (the `feature_seeding` parameter of `grow_charts()`) places all seeds at
 /// once, before the first iteration: stage 1's regions of nearly equal normals, merged the
@@ -120,7 +121,7 @@ public:
     banned_.assign(data_.size(), false);
     history_.clear();
     previous_chart_.clear();
-    iterations_ = settled_iterations_ = removed_seeds_ = 0;
+    iterations_ = settled_iterations_ = removed_seeds_ = removed_noise_charts_ = 0;
     reached_target_ = false;
     stop_ = Stop_reason::running;
     growth_.invalidate();
@@ -184,11 +185,7 @@ public:
   /// Keeps one seed per component.
   /// \pre the charts were grown from the current seeds (`grow()` or `regrow()`)
   std::size_t remove_seeds_that_cannot_grow() {
-    const std::vector<internal::Chart_label> &label = growth_.labels();
-    std::vector<double> area(seeds_.size(), 0.);
-    for (std::size_t f = 0; f < data_.size(); ++f)
-      if (label[f].chart != internal::no_index)
-        area[label[f].chart] += data_.area[f];
+    const std::vector<double> area = chart_areas();
     std::vector<bool> drop(seeds_.size(), false);
     // The only seed in a merged region holds a face of the part, however small.
     std::vector<std::size_t> seeds_in_region(feature_seeding_ ? region_count_ : 0, 0);
@@ -198,27 +195,35 @@ public:
     for (std::size_t k = 0; k < seeds_.size(); ++k)
       drop[k] = area[k] < minimum_chart_area_ &&
                 !(feature_seeding_ && seeds_in_region[feature_region_[seeds_[k]]] == 1);
-    std::vector<std::uint32_t> kept, new_index(seeds_.size(), internal::no_index);
-    std::size_t removed = 0;
-    for (std::size_t k = 0; k < seeds_.size(); ++k) {
-      // Never leave a connected component without a chart: an all-small one keeps its seed.
-      if (drop[k] && !component_would_lose_all(k, drop)) {
-        ++removed;
-        for (std::size_t f = 0; f < data_.size(); ++f)
-          if (label[f].chart == k)
-            banned_[f] = true;
-      } else {
-        drop[k] = false;
-        new_index[k] = std::uint32_t(kept.size());
-        kept.push_back(seeds_[k]);
-      }
-    }
-    if (removed) {
-      seeds_ = kept;
-      removed_seeds_ += removed;
-      growth_.remove_charts(graph_, new_index, seeds_);
-      interiors_.renumber_charts(new_index);
-    }
+    const std::size_t removed = remove_charts(drop, true);
+    removed_seeds_ += removed;
+    return removed;
+  }
+
+  /// under feature seeding, on a mesh with vertex noise
+  /// (`Chart_growing_defaults::noise_chart_level`), removes the charts that are too small to
+  /// be a face of the part (fewer faces than `Chart_growing_defaults::least_region_faces` and
+  /// less area than a disc of radius h_g, the test by which seeding merges stage 1's regions
+  /// first) and too small to grow (below the minimum chart area, seed repair's test, so that
+  /// many charts asked of a coarse mesh stay). The charts beside them grow over their faces; no
+  /// seed replaces them, so fewer charts than asked remain. Keeps one chart per component;
+  /// returns how many were removed.
+  /// \pre the charts were grown from the current seeds (`grow()` or `regrow()`)
+  std::size_t remove_noise_charts() {
+    if (!feature_seeding_ || vertex_noise_ < Chart_growing_defaults::noise_chart_level)
+      return 0;
+    const std::vector<double> area = chart_areas();
+    std::vector<std::size_t> faces(seeds_.size(), 0);
+    for (const internal::Chart_label &l : growth_.labels())
+      if (l.chart != internal::no_index)
+        ++faces[l.chart];
+    std::vector<bool> drop(seeds_.size(), false);
+    for (std::size_t k = 0; k < seeds_.size(); ++k)
+      drop[k] = double(faces[k]) < Chart_growing_defaults::least_region_faces &&
+                area[k] < CGAL_PI * h_g_ * h_g_ && area[k] < minimum_chart_area_;
+    const std::size_t removed = remove_charts(drop, false);
+    removed_noise_charts_ += removed;
+    target_ = std::min(target_, seeds_.size()); // so that `finish()` does not seed them again
     return removed;
   }
 
@@ -267,11 +272,13 @@ public:
 
   /// makes the charts match the seeds once the iterations stop; should the limit cut seed
   /// repairs short, the missing seeds go to the farthest faces, without further Phase 2.
+  /// Then removes the noise charts (`remove_noise_charts()`).
   /// \pre `initialize()` was called
   void finish() {
     regrow();
     while (seeds_.size() < target_ && add_farthest_seed())
       regrow();
+    remove_noise_charts();
   }
 
   /// runs `initialize(number_of_charts)` then `step()` until it stops; returns the reason.
@@ -317,6 +324,8 @@ public:
   std::size_t iterations() const { return iterations_; }
   /// the seeds removed by `remove_seeds_that_cannot_grow()` since `initialize()`.
   std::size_t removed_seeds() const { return removed_seeds_; }
+  /// the charts removed as noise once the iterations stopped (`remove_noise_charts()`).
+  std::size_t removed_noise_charts() const { return removed_noise_charts_; }
   /// the chart cost, as prepared for this mesh (see `Automatic_chart_cost`).
   const Cost &cost() const { return growth_.cost(); }
   /// the number of edge-connected components of the mesh, each of which gets a chart.
@@ -346,10 +355,10 @@ private:
       // tessellation's facets turn as sharply (CAD exports lost), and a clean natural shape's
       // parts meet at gradual bends that people cut at (PSB lost). No roughness pass where the
       // noise level already makes the exponent 0.
-      raw_turn_exponent_ =
-          noise_ > 0 ? Chart_growing_defaults::raw_turn_trust * noise_ *
-                           internal::rough_share(internal::raw_normal_roughness(graph_, data_))
+      vertex_noise_ =
+          noise_ > 0 ? noise_ * internal::rough_share(internal::raw_normal_roughness(graph_, data_))
                      : 0.;
+      raw_turn_exponent_ = Chart_growing_defaults::raw_turn_trust * vertex_noise_;
       internal::recover_narrow_features(graph_, data_, normal, h_n,
                                         Chart_growing_defaults::narrow_feature_sweeps, noise_ == 0);
       const double jump = Chart_growing_defaults::region_jump_in_h_n * h_n;
@@ -400,6 +409,43 @@ private:
     return comparable && moved_area < settled_share_ * total_area_;
   }
 
+  std::vector<double> chart_areas() const {
+    std::vector<double> area(seeds_.size(), 0.);
+    const std::vector<internal::Chart_label> &label = growth_.labels();
+    for (std::size_t f = 0; f < data_.size(); ++f)
+      if (label[f].chart != internal::no_index)
+        area[label[f].chart] += data_.area[f];
+    return area;
+  }
+
+  // Removes the seeds of the charts `drop` marks, but never a component's last one, and lets
+  // the other charts grow over their faces; `ban` keeps those faces from taking a new seed.
+  std::size_t remove_charts(std::vector<bool> drop, bool ban) {
+    const std::vector<internal::Chart_label> &label = growth_.labels();
+    std::vector<std::uint32_t> kept, new_index(seeds_.size(), internal::no_index);
+    std::size_t removed = 0;
+    for (std::size_t k = 0; k < seeds_.size(); ++k) {
+      // Never leave a connected component without a chart: an all-small one keeps its seed.
+      if (drop[k] && !component_would_lose_all(k, drop)) {
+        ++removed;
+        if (ban)
+          for (std::size_t f = 0; f < data_.size(); ++f)
+            if (label[f].chart == k)
+              banned_[f] = true;
+      } else {
+        drop[k] = false;
+        new_index[k] = std::uint32_t(kept.size());
+        kept.push_back(seeds_[k]);
+      }
+    }
+    if (removed) {
+      seeds_ = kept;
+      growth_.remove_charts(graph_, new_index, seeds_);
+      interiors_.renumber_charts(new_index);
+    }
+    return removed;
+  }
+
   bool component_would_lose_all(std::size_t k, const std::vector<bool> &drop) const {
     for (std::size_t j = 0; j < seeds_.size(); ++j)
       if (j != k && !drop[j] && component_[seeds_[j]] == component_[seeds_[k]])
@@ -419,6 +465,9 @@ private:
   // noisy the mesh is (0: clean); `feature_region_` holds them merged to the charts wanted.
   bool feature_seeding_ = false;
   double h_g_ = 0, noise_ = 1, raw_turn_exponent_ = 0;
+  // Noisy by both measures: no coplanar edges (which a clean natural shape lacks too) and rough
+  // raw normals (which it does not have); in [0, 1].
+  double vertex_noise_ = 0;
   std::vector<std::uint32_t> regions_, feature_region_;
   std::size_t region_count_ = 0;
   std::vector<internal::Vector3> region_normal_;
@@ -442,6 +491,7 @@ private:
   std::vector<std::uint32_t> previous_chart_; // the charts of the last Phase 1, for `settled`
   std::size_t previous_seed_count_ = 0;
   std::size_t iterations_ = 0, settled_iterations_ = 0, removed_seeds_ = 0;
+  std::size_t removed_noise_charts_ = 0;
   Stop_reason stop_ = Stop_reason::not_run;
   bool reached_target_ = false;
 };

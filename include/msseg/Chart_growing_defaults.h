@@ -29,6 +29,12 @@ struct Chart_growing_defaults {
   /// tessellation), where a region of two triangles is a face of the part and a raw normal
   /// can be trusted; below it, the mesh counts as noisy in proportion.
   static constexpr double clean_coplanar_share = 0.2;
+  /// feature seeding: where the noise level times the roughness share (see
+  /// `rough_normals_from`) is this or more, a chart too small to be a face of the part (see
+  /// `least_region_faces`) is noise once the iterations stop, and merges into its neighbours.
+  /// The share keeps clean natural shapes out: they have no coplanar edges either, and there a
+  /// small chart is a fine feature (the fangs of mannequin-devil at a small h_g).
+  static constexpr double noise_chart_level = 0.5;
   /// feature seeding, on noisy meshes: how far a boundary's jump follows the raw normals where
   /// they turn less (`internal::boundary_jump()`): the exponent of their ratio, on a mesh that
   /// is noisy in full. 1/2: noise tilts the raw normals too, so they are trusted halfway.

@@ -54,6 +54,7 @@ std::size_t grow_charts_with_cost(const FaceGraph &g, Faces_and_dual_graph &&pre
     stats->iterations = growing.iterations();
     stats->stop_reason = reason;
     stats->removed_seeds = growing.removed_seeds();
+    stats->removed_noise_charts = growing.removed_noise_charts();
     stats->growth_seconds = timer.time();
     stats->chart_count = estimate;
   }
@@ -209,7 +210,10 @@ std::size_t grow_charts(const FaceGraph &g, Faces_and_dual_graph &&prepared, Fac
 /// \cgalNamedParamsEnd
 ///
 /// \pre the normals of `normals` are unit vectors (or null, for a face without one)
-/// \returns the number of charts
+/// \returns the number of charts: `number_of_charts`, unless the mesh has fewer faces or more
+///          components, no face is left to seed, or charts too small to be a face of a
+///          noisy part were merged away (`Chart_growing::remove_noise_charts()`; counted in
+///          the statistics' `removed_noise_charts`)
 /// \throws std::invalid_argument if `g` is not a non-empty triangle mesh, `number_of_charts`
 ///         is 0, a normal is not finite, `chart_distance_epsilon` is not positive, or in any
 ///         case where `estimate_number_of_charts()` throws it (when automatic)

@@ -165,7 +165,10 @@ namespace msseg {
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \returns the number of charts
+/// \returns the number of charts: `number_of_charts`, unless the mesh has fewer faces or more
+///          components, no face is left to seed, or charts too small to be a face of a
+///          noisy part were merged away (`Chart_growing::remove_noise_charts()`; counted in
+///          the statistics' `removed_noise_charts`)
 /// \throws std::invalid_argument if `number_of_charts` is 0, or in any case where
 ///         `mean_shift_face_normals()` (when `use_mean_shift`) or `grow_charts()` throws it
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class FaceGraph,

@@ -78,7 +78,10 @@ struct Segmentation_statistics {
   /// why the iterations stopped; `not_run` until `grow_charts()` fills it
   Stop_reason stop_reason = Stop_reason::not_run;
   std::size_t removed_seeds = 0; ///< seeds whose chart could not grow, moved elsewhere
-  double growth_seconds = 0;     ///< wall-clock time of stage 2
+  /// charts too small to be a face of a noisy part, merged into their neighbours once the
+  /// iterations stopped (`Chart_growing::remove_noise_charts()`): so many fewer than asked
+  std::size_t removed_noise_charts = 0;
+  double growth_seconds = 0; ///< wall-clock time of stage 2
   /// the automatic chart count (`automatic_number_of_charts`); zero when N_c was given.
   Chart_count_estimate chart_count;
 };
@@ -138,6 +141,7 @@ template <class Visit> void for_each_growth_field(const Segmentation_statistics 
   visit("iterations", s.iterations, Statistic_kind::result);
   visit("stop_reason", s.stop_reason, Statistic_kind::result);
   visit("removed_seeds", s.removed_seeds, Statistic_kind::result);
+  visit("removed_noise_charts", s.removed_noise_charts, Statistic_kind::result);
   visit("growth_seconds", s.growth_seconds, Statistic_kind::seconds);
   visit("chart_count", s.chart_count, Statistic_kind::result);
 }

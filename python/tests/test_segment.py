@@ -30,8 +30,8 @@ def test_default_parameters_give_the_tools_labels(tool, fandisk, fandisk_path, t
     assert labels.dtype == np.int32 and labels.shape == (len(F),)
     np.testing.assert_array_equal(file_order(labels, report), expected)
     assert "left over" not in py_stats
-    for key in ("charts", "modes", "iterations", "stop_reason", "removed_seeds", "pruned_faces",
-                "faces", "input_faces"):
+    for key in ("charts", "modes", "iterations", "stop_reason", "removed_seeds",
+                "removed_noise_charts", "pruned_faces", "faces", "input_faces"):
         assert py_stats[key] == stats[key], key
     assert py_stats["hn"] == pytest.approx(stats["parameters"]["hn"], rel=1e-9)
 
