@@ -623,9 +623,9 @@ namespace {
 
 /// The charts of a 2-chart run over a 24 x 24 plane (1,152 faces), with vertex noise of
 /// `noise` mean edges (0: none) and given normals +z, but for the `island_faces` faces nearest
-/// the centre: (0.6, 0, 0.8). At h_n 0.8 that tilt, 0.63 from +z, is a feature (a jump of
-/// half h_n or more bounds a region) that the raw normals mostly do not contradict (under h_n
-/// from them), so the island is a region of its own.
+/// the centre: (0.6, 0, 0.8). At h_n 1.2 that tilt, 0.63 from +z, is a feature (a jump of half
+/// h_n or more bounds a region) that the raw normals do not contradict (they lie under h_n
+/// from the given ones, checked with a margin), so the island is a region of its own.
 struct Island_run {
   std::vector<std::size_t> chart;
   std::vector<std::size_t> island;
@@ -650,7 +650,24 @@ Island_run grow_plane_with_island(std::size_t island_faces, double noise) {
     run.island.push_back(by_distance[k].second);
     put(normals, Surface_mesh::Face_index(by_distance[k].second), Vector(0.6, 0, 0.8));
   }
-  Growth growth(mesh, normals, mp::normal_bandwidth(0.8));
+  // On the island and the faces beside it, the raw normals lie under h_n less a margin from
+  // the given ones, so that `recover_narrow_features` moves none of them across the island's
+  // boundary (at h_n 0.8 it did, by a different number of faces with another compiler). Faces
+  // farther out may take a neighbour's normal: +z again.
+  double farthest = 0;
+  for (std::size_t k = 0; k < island_faces; ++k) {
+    const Surface_mesh::Face_index f(by_distance[k].second);
+    for (auto g : faces_around_face(mesh.halfedge(f), mesh)) {
+      for (auto h : {f, g}) {
+        if (h == Surface_mesh::null_face())
+          continue;
+        const Vector raw = CGAL::Polygon_mesh_processing::compute_face_normal(h, mesh);
+        farthest = std::max(farthest, std::sqrt((raw - get(normals, h)).squared_length()));
+      }
+    }
+  }
+  BOOST_REQUIRE_LT(farthest, 1.15); // 0.05 below h_n, far beyond any rounding
+  Growth growth(mesh, normals, mp::normal_bandwidth(1.2));
   growth.run(2);
   run.chart = charts_of(growth, mesh);
   run.charts = growth.number_of_charts();
@@ -671,21 +688,14 @@ BOOST_AUTO_TEST_CASE(a_chart_too_small_for_a_face_of_a_noisy_part_joins_its_neig
   BOOST_TEST(spot.charts == 1u);
   BOOST_TEST(spot.removed_noise_charts == 1u);
   BOOST_TEST(std::count(spot.chart.begin(), spot.chart.end(), 0u) == long(spot.chart.size()));
-  // 30 faces: a face of the part, which keeps its chart, inside the island (a few of its faces
-  // whose raw normals noise tilted away lose the island's normal) and of 20 faces or more.
+  // 30 faces: a face of the part, which keeps its chart, exactly.
   const Island_run face = grow_plane_with_island(30, 0.3);
   BOOST_TEST(face.charts == 2u);
   BOOST_TEST(face.removed_noise_charts == 0u);
-  const std::size_t island_chart = face.chart[face.island[0]];
-  std::size_t kept = 0;
   for (std::size_t f = 0; f < face.chart.size(); ++f) {
     const bool in_island = std::count(face.island.begin(), face.island.end(), f) > 0;
-    if (face.chart[f] == island_chart) {
-      BOOST_TEST(in_island, "face " << f);
-      ++kept;
-    }
+    BOOST_TEST((face.chart[f] == face.chart[face.island[0]]) == in_island, "face " << f);
   }
-  BOOST_TEST(kept >= 20u);
   // No coplanar edge but smooth raw normals (noise of 0.05 mean edges, roughness 0.03): a
   // clean natural shape's case, where a small chart is a fine feature. The 6 faces stay, as
   // on the plane without noise, where every raw edge is coplanar (noise level 0).
