@@ -289,6 +289,12 @@ inline Soup revolved_profile(const std::vector<Profile_point> &profile, int arou
   return soup;
 }
 
+/// the profile of a stepped shaft: bottom cap, wide cylinder (radius 1), shoulder ring, narrow
+/// cylinder (radius 0.55) and top cap, five faces bounded by creases.
+inline std::vector<Profile_point> stepped_shaft_profile() {
+  return {{0, 0}, {1, 0}, {1, 1.6}, {0.55, 1.6}, {0.55, 2.8}, {0, 2.8}};
+}
+
 inline double mean_edge_length(const Soup &soup) {
   double sum = 0;
   for (const auto &t : soup.triangles)

@@ -655,16 +655,16 @@ Island_run grow_plane_with_island(std::size_t island_faces, double noise) {
   // boundary (at h_n 0.8 it did, by a different number of faces with another compiler). Faces
   // farther out may take a neighbour's normal: +z again.
   double farthest = 0;
+  const auto measure = [&](Surface_mesh::Face_index f) {
+    const Vector raw = CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
+    farthest = std::max(farthest, std::sqrt((raw - get(normals, f)).squared_length()));
+  };
   for (std::size_t k = 0; k < island_faces; ++k) {
     const Surface_mesh::Face_index f(by_distance[k].second);
-    for (auto g : faces_around_face(mesh.halfedge(f), mesh)) {
-      for (auto h : {f, g}) {
-        if (h == Surface_mesh::null_face())
-          continue;
-        const Vector raw = CGAL::Polygon_mesh_processing::compute_face_normal(h, mesh);
-        farthest = std::max(farthest, std::sqrt((raw - get(normals, h)).squared_length()));
-      }
-    }
+    measure(f);
+    for (auto g : faces_around_face(mesh.halfedge(f), mesh))
+      if (g != Surface_mesh::null_face())
+        measure(g);
   }
   BOOST_REQUIRE_LT(farthest, 1.15); // 0.05 below h_n, far beyond any rounding
   Growth growth(mesh, normals, mp::normal_bandwidth(1.2));

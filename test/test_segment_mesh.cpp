@@ -164,8 +164,7 @@ BOOST_AUTO_TEST_CASE(charts_asked_beyond_the_faces_of_a_noisy_part_are_never_noi
   // less area than a disc of radius h_g (3 mean edges, about 65 faces) and than a tenth of
   // the mean chart (about 70). Each is merged into its neighbours and counted, so the charts
   // and the noise charts removed add up to those asked.
-  const std::vector<Profile_point> profile = {{0, 0},      {1, 0},      {1, 1.6},
-                                              {0.55, 1.6}, {0.55, 2.8}, {0, 2.8}};
+  const std::vector<Profile_point> profile = stepped_shaft_profile();
   std::size_t removed_in_all = 0;
   for (unsigned seed = 7; seed <= 12; ++seed) {
     Soup soup = revolved_profile(profile, 80, 0.07);

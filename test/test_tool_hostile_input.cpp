@@ -307,9 +307,7 @@ BOOST_AUTO_TEST_CASE(noise_charts_merged_away_are_said) {
   // A noisy shaft (five faces) asked for 16 charts: some seeds end on noise spots, whose charts
   // are merged into their neighbours (test_segment_mesh), and the run says how many.
   Sandbox box;
-  const std::vector<shapes::Profile_point> profile = {{0, 0},      {1, 0},      {1, 1.6},
-                                                      {0.55, 1.6}, {0.55, 2.8}, {0, 2.8}};
-  shapes::Soup soup = shapes::revolved_profile(profile, 80, 0.07);
+  shapes::Soup soup = shapes::revolved_profile(shapes::stepped_shaft_profile(), 80, 0.07);
   shapes::add_noise(soup, 0.4, 7);
   const std::string shaft =
       box.write("shaft.off", tool_test::off_text(soup.points, soup.triangles));

@@ -141,9 +141,8 @@ public:
   void seed_merged_regions() {
     feature_region_ = regions_;
     const std::size_t count = internal::merge_weakest_boundaries(
-        graph_, data_, region_normal_, feature_region_, region_count_, target_,
-        CGAL_PI * h_g_ * h_g_, Chart_growing_defaults::least_region_faces, noise_,
-        raw_turn_exponent_);
+        graph_, data_, region_normal_, feature_region_, region_count_, target_, least_face_area(),
+        Chart_growing_defaults::least_region_faces, noise_, raw_turn_exponent_);
     internal::Patch_depths depths =
         internal::patch_depths_and_faces(graph_, data_, feature_region_, count);
     for (std::uint32_t face : depths.deepest_face)
@@ -219,8 +218,9 @@ public:
         ++faces[l.chart];
     std::vector<bool> drop(seeds_.size(), false);
     for (std::size_t k = 0; k < seeds_.size(); ++k)
-      drop[k] = double(faces[k]) < Chart_growing_defaults::least_region_faces &&
-                area[k] < CGAL_PI * h_g_ * h_g_ && area[k] < minimum_chart_area_;
+      drop[k] = internal::face_of_the_part_share(area[k], double(faces[k]), least_face_area(),
+                                                 Chart_growing_defaults::least_region_faces) < 1 &&
+                area[k] < minimum_chart_area_;
     const std::size_t removed = remove_charts(drop, false);
     removed_noise_charts_ += removed;
     target_ = std::min(target_, seeds_.size()); // so that `finish()` does not seed them again
@@ -408,6 +408,10 @@ private:
     previous_seed_count_ = seeds_.size();
     return comparable && moved_area < settled_share_ * total_area_;
   }
+
+  // A face of the part has at least the area of a disc of radius h_g, or
+  // `Chart_growing_defaults::least_region_faces` faces.
+  double least_face_area() const { return CGAL_PI * h_g_ * h_g_; }
 
   std::vector<double> chart_areas() const {
     std::vector<double> area(seeds_.size(), 0.);

@@ -60,6 +60,18 @@ inline double boundary_jump(const Face_data &data, const std::vector<Vector3> &n
   return raw < filtered ? filtered * std::pow(raw / filtered, raw_turn_exponent) : filtered;
 }
 
+/// how far a patch of `area` and `faces` is large enough to be a face of the part, in [0, 1]:
+/// 1 once it has `least_area` or `least_faces` (either 0: not a test); below, the larger of its
+/// two shares of them.
+inline double face_of_the_part_share(double area, double faces, double least_area,
+                                     double least_faces) {
+  if (!(least_area > 0 || least_faces > 0))
+    return 1.;
+  const double by_area = least_area > 0 ? area / least_area : 0.;
+  const double by_faces = least_faces > 0 ? faces / least_faces : 0.;
+  return std::min(1., std::max(by_area, by_faces));
+}
+
 /// merges adjacent patches of `patch` (labels in [0, `count`)) until `wanted` remain (or no two
 /// adjacent ones are left), the weakest boundary first: the strength of the boundary between
 /// two patches is the mean, over its length, of the jump across it (`boundary_jump()`: that of
@@ -99,11 +111,7 @@ inline std::size_t merge_weakest_boundaries(const Dual_graph &graph, const Face_
   // Only as far as the mesh is noisy (`noise` in [0, 1]): on a clean mesh a patch of two
   // triangles is a face of the part, as much as a large one.
   const auto size_of = [&](std::uint32_t a) {
-    const double by_area = least_area > 0 ? area[a] / least_area : 0.;
-    const double by_faces = least_faces > 0 ? faces[a] / least_faces : 0.;
-    const double size =
-        least_area > 0 || least_faces > 0 ? std::min(1., std::max(by_area, by_faces)) : 1.;
-    return 1. - noise * (1. - size);
+    return 1. - noise * (1. - face_of_the_part_share(area[a], faces[a], least_area, least_faces));
   };
   const auto strength = [&](std::uint32_t a, std::uint32_t b, const Boundary &between) {
     const double size = std::min(size_of(a), size_of(b));
